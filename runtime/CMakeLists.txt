@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_library(ballmesh_runtime
+  src/build.cpp
+  src/balls.cpp
+  src/status.cpp
+  src/mesh_topology.cpp
+  src/boundary_loops.cpp
+  src/arc_sampling.cpp
+  src/mesh_cleanup.cpp
+  src/icosphere.cpp
+  src/cgal/dual_complex.cpp
+  src/cgal/patch_tessellation.cpp
+)
+add_library(ballmesh::runtime ALIAS ballmesh_runtime)
+set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime POSITION_INDEPENDENT_CODE ON)
+target_include_directories(ballmesh_runtime
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm)
+target_compile_definitions(ballmesh_runtime PRIVATE BALLMESH_VERSION_STRING="${PROJECT_VERSION}")
+ballmesh_set_warnings(ballmesh_runtime)

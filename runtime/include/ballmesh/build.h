@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// build_mesh(): the boundary of a union of balls as a closed triangle mesh.
+//
+// Method: Tam and Heidrich, "Computing Polygonal Surfaces From Unions of Balls", done
+// exactly: a regular triangulation of the weighted centres, the dual complex at alpha 0
+// classified with exact predicates, boundary vertices on the dual triangles, arcs found by
+// walking around the dual edges, and every exposed sphere patch tessellated on its sphere.
+#pragma once
+
+#include <cstdint>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/context.h>
+#include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh {
+
+enum class MeshMode : std::uint8_t {
+  // The mesh lies within `tolerance` of the union's boundary both ways: arcs are
+  // subdivided and patches refined until every chord and every triangle is close enough.
+  Tolerance,
+  // The seed paper's surface: only the boundary vertices, plus the few extra points that
+  // full circles, isolated balls and long arcs need. Coarse, on the order of the ball count.
+  Paper,
+};
+
+struct BuildOptions {
+  MeshMode mode = MeshMode::Tolerance;
+  // Absolute tolerance in input units. [Limit: >= 0] [Default: 0 = use relative_tolerance]
+  double tolerance = 0.0;
+  // Tolerance as a fraction of the bounding-box diagonal of the union, used when
+  // `tolerance` is 0. [Limit: > 0] [Default: 1e-3]
+  double relative_tolerance = 1e-3;
+  // Upper bound on the triangles emitted; a build that would exceed it fails with
+  // InvalidArgument instead of exhausting memory. [Default: 50 million]
+  std::uint64_t max_triangles = 50'000'000;
+};
+
+// The dual complex's Betti numbers: what the union's topology is.
+struct Topology {
+  std::uint32_t components = 0;  // b0
+  std::uint32_t tunnels = 0;     // b1
+  std::uint32_t voids = 0;       // b2
+};
+
+struct BuildStats {
+  std::uint32_t balls = 0;           // balls given
+  std::uint32_t hidden_balls = 0;    // balls that contribute nothing to the boundary
+  std::uint32_t exposed_balls = 0;   // balls with at least one patch
+  std::uint32_t patches = 0;         // connected exposed regions of spheres (the seed's "faces")
+  std::uint32_t loops = 0;           // boundary loops of those patches
+  std::uint32_t boundary_vertices = 0;  // points where three spheres meet on the boundary
+  std::uint32_t arcs = 0;            // circle arcs between boundary vertices (full circles too)
+  std::uint32_t merged_vertices = 0; // vertices removed by the degeneracy clean-up
+  Topology topology;                 // of the dual complex (equal to the union's)
+  double tolerance_used = 0.0;       // absolute tolerance applied (0 in paper mode)
+  double diagonal = 0.0;             // bounding-box diagonal of the union
+  double seconds_complex = 0.0;     // regular triangulation and its classification
+  double seconds_patches = 0.0;
+  double seconds_total = 0.0;
+};
+
+// Builds the mesh of the union of `balls`. On success `out` holds the mesh (replacing its
+// contents) and `stats`, when non-null, what was built. On failure `out` is empty and the
+// status says why; invalid input names the first offending ball.
+// Thread safety: concurrent calls are safe when each uses its own Context.
+// Determinism: the same balls and options give the same mesh, bit for bit.
+[[nodiscard]] Status build_mesh(Context& context, const BallsView& balls,
+                                const BuildOptions& options, Mesh& out,
+                                BuildStats* stats = nullptr) noexcept;
+
+}  // namespace ballmesh

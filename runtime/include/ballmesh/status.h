@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Status values returned by every public ballmesh entry point. No exception crosses the API.
+#pragma once
+
+#include <string>
+
+namespace ballmesh {
+
+enum class StatusCode {
+  Ok = 0,
+  InvalidArgument,  // the caller's input breaks a documented precondition (NaN, radius <= 0, ...)
+  ParseError,       // a file could not be read as the format it claims to be
+  Unsupported,      // a valid request this build cannot serve
+  DegenerateInput,  // the input is valid but has no meshable union (e.g. every ball hidden)
+  OutOfMemory,
+  IoError,
+  Cancelled,        // a progress callback returned false
+  Internal,         // a bug in ballmesh: please report it with the input
+};
+
+struct Status {
+  StatusCode code = StatusCode::Ok;
+  std::string message;  // human-readable, one line; empty when Ok
+
+  bool ok() const noexcept { return code == StatusCode::Ok; }
+  static Status success() noexcept { return {}; }
+};
+
+// A short lower-case name for the code ("ok", "invalid argument", ...).
+const char* status_code_name(StatusCode code) noexcept;
+
+}  // namespace ballmesh

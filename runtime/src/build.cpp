@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// build_mesh(): the pipeline from balls to a closed mesh, and the API boundary (no
+// exception leaves this file).
+//
+// Working frame: the balls are recentred on their bounding box (exact for inputs far from
+// the origin, by Sterbenz's lemma, when the box is small against its offset) and every
+// radius is shrunk by the relative amount kContactShrink. The shrink is the contact rule:
+// balls that only touch (tangent, or meeting in a circle smaller than about 4.5e-5 of their
+// radii) do not connect, so the union's boundary never pinches to a point. It moves the
+// surface by at most 1e-9 of a radius.
+
+#include <ballmesh/build.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "detail/arc_sampling.h"
+#include "detail/boundary_loops.h"
+#include "detail/dual_complex.h"
+#include "detail/mesh_cleanup.h"
+#include "detail/patch_tessellation.h"
+#include "detail/progress.h"
+#include "detail/scratch.h"
+
+namespace ballmesh {
+namespace {
+
+using detail::Ball;
+using detail::Vec3;
+
+constexpr double kContactShrink = 1e-9;
+constexpr int kMaxResampling = 8;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
+// (that cap's centre is covered by the neighbour, and deepest inside it).
+Vec3 choose_pole(const std::vector<Ball>& balls, const detail::DualComplex& complex,
+                 const detail::BallLoops& ball_loops) {
+  const Ball& bi = balls[ball_loops.ball];
+  double best_cos = 2.0;
+  Vec3 pole(0, 0, 1);
+  for (const std::uint32_t a : ball_loops.arcs) {
+    const detail::CircleArc& arc = complex.arcs[a];
+    const std::uint32_t other = arc.i == ball_loops.ball ? arc.j : arc.i;
+    const Ball& bj = balls[other];
+    const Vec3 d = bj.c - bi.c;
+    const double len = glm::length(d);
+    const double cos_cap = (bi.r * bi.r + len * len - bj.r * bj.r) / (2.0 * bi.r * len);
+    if (cos_cap < best_cos) {
+      best_cos = cos_cap;
+      pole = d / len;
+    }
+  }
+  return pole;
+}
+
+Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
+             detail::Progress& progress, Mesh& out, BuildStats& stats) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const std::size_t n = view.count;
+  stats.balls = std::uint32_t(n);
+
+  // Working frame and the union's bounding box.
+  Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  s.balls.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double b[4];
+    read_ball(view, i, b);
+    s.balls[i] = {Vec3(b[0], b[1], b[2]), b[3]};
+    lo = glm::min(lo, s.balls[i].c - b[3]);
+    hi = glm::max(hi, s.balls[i].c + b[3]);
+  }
+  const Vec3 origin = 0.5 * (lo + hi);
+  const double diagonal = glm::length(hi - lo);
+  if (!std::isfinite(diagonal))
+    return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
+  for (Ball& b : s.balls) {
+    b.c -= origin;
+    b.r *= 1.0 - kContactShrink;
+  }
+  stats.diagonal = diagonal;
+
+  double tolerance = 0;
+  if (options.mode == MeshMode::Tolerance) {
+    if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+      return {StatusCode::InvalidArgument, "tolerance must be a finite value >= 0"};
+    if (options.tolerance == 0 &&
+        !(options.relative_tolerance > 0 && std::isfinite(options.relative_tolerance)))
+      return {StatusCode::InvalidArgument, "relative tolerance must be a finite value > 0"};
+    tolerance = options.tolerance > 0 ? options.tolerance : options.relative_tolerance * diagonal;
+    // Below about 1e-7 of the diagonal, double precision cannot honour the bound.
+    tolerance = std::max(tolerance, 1e-7 * diagonal);
+  }
+  stats.tolerance_used = tolerance;
+
+  // Dual complex: boundary vertices, arcs, isolated balls.
+  const auto t_complex = std::chrono::steady_clock::now();
+  detail::DualComplex& complex = s.complex;
+  if (Status st = detail::compute_dual_complex(s.balls, progress, complex); !st.ok()) return st;
+  stats.seconds_complex = seconds_since(t_complex);
+  stats.hidden_balls = complex.hidden_balls;
+  stats.topology = complex.topology;
+  stats.boundary_vertices = std::uint32_t(complex.vertices.size());
+  stats.arcs = std::uint32_t(complex.arcs.size());
+
+  // Arc geometry, computed once: both patches of an arc share its points.
+  std::vector<detail::ArcGeometry> geometry(complex.arcs.size());
+  std::vector<std::uint32_t> segments(complex.arcs.size());
+  for (std::size_t a = 0; a < complex.arcs.size(); ++a) {
+    geometry[a] = detail::arc_geometry(s.balls, complex, complex.arcs[a]);
+    segments[a] = detail::arc_segments(geometry[a], options.mode, tolerance);
+  }
+
+  const auto t_patches = std::chrono::steady_clock::now();
+  const std::uint64_t max_points = options.max_triangles / 2 + 16;
+  std::vector<std::uint32_t> cross_balls;
+  for (int round = 0;; ++round) {
+    // Points: boundary vertices first, then arc interiors in arc order.
+    s.positions.clear();
+    s.triangles.clear();
+    s.triangle_ball.clear();
+    for (const detail::BoundaryVertex& v : complex.vertices) s.positions.push_back(v.p);
+    s.arc_points.resize(complex.arcs.size());
+    std::uint64_t point_budget = s.positions.size();
+    for (std::size_t a = 0; a < complex.arcs.size(); ++a) {
+      const detail::CircleArc& arc = complex.arcs[a];
+      auto& pts = s.arc_points[a];
+      pts.clear();
+      const std::uint32_t m = segments[a];
+      point_budget += m;
+      if (point_budget > max_points)
+        return {StatusCode::InvalidArgument,
+                "the tolerance asks for more triangles than max_triangles allows"};
+      if (arc.start >= 0) pts.push_back(std::uint32_t(arc.start));
+      const std::uint32_t first = arc.start >= 0 ? 1 : 0;
+      for (std::uint32_t k = first; k < m; ++k) {
+        pts.push_back(std::uint32_t(s.positions.size()));
+        s.positions.push_back(detail::arc_point(geometry[a], double(k) / double(m)));
+      }
+      if (arc.start >= 0) pts.push_back(std::uint32_t(arc.end));
+    }
+    if (Status st = detail::build_boundary_loops(complex, s.arc_points, s.loops); !st.ok())
+      return st;
+
+    cross_balls.clear();
+    stats.patches = 0;
+    stats.loops = 0;
+    stats.exposed_balls = 0;
+    std::size_t done = 0;
+    for (const detail::BallLoops& bl : s.loops) {
+      if (!progress.report("patches", done++, s.loops.size()))
+        return {StatusCode::Cancelled, "cancelled"};
+      detail::PatchRequest request;
+      request.ball = s.balls[bl.ball];
+      request.loops = &bl.loops;
+      request.pole = choose_pole(s.balls, complex, bl);
+      request.mode = options.mode;
+      request.tolerance = tolerance;
+      request.max_points = max_points;
+      detail::PatchResult result;
+      const std::size_t before = s.triangles.size();
+      if (Status st = detail::tessellate_patch(request, s.positions, s.triangles, result);
+          !st.ok()) {
+        st.message += " (ball " + std::to_string(bl.ball) + ")";
+        return st;
+      }
+      if (result.needs_finer_arcs) {
+        cross_balls.push_back(bl.ball);
+        continue;
+      }
+      s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
+      (void)before;
+      stats.patches += result.components;
+      stats.loops += std::uint32_t(bl.loops.size());
+      if (result.components > 0) ++stats.exposed_balls;
+      if (s.triangles.size() / 3 > options.max_triangles)
+        return {StatusCode::InvalidArgument,
+                "the tolerance asks for more triangles than max_triangles allows"};
+    }
+    if (cross_balls.empty()) break;
+    if (round == kMaxResampling)
+      return {StatusCode::Internal, "arc chords of ball " + std::to_string(cross_balls[0]) +
+                                        " still cross after resampling"};
+    // Chords of two arcs crossed in some patch: sample every arc of those balls finer.
+    for (const detail::BallLoops& bl : s.loops) {
+      if (!std::binary_search(cross_balls.begin(), cross_balls.end(), bl.ball)) continue;
+      for (const std::uint32_t a : bl.arcs) segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
+    }
+  }
+  for (const std::uint32_t i : complex.isolated_balls) {
+    detail::tessellate_sphere(s.balls[i], options.mode, tolerance, s.positions, s.triangles);
+    s.triangle_ball.resize(s.triangles.size() / 3, i);
+    ++stats.patches;
+    ++stats.exposed_balls;
+  }
+  stats.seconds_patches = seconds_since(t_patches);
+
+  // Per-vertex balls: boundary vertices lie on three, arc points on two, the rest on one.
+  std::vector<std::uint32_t> vertex_balls(3 * s.positions.size(), Mesh::no_ball);
+  for (std::size_t v = 0; v < complex.vertices.size(); ++v)
+    for (int k = 0; k < 3; ++k) vertex_balls[3 * v + k] = complex.vertices[v].ball[k];
+  for (std::size_t a = 0; a < complex.arcs.size(); ++a)
+    for (const std::uint32_t p : s.arc_points[a])
+      if (p >= complex.vertices.size()) {
+        vertex_balls[3 * p] = complex.arcs[a].i;
+        vertex_balls[3 * p + 1] = complex.arcs[a].j;
+      }
+  for (std::size_t t = 0; t < s.triangle_ball.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = s.triangles[3 * t + k];
+      if (vertex_balls[3 * v] == Mesh::no_ball) vertex_balls[3 * v] = s.triangle_ball[t];
+    }
+
+  if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+  detail::CleanupStats cleanup;
+  detail::clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls,
+                        1e-8 * diagonal, cleanup);
+  stats.merged_vertices = cleanup.merged_vertices;
+
+  out.positions.resize(3 * s.positions.size());
+  for (std::size_t v = 0; v < s.positions.size(); ++v) {
+    const Vec3 p = s.positions[v] + origin;
+    out.positions[3 * v] = p.x;
+    out.positions[3 * v + 1] = p.y;
+    out.positions[3 * v + 2] = p.z;
+  }
+  out.triangles = s.triangles;
+  out.triangle_ball = s.triangle_ball;
+  out.vertex_balls = std::move(vertex_balls);
+  progress.report("cleanup", 1, 1);
+  stats.seconds_total = seconds_since(t_start);
+  return Status::success();
+}
+
+}  // namespace
+
+Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& options,
+                  Mesh& out, BuildStats* stats) noexcept {
+  try {
+    out.clear();
+    BuildStats local;
+    BuildStats& st = stats ? *stats : local;
+    st = BuildStats{};
+    if (Status v = validate_balls(balls); !v.ok()) return v;
+    if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
+    detail::Progress progress(context.hooks());
+    Status result = build(*context.scratch(), balls, options, progress, out, st);
+    if (!result.ok()) {
+      out.clear();
+      progress.log(LogLevel::Error, result.message.c_str());
+    }
+    return result;
+  } catch (const std::bad_alloc&) {
+    out.clear();
+    return {StatusCode::OutOfMemory, "out of memory"};
+  } catch (const std::exception& e) {
+    out.clear();
+    return {StatusCode::Internal, std::string("unexpected error: ") + e.what()};
+  } catch (...) {
+    out.clear();
+    return {StatusCode::Internal, "unexpected error"};
+  }
+}
+
+}  // namespace ballmesh

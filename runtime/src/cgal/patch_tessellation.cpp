@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tessellation of one exposed sphere patch (DESIGN.md §4): the sphere is projected
+// stereographically from a covered pole, so the patch becomes a bounded planar domain whose
+// boundary is the projected arc chords. CGAL's constrained Delaunay triangulation meshes it
+// with the chords as constraints (never split, so both patches of an arc share its points),
+// the domain is the odd-nesting region, and in tolerance mode interior points are added
+// until every lifted triangle lies within the tolerance of the sphere.
+
+#include "detail/patch_tessellation.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+namespace ballmesh::detail {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct FaceInfo {
+  int nesting = -1;
+  bool in_domain() const { return nesting % 2 == 1; }
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+using Point2 = K::Point_2;
+using Face_handle = Cdt::Face_handle;
+using Vertex_handle = Cdt::Vertex_handle;
+
+// Stereographic projection from the pole p̂ onto the plane through the centre orthogonal
+// to it, in the right-handed frame (e1, e2, p̂); q is a unit vector.
+struct Projection {
+  Vec3 pole, e1, e2;
+
+  explicit Projection(const Vec3& p) : pole(p) {
+    const Vec3 helper = std::fabs(p.x) < 0.6 ? Vec3(1, 0, 0)
+                        : std::fabs(p.y) < 0.6 ? Vec3(0, 1, 0)
+                                               : Vec3(0, 0, 1);
+    e1 = glm::normalize(glm::cross(helper, p));
+    e2 = glm::cross(p, e1);
+  }
+  Point2 project(const Vec3& q) const {
+    const double denom = 1.0 - glm::dot(q, pole);
+    return {glm::dot(q, e1) / denom, glm::dot(q, e2) / denom};
+  }
+  Vec3 lift(double u, double v) const {
+    const double s = u * u + v * v;
+    return (2.0 * u * e1 + 2.0 * v * e2 + (s - 1.0) * pole) / (s + 1.0);
+  }
+};
+
+// Nesting levels: the infinite region is 0, crossing a constraint adds one.
+void mark_nesting(Cdt& cdt) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+  std::deque<Face_handle> border{cdt.infinite_face()};
+  int level = 0;
+  while (!border.empty()) {
+    std::deque<Face_handle> next_border;
+    std::deque<Face_handle> queue;
+    for (Face_handle start : border) {
+      if (start->info().nesting != -1) continue;
+      queue.push_back(start);
+      start->info().nesting = level;
+      while (!queue.empty()) {
+        const Face_handle f = queue.front();
+        queue.pop_front();
+        for (int k = 0; k < 3; ++k) {
+          const Face_handle nb = f->neighbor(k);
+          if (nb->info().nesting != -1) continue;
+          if (cdt.is_constrained({f, k})) {
+            next_border.push_back(nb);
+          } else {
+            nb->info().nesting = level;
+            queue.push_back(nb);
+          }
+        }
+      }
+    }
+    border.swap(next_border);
+    ++level;
+  }
+}
+
+// Largest distance between the flat triangle (a, b, c), corners on the unit sphere, and
+// the sphere: 1 - min |x| over the triangle. The nearest point to the centre is the foot of
+// the perpendicular when that lies inside, else the midpoint of an edge (a chord).
+double unit_sagitta(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = glm::cross(b - a, c - a);
+  const double nn = glm::dot(n, n);
+  if (nn <= 0) return 0;
+  const Vec3 foot = (glm::dot(a, n) / nn) * n;
+  const bool inside = glm::dot(glm::cross(b - a, foot - a), n) >= 0 &&
+                      glm::dot(glm::cross(c - b, foot - b), n) >= 0 &&
+                      glm::dot(glm::cross(a - c, foot - c), n) >= 0;
+  double nearest;
+  if (inside) {
+    nearest = glm::length(foot);
+  } else {
+    nearest = std::min({glm::length(0.5 * (a + b)), glm::length(0.5 * (b + c)),
+                        glm::length(0.5 * (c + a))});
+  }
+  return 1.0 - nearest;
+}
+
+}  // namespace
+
+Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& positions,
+                        std::vector<std::uint32_t>& triangles, PatchResult& result) {
+  result = PatchResult{};
+  const Ball& ball = request.ball;
+  const Projection proj(request.pole);
+  Cdt cdt;
+
+  // Boundary points, each inserted once; a second id at the same planar point means two
+  // boundary points coincide and the patch cannot be meshed as given.
+  for (const auto& loop : *request.loops) {
+    if (loop.size() < 3) {  // two arcs of one chord each: they need a point between
+      result.needs_finer_arcs = true;
+      return Status::success();
+    }
+  }
+  for (const auto& loop : *request.loops) {
+    Vertex_handle first, prev;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const std::uint32_t id = loop[k];
+      const Vec3 q = glm::normalize(positions[id] - ball.c);
+      const std::size_t before = cdt.number_of_vertices();
+      const Vertex_handle v = cdt.insert(proj.project(q));
+      if (cdt.number_of_vertices() > before) v->info() = id;
+      else if (v->info() != id)
+        return {StatusCode::Internal, "two boundary points of a patch coincide"};
+      if (k == 0) first = v;
+      else {
+        try {
+          cdt.insert_constraint(prev, v);
+        } catch (const Cdt::Intersection_of_constraints_exception&) {
+          result.needs_finer_arcs = true;
+          return Status::success();
+        }
+      }
+      prev = v;
+    }
+    try {
+      cdt.insert_constraint(prev, first);
+    } catch (const Cdt::Intersection_of_constraints_exception&) {
+      result.needs_finer_arcs = true;
+      return Status::success();
+    }
+  }
+  // A constraint through another boundary point would have split it: detect by count.
+  std::size_t boundary_points = 0;
+  for (const auto& loop : *request.loops) boundary_points += loop.size();
+  if (cdt.number_of_vertices() != boundary_points) {
+    result.needs_finer_arcs = true;
+    return Status::success();
+  }
+  mark_nesting(cdt);
+
+  if (request.mode == MeshMode::Tolerance) {
+    const double unit_tol = request.tolerance / ball.r;
+    struct Insert {
+      Point2 p;
+      double scale;  // circumradius of the face that asked for it
+    };
+    std::vector<Insert> inserts;
+    for (int pass = 0; pass < 64; ++pass) {
+      inserts.clear();
+      for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        if (!f->info().in_domain()) continue;
+        const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
+                     &c = f->vertex(2)->point();
+        const Vec3 qa = proj.lift(a.x(), a.y()), qb = proj.lift(b.x(), b.y()),
+                   qc = proj.lift(c.x(), c.y());
+        if (unit_sagitta(qa, qb, qc) <= unit_tol) continue;
+        // The planar circumcentre when it falls inside the domain away from the
+        // constraints, else the centroid (always inside this face).
+        Point2 p = CGAL::circumcenter(a, b, c);
+        Cdt::Locate_type lt;
+        int li;
+        const Face_handle at = cdt.locate(p, lt, li, f);
+        const bool usable = (lt == Cdt::FACE && at->info().in_domain()) ||
+                            (lt == Cdt::EDGE && !cdt.is_constrained({at, li}) &&
+                             at->info().in_domain());
+        if (!usable) p = CGAL::centroid(a, b, c);
+        inserts.push_back({p, std::sqrt(CGAL::squared_radius(a, b, c))});
+      }
+      if (inserts.empty()) break;
+      if (cdt.number_of_vertices() + inserts.size() > request.max_points)
+        return {StatusCode::InvalidArgument,
+                "the tolerance asks for more triangles than max_triangles allows"};
+      for (const Insert& ins : inserts) {
+        const Point2& p = ins.p;
+        Cdt::Locate_type lt;
+        int li;
+        const Face_handle at = cdt.locate(p, lt, li);
+        if (lt == Cdt::VERTEX) continue;
+        if (lt == Cdt::EDGE && cdt.is_constrained({at, li})) continue;
+        // Neighbouring faces that are nearly cocircular ask for nearly the same point:
+        // insert it once.
+        bool crowded = false;
+        for (int k = 0; k < 3 && !crowded; ++k)
+          if (!cdt.is_infinite(at->vertex(k)))
+            crowded = CGAL::squared_distance(p, at->vertex(k)->point()) <
+                      1e-4 * ins.scale * ins.scale;
+        if (crowded) continue;
+        const Vertex_handle v = cdt.insert(p, lt, at, li);
+        v->info() = 0xFFFFFFFEu;  // interior point, numbered below
+      }
+      mark_nesting(cdt);
+    }
+  }
+
+  // Interior points: lift and number them in a fixed order.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    if (v->info() != 0xFFFFFFFEu) continue;
+    v->info() = std::uint32_t(positions.size());
+    positions.push_back(ball.c + ball.r * proj.lift(v->point().x(), v->point().y()));
+  }
+
+  // Counter-clockwise in the (e1, e2) plane faces into the ball (e1 × e2 = pole, and the
+  // plane's origin maps to -pole): emit each triangle reversed so it faces outwards.
+  std::vector<Face_handle> domain;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info().in_domain()) domain.push_back(f);
+  for (const Face_handle f : domain) {
+    triangles.push_back(f->vertex(0)->info());
+    triangles.push_back(f->vertex(2)->info());
+    triangles.push_back(f->vertex(1)->info());
+  }
+
+  // Connected exposed regions: faces of the domain joined across unconstrained edges.
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting *= 2;
+  // After doubling, in-domain faces have nesting ≡ 2 (mod 4); mark visited by adding 1.
+  for (const Face_handle seed : domain) {
+    if (seed->info().nesting % 2 != 0) continue;
+    ++result.components;
+    std::deque<Face_handle> queue{seed};
+    seed->info().nesting += 1;
+    while (!queue.empty()) {
+      const Face_handle f = queue.front();
+      queue.pop_front();
+      for (int k = 0; k < 3; ++k) {
+        if (cdt.is_constrained({f, k})) continue;
+        const Face_handle nb = f->neighbor(k);
+        if (cdt.is_infinite(nb) || nb->info().nesting % 2 != 0) continue;
+        nb->info().nesting += 1;
+        queue.push_back(nb);
+      }
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace ballmesh::detail

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The boundary structure of a union of balls, read off its dual complex (DESIGN.md §1-3):
+// boundary vertices where three spheres meet, circle arcs between them, isolated balls.
+// Combinatorial decisions are made with CGAL's exact predicates; positions are doubles.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <ballmesh/build.h>
+#include <ballmesh/status.h>
+
+#include "detail/geometry.h"
+#include "detail/progress.h"
+
+namespace ballmesh::detail {
+
+// A point on the union's boundary where spheres ball[0..2] meet.
+struct BoundaryVertex {
+  std::uint32_t ball[3];
+  Vec3 p;
+};
+
+// An exposed arc of the circle S_i ∩ S_j. On the patch of ball i it runs from `start` to
+// `end` turning positively about the axis c_i - c_j (so that the exposed part of S_i lies
+// on its left seen from outside); on the patch of ball j it runs backwards.
+// A full circle has start == end == -1.
+struct CircleArc {
+  std::uint32_t i = kNone, j = kNone;
+  std::int32_t start = -1, end = -1;
+  // start and end are the two boundary vertices of a single dual triangle, with the arc
+  // going all the way round the circle between them (it is nearly whole when they are close).
+  bool wraps = false;
+};
+
+struct DualComplex {
+  std::vector<BoundaryVertex> vertices;
+  std::vector<CircleArc> arcs;
+  std::vector<std::uint32_t> isolated_balls;  // balls exposed as a whole sphere
+  std::uint32_t hidden_balls = 0;             // balls with no exposed part
+  Topology topology;
+  // Simplex counts of the dual complex, for reports.
+  std::uint64_t complex_vertices = 0, complex_edges = 0, complex_triangles = 0,
+                complex_cells = 0;
+};
+
+// Computes the dual complex of `balls` (at least one ball, all radii > 0).
+// Returns Cancelled when `progress` asks to stop.
+Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
+                            DualComplex& out);
+
+}  // namespace ballmesh::detail

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tessellating the exposed part of one sphere (DESIGN.md §4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <ballmesh/build.h>
+#include <ballmesh/status.h>
+
+#include "detail/geometry.h"
+
+namespace ballmesh::detail {
+
+struct PatchRequest {
+  Ball ball;
+  // Boundary loops as vertex indices into `positions`, each running with the exposed
+  // region on its left seen from outside the ball. Their points lie on the sphere.
+  const std::vector<std::vector<std::uint32_t>>* loops = nullptr;
+  // Unit direction from the centre to a point of the sphere that is covered by another
+  // ball: the projection pole, mapped to infinity.
+  Vec3 pole;
+  MeshMode mode = MeshMode::Tolerance;
+  double tolerance = 0;  // sagitta bound for interior triangles (tolerance mode)
+  std::uint64_t max_points = 0;  // refinement stops with an error past this many points
+};
+
+struct PatchResult {
+  std::uint32_t components = 0;  // connected exposed regions
+  // Chords of different arcs cross, or a loop has fewer than three points: sample the
+  // arcs of this ball finer and try again.
+  bool needs_finer_arcs = false;
+};
+
+// Triangulates the region bounded by the loops (projected stereographically from the pole,
+// constrained Delaunay, refined in tolerance mode, lifted back onto the sphere). Appends
+// interior points to `positions` and outward-oriented triangles to `triangles`.
+Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& positions,
+                        std::vector<std::uint32_t>& triangles, PatchResult& result);
+
+// Triangles of a whole sphere, for a ball that touches no other: an icosahedron, subdivided
+// in tolerance mode until every triangle is within `tolerance` of the sphere.
+void tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
+                       std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles);
+
+}  // namespace ballmesh::detail

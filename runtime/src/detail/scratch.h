@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Buffers a Context keeps between builds, so repeated builds do not reallocate them.
+#pragma once
+
+#include <vector>
+
+#include <ballmesh/context.h>
+
+#include "detail/boundary_loops.h"
+#include "detail/dual_complex.h"
+
+namespace ballmesh {
+
+struct Context::Scratch {
+  std::vector<detail::Ball> balls;
+  detail::DualComplex complex;
+  std::vector<detail::Vec3> positions;
+  std::vector<std::uint32_t> triangles;
+  std::vector<std::uint32_t> triangle_ball;
+  detail::ArcPoints arc_points;
+  std::vector<detail::BallLoops> loops;
+};
+
+}  // namespace ballmesh

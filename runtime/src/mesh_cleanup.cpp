@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "detail/mesh_cleanup.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include <glm/geometric.hpp>
+
+namespace ballmesh::detail {
+namespace {
+
+int ball_count(const std::vector<std::uint32_t>& vertex_balls, std::uint32_t v) {
+  int k = 0;
+  for (int j = 0; j < 3; ++j) k += vertex_balls[3 * v + j] != kNone;
+  return k;
+}
+
+}  // namespace
+
+void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                   std::vector<std::uint32_t>& triangle_ball,
+                   std::vector<std::uint32_t>& vertex_balls, double min_edge,
+                   CleanupStats& stats) {
+  stats = CleanupStats{};
+  const double min2 = min_edge * min_edge;
+  struct Candidate {
+    double length2;
+    std::uint32_t a, b;
+  };
+  std::vector<Candidate> candidates;
+  const std::size_t tcount = triangles.size() / 3;
+  for (std::size_t t = 0; t < tcount; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      if (a < b) {
+        const Vec3 d = positions[a] - positions[b];
+        const double l2 = glm::dot(d, d);
+        if (l2 < min2) candidates.push_back({l2, a, b});
+      }
+    }
+  if (candidates.empty()) return;
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.length2, x.a, x.b) < std::tie(y.length2, y.a, y.b);
+  });
+
+  std::vector<std::vector<std::uint32_t>> incident(positions.size());
+  for (std::uint32_t t = 0; t < tcount; ++t)
+    for (int k = 0; k < 3; ++k) incident[triangles[3 * t + k]].push_back(t);
+  std::vector<std::uint8_t> dead(tcount, 0);
+  std::vector<std::uint32_t> remap(positions.size());
+  for (std::uint32_t v = 0; v < remap.size(); ++v) remap[v] = v;
+
+  auto neighbours = [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
+    out.clear();
+    for (const std::uint32_t t : incident[v]) {
+      if (dead[t]) continue;
+      for (int k = 0; k < 3; ++k)
+        if (triangles[3 * t + k] != v) out.push_back(triangles[3 * t + k]);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  };
+  auto normal = [&](std::uint32_t t, std::uint32_t from, std::uint32_t to) {
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = triangles[3 * t + k];
+      p[k] = positions[v == from ? to : v];
+    }
+    return glm::cross(p[1] - p[0], p[2] - p[0]);
+  };
+
+  std::vector<std::uint32_t> na, nb, common;
+  for (const Candidate& c : candidates) {
+    std::uint32_t a = c.a, b = c.b;
+    if (remap[a] != a || remap[b] != b) continue;  // an end was already merged away
+    neighbours(a, na);
+    if (!std::binary_search(na.begin(), na.end(), b)) continue;
+    neighbours(b, nb);
+    common.clear();
+    std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+    std::vector<std::uint32_t> shared;
+    for (const std::uint32_t t : incident[a]) {
+      if (dead[t]) continue;
+      for (int k = 0; k < 3; ++k)
+        if (triangles[3 * t + k] == b) shared.push_back(t);
+    }
+    // Link condition for a closed manifold: the edge has two triangles whose third
+    // vertices are the only common neighbours; and neither end's fan is a lone tetrahedron.
+    if (shared.size() != 2 || common.size() != 2 || na.size() <= 3 || nb.size() <= 3) {
+      ++stats.kept_short_edges;
+      continue;
+    }
+    // Keep the end that lies on more spheres: it is the more exact boundary point.
+    if (ball_count(vertex_balls, b) > ball_count(vertex_balls, a)) std::swap(a, b);
+    bool flips = false;
+    for (const std::uint32_t t : incident[b]) {
+      if (dead[t] || t == shared[0] || t == shared[1]) continue;
+      const Vec3 before = normal(t, b, b), after = normal(t, b, a);
+      if (glm::dot(before, after) <= 0) {
+        flips = true;
+        break;
+      }
+    }
+    if (flips) {
+      ++stats.kept_short_edges;
+      continue;
+    }
+    dead[shared[0]] = dead[shared[1]] = 1;
+    for (const std::uint32_t t : incident[b]) {
+      if (dead[t]) continue;
+      for (int k = 0; k < 3; ++k)
+        if (triangles[3 * t + k] == b) triangles[3 * t + k] = a;
+      incident[a].push_back(t);
+    }
+    incident[b].clear();
+    remap[b] = a;
+    ++stats.merged_vertices;
+  }
+
+  // Compact triangles, then vertices, keeping their order.
+  std::size_t w = 0;
+  for (std::size_t t = 0; t < tcount; ++t) {
+    if (dead[t]) continue;
+    for (int k = 0; k < 3; ++k) triangles[3 * w + k] = triangles[3 * t + k];
+    triangle_ball[w] = triangle_ball[t];
+    ++w;
+  }
+  triangles.resize(3 * w);
+  triangle_ball.resize(w);
+  std::vector<std::uint32_t> new_index(positions.size(), kNone);
+  for (const std::uint32_t v : triangles) new_index[v] = 0;
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    if (new_index[v] == kNone) continue;
+    new_index[v] = next;
+    positions[next] = positions[v];
+    for (int k = 0; k < 3; ++k) vertex_balls[3 * next + k] = vertex_balls[3 * v + k];
+    ++next;
+  }
+  positions.resize(next);
+  vertex_balls.resize(3 * next);
+  for (std::uint32_t& v : triangles) v = new_index[v];
+}
+
+}  // namespace ballmesh::detail

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Installs the Debian 12 packages ballmesh builds and tests with, idempotently.
+# Run as root on a fresh Debian 12 (bookworm). Packages already present are left alone.
+set -euo pipefail
+
+packages=(
+  build-essential   # g++ 12, make
+  cmake             # build system (3.25)
+  libcgal-dev       # regular triangulation, exact predicates, constrained Delaunay (the core)
+  libgmp-dev        # CGAL's exact number types
+  libmpfr-dev
+  libboost-dev      # CGAL is built on Boost headers
+  libtbb-dev        # threading building blocks (CGAL parallel support, later Embree)
+  libglm-dev        # vector math outside the CGAL code
+  catch2            # unit tests (Catch2 v2)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}; run this script as root" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
