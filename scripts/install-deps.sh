@@ -14,6 +14,7 @@ packages=(
   libtbb-dev        # threading building blocks (CGAL parallel support, later Embree)
   libglm-dev        # vector math outside the CGAL code
   catch2            # unit tests (Catch2 v2)
+  libcli11-dev      # command line parsing for the ballmesh tool
 )
 
 missing=()

@@ -34,6 +34,9 @@ using detail::Ball;
 using detail::Vec3;
 
 constexpr double kContactShrink = 1e-9;
+// Boundary points closer than this fraction of their balls' radii are merged into one: the
+// clusters that many spheres through one point leave after the contact shrink.
+constexpr double kMergeDistance = 1e-6;
 constexpr int kMaxResampling = 8;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -108,7 +111,9 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   stats.seconds_complex = seconds_since(t_complex);
   stats.hidden_balls = complex.hidden_balls;
   stats.topology = complex.topology;
-  stats.boundary_vertices = std::uint32_t(complex.vertices.size());
+  const std::uint32_t merged_boundary =
+      detail::collapse_short_arcs(complex, s.balls, kMergeDistance);
+  stats.boundary_vertices = std::uint32_t(complex.vertices.size()) - merged_boundary;
   stats.arcs = std::uint32_t(complex.arcs.size());
 
   // Arc geometry, computed once: both patches of an arc share its points.
@@ -122,6 +127,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   const auto t_patches = std::chrono::steady_clock::now();
   const std::uint64_t max_points = options.max_triangles / 2 + 16;
   std::vector<std::uint32_t> cross_balls;
+  std::vector<Ball> neighbours;
   for (int round = 0;; ++round) {
     // Points: boundary vertices first, then arc interiors in arc order.
     s.positions.clear();
@@ -150,6 +156,16 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
     if (Status st = detail::build_boundary_loops(complex, s.arc_points, s.loops); !st.ok())
       return st;
 
+    // Which balls' loops pass through each boundary point.
+    s.boundary_balls.assign(s.positions.size(), {});
+    for (const detail::BallLoops& bl : s.loops)
+      for (const auto& loop : bl.loops)
+        for (const std::uint32_t v : loop) s.boundary_balls[v].push_back(bl.ball);
+    for (auto& list : s.boundary_balls) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+
     cross_balls.clear();
     stats.patches = 0;
     stats.loops = 0;
@@ -160,6 +176,14 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
         return {StatusCode::Cancelled, "cancelled"};
       detail::PatchRequest request;
       request.ball = s.balls[bl.ball];
+      request.ball_id = bl.ball;
+      request.vertex_balls = &s.boundary_balls;
+      neighbours.clear();
+      for (const std::uint32_t a : bl.arcs) {
+        const detail::CircleArc& arc = complex.arcs[a];
+        neighbours.push_back(s.balls[arc.i == bl.ball ? arc.j : arc.i]);
+      }
+      request.neighbours = &neighbours;
       request.loops = &bl.loops;
       request.pole = choose_pole(s.balls, complex, bl);
       request.mode = options.mode;
@@ -196,7 +220,11 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
     }
   }
   for (const std::uint32_t i : complex.isolated_balls) {
-    detail::tessellate_sphere(s.balls[i], options.mode, tolerance, s.positions, s.triangles);
+    if (!detail::tessellate_sphere(s.balls[i], options.mode, tolerance, options.max_triangles,
+                                   s.positions, s.triangles) ||
+        s.triangles.size() / 3 > options.max_triangles)
+      return {StatusCode::InvalidArgument,
+              "the tolerance asks for more triangles than max_triangles allows"};
     s.triangle_ball.resize(s.triangles.size() / 3, i);
     ++stats.patches;
     ++stats.exposed_balls;
@@ -222,8 +250,8 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   detail::CleanupStats cleanup;
   detail::clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls,
-                        1e-8 * diagonal, cleanup);
-  stats.merged_vertices = cleanup.merged_vertices;
+                        s.balls, kMergeDistance, cleanup);
+  stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
 
   out.positions.resize(3 * s.positions.size());
   for (std::size_t v = 0; v < s.positions.size(); ++v) {

@@ -11,8 +11,9 @@
 
 namespace ballmesh::detail {
 
-void tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
-                       std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles) {
+bool tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
+                       std::uint64_t max_triangles, std::vector<Vec3>& positions,
+                       std::vector<std::uint32_t>& triangles) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> pts = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
                            {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
@@ -33,7 +34,8 @@ void tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
     return worst * ball.r;
   };
   if (mode == MeshMode::Tolerance) {
-    while (worst_sagitta() > tolerance && tris.size() < (1u << 24)) {
+    while (worst_sagitta() > tolerance) {
+      if (4 * tris.size() / 3 > max_triangles) return false;
       std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
       auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
         const auto key = std::minmax(a, b);
@@ -54,9 +56,20 @@ void tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
       tris.swap(next);
     }
   }
+  // A fixed rotation that puts no vertex on a coordinate axis or plane: balls tangent along
+  // an axis (grids of equal balls) then do not get vertices at their contact point, which
+  // would be two distinct vertices a hair apart.
+  const double ca = std::cos(0.3), sa = std::sin(0.3), cb = std::cos(0.7), sb = std::sin(0.7),
+               cc = std::cos(1.1), sc = std::sin(1.1);
+  auto rotate = [&](Vec3 p) {
+    p = {ca * p.x - sa * p.y, sa * p.x + ca * p.y, p.z};
+    p = {cb * p.x + sb * p.z, p.y, -sb * p.x + cb * p.z};
+    return Vec3(p.x, cc * p.y - sc * p.z, sc * p.y + cc * p.z);
+  };
   const auto base = std::uint32_t(positions.size());
-  for (const Vec3& p : pts) positions.push_back(ball.c + ball.r * p);
+  for (const Vec3& p : pts) positions.push_back(ball.c + ball.r * rotate(p));
   for (std::uint32_t v : tris) triangles.push_back(base + v);
+  return true;
 }
 
 }  // namespace ballmesh::detail

@@ -17,19 +17,56 @@ int ball_count(const std::vector<std::uint32_t>& vertex_balls, std::uint32_t v) 
 
 }  // namespace
 
+std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
+                                  double relative_distance) {
+  const std::size_t nv = complex.vertices.size();
+  std::vector<std::uint32_t> parent(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) parent[v] = v;
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::uint32_t merged = 0;
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0 || a.wraps) continue;
+    const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
+    const double min_distance = relative_distance * std::min(balls[a.i].r, balls[a.j].r);
+    if (glm::dot(d, d) >= min_distance * min_distance) continue;
+    std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
+    if (x == y) continue;
+    if (y < x) std::swap(x, y);
+    parent[y] = x;  // the lower index survives: deterministic
+    ++merged;
+  }
+  if (merged == 0) return 0;
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < complex.arcs.size(); ++k) {
+    CircleArc a = complex.arcs[k];
+    if (a.start >= 0) {
+      a.start = std::int32_t(find(std::uint32_t(a.start)));
+      a.end = std::int32_t(find(std::uint32_t(a.end)));
+      if (a.start == a.end && !a.wraps) continue;  // collapsed to a point
+    }
+    complex.arcs[w++] = a;
+  }
+  complex.arcs.resize(w);
+  return merged;
+}
+
 void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                    std::vector<std::uint32_t>& triangle_ball,
-                   std::vector<std::uint32_t>& vertex_balls, double min_edge,
-                   CleanupStats& stats) {
+                   std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
+                   double relative_edge, CleanupStats& stats) {
   stats = CleanupStats{};
-  const double min2 = min_edge * min_edge;
   struct Candidate {
     double length2;
     std::uint32_t a, b;
   };
   std::vector<Candidate> candidates;
   const std::size_t tcount = triangles.size() / 3;
-  for (std::size_t t = 0; t < tcount; ++t)
+  for (std::size_t t = 0; t < tcount; ++t) {
+    const double min_edge = relative_edge * balls[triangle_ball[t]].r;
+    const double min2 = min_edge * min_edge;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
       if (a < b) {
@@ -38,7 +75,7 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
         if (l2 < min2) candidates.push_back({l2, a, b});
       }
     }
-  if (candidates.empty()) return;
+  }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
     return std::tie(x.length2, x.a, x.b) < std::tie(y.length2, y.a, y.b);
   });

@@ -2,6 +2,7 @@
 #include <ballmesh/mesh_topology.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace ballmesh {
@@ -20,20 +21,37 @@ struct UnionFind {
   }
 };
 
-double tet_volume(const double* a, const double* b, const double* c) {
+// Volume of the tetrahedron (o, a, b, c), measured from a local origin o so that meshes far
+// from the coordinate origin do not lose the volume to cancellation.
+double tet_volume(const double* o, const double* pa, const double* pb, const double* pc) {
+  const double a[3] = {pa[0] - o[0], pa[1] - o[1], pa[2] - o[2]};
+  const double b[3] = {pb[0] - o[0], pb[1] - o[1], pb[2] - o[2]};
+  const double c[3] = {pc[0] - o[0], pc[1] - o[1], pc[2] - o[2]};
   return (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
           a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+}
+
+// The centre of the vertices' bounding box.
+void local_origin(const Mesh& mesh, double o[3]) {
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.positions[3 * v + k]);
+      hi[k] = std::max(hi[k], mesh.positions[3 * v + k]);
+    }
+  for (int k = 0; k < 3; ++k) o[k] = mesh.vertex_count() ? 0.5 * (lo[k] + hi[k]) : 0.0;
 }
 
 }  // namespace
 
 double mesh_signed_volume(const Mesh& mesh) noexcept {
-  double v = 0;
+  double v = 0, o[3];
+  local_origin(mesh, o);
   const std::size_t nv = mesh.vertex_count();
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const std::uint32_t* f = &mesh.triangles[3 * t];
     if (f[0] >= nv || f[1] >= nv || f[2] >= nv) continue;
-    v += tet_volume(&mesh.positions[3 * f[0]], &mesh.positions[3 * f[1]], &mesh.positions[3 * f[2]]);
+    v += tet_volume(o, &mesh.positions[3 * f[0]], &mesh.positions[3 * f[1]], &mesh.positions[3 * f[2]]);
   }
   return v;
 }
@@ -132,12 +150,14 @@ MeshTopologyReport analyze_mesh_topology(const Mesh& mesh) noexcept {
       shell_of[t] = root_to_shell[root];
     }
     r.shell_volumes.assign(r.shells, 0.0);
+    double o[3];
+    local_origin(mesh, o);
     r.shell_euler.assign(r.shells, 0);
     std::vector<std::uint32_t> vertex_shell(nv, 0xFFFFFFFFu);
     for (std::uint32_t t = 0; t < nt; ++t) {
       if (!good[t]) continue;
       const std::uint32_t* f = &mesh.triangles[3 * t];
-      r.shell_volumes[shell_of[t]] += tet_volume(&mesh.positions[3 * f[0]],
+      r.shell_volumes[shell_of[t]] += tet_volume(o, &mesh.positions[3 * f[0]],
                                                  &mesh.positions[3 * f[1]],
                                                  &mesh.positions[3 * f[2]]);
       r.shell_euler[shell_of[t]] += 1;  // faces

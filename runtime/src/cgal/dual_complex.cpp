@@ -22,6 +22,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace ballmesh::detail {
@@ -86,11 +87,13 @@ struct FacetPoints {
 };
 
 FacetPoints facet_points(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k) {
-  const Vertex_handle v0 = c->vertex((k + 1) & 3), v1 = c->vertex((k + 2) & 3),
-                      v2 = c->vertex((k + 3) & 3);
-  const Ball& b0 = balls[v0->info()];
-  const Ball& b1 = balls[v1->info()];
-  const Ball& b2 = balls[v2->info()];
+  // Computed from the balls in ascending order, so that the same facet reached from either
+  // side, in any vertex order, gives bit-identical points.
+  Vertex_handle v[3] = {c->vertex((k + 1) & 3), c->vertex((k + 2) & 3), c->vertex((k + 3) & 3)};
+  std::sort(v, v + 3, [](Vertex_handle x, Vertex_handle y) { return x->info() < y->info(); });
+  const Ball& b0 = balls[v[0]->info()];
+  const Ball& b1 = balls[v[1]->info()];
+  const Ball& b2 = balls[v[2]->info()];
   // Orthocentre of the three balls in their plane (relative to b0):
   // x = (α (b × n) + β (n × a)) / (2|n|²) with 2x·a = α, 2x·b = β.
   const Vec3 a = b1.c - b0.c, b = b2.c - b0.c;
@@ -101,14 +104,48 @@ FacetPoints facet_points(const std::vector<Ball>& balls, const Rt& rt, Cell_hand
   const Vec3 x = (alpha * glm::cross(b, n) + beta * glm::cross(n, a)) / (2.0 * nn);
   const double w = glm::dot(x, x) - b0.r * b0.r;  // power of the orthocentre
   const double d = std::sqrt(std::max(0.0, -w));
-  Vec3 nhat = n / std::sqrt(nn);
-  // The exact side of the apex decides the sign; n̂ itself is only placed in floating point.
-  const CGAL::Orientation side =
-      CGAL::orientation(v0->point().point(), v1->point().point(), v2->point().point(),
-                        c->vertex(k)->point().point());
-  if (side == CGAL::NEGATIVE) nhat = -nhat;
+  const Vec3 nhat = n / std::sqrt(nn);
   const Vec3 z = b0.c + x;
-  return {z + d * nhat, z - d * nhat};
+  const Vec3 plus = z + d * nhat, minus = z - d * nhat;
+  // The exact side of c's apex decides which point faces it; n̂ is only placed in doubles.
+  const CGAL::Orientation side =
+      CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
+                        c->vertex(k)->point().point());
+  return side == CGAL::NEGATIVE ? FacetPoints{minus, plus} : FacetPoints{plus, minus};
+}
+
+// Sorts vertices by (balls, apex) and arcs by (i, j, start), with i < j on every arc, so the
+// output does not depend on the triangulation's internal storage order (its point location
+// walks are randomised).
+void canonicalize(DualComplex& out) {
+  const std::size_t nv = out.vertices.size();
+  std::vector<std::uint32_t> order(nv);
+  std::iota(order.begin(), order.end(), 0u);
+  auto key = [&](std::uint32_t v) {
+    const BoundaryVertex& b = out.vertices[v];
+    return std::make_tuple(b.ball[0], b.ball[1], b.ball[2], b.apex);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<std::int32_t> rank(nv);
+  std::vector<BoundaryVertex> sorted(nv);
+  for (std::size_t k = 0; k < nv; ++k) {
+    rank[order[k]] = std::int32_t(k);
+    sorted[k] = out.vertices[order[k]];
+  }
+  out.vertices.swap(sorted);
+  for (CircleArc& a : out.arcs) {
+    if (a.start >= 0) {
+      a.start = rank[std::size_t(a.start)];
+      a.end = rank[std::size_t(a.end)];
+    }
+    if (a.i > a.j) {
+      std::swap(a.i, a.j);
+      std::swap(a.start, a.end);
+    }
+  }
+  std::sort(out.arcs.begin(), out.arcs.end(), [](const CircleArc& x, const CircleArc& y) {
+    return std::tie(x.i, x.j, x.start, x.end) < std::tie(y.i, y.j, y.start, y.end);
+  });
 }
 
 }  // namespace
@@ -202,15 +239,18 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     const bool c_out = !c->info().in_complex, c2_out = !c2->info().in_complex;
     if (!c_out && !c2_out) continue;
     const FacetPoints pts = facet_points(balls, rt, c, k);
-    const BoundaryVertex base{{v0->info(), v1->info(), v2->info()}, Vec3(0)};
+    BoundaryVertex base{{v0->info(), v1->info(), v2->info()}, kNone, Vec3(0)};
+    std::sort(base.ball, base.ball + 3);
     if (c_out) {
       c->info().bv[k] = std::int32_t(out.vertices.size());
       out.vertices.push_back(base);
+      out.vertices.back().apex = rt.is_infinite(c->vertex(k)) ? kNone : c->vertex(k)->info();
       out.vertices.back().p = pts.toward_c;
     }
     if (c2_out) {
       c2->info().bv[k2] = std::int32_t(out.vertices.size());
       out.vertices.push_back(base);
+      out.vertices.back().apex = rt.is_infinite(c2->vertex(k2)) ? kNone : c2->vertex(k2)->info();
       out.vertices.back().p = pts.away_from_c;
     }
   }
@@ -373,6 +413,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   const std::int64_t b1 = std::int64_t(b0) + std::int64_t(out.topology.voids) - chi;
   if (b1 < 0) return {StatusCode::Internal, "dual complex has a negative Betti number"};
   out.topology.tunnels = std::uint32_t(b1);
+  canonicalize(out);
   progress.report("classification", 1, 1);
   return Status::success();
 }

@@ -14,6 +14,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <string>
@@ -166,77 +167,130 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
   }
   mark_nesting(cdt);
 
-  if (request.mode == MeshMode::Tolerance) {
-    const double unit_tol = request.tolerance / ball.r;
-    struct Insert {
-      Point2 p;
-      double scale;  // circumradius of the face that asked for it
-    };
-    std::vector<Insert> inserts;
-    for (int pass = 0; pass < 64; ++pass) {
-      inserts.clear();
-      for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-        if (!f->info().in_domain()) continue;
-        const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
-                     &c = f->vertex(2)->point();
+  // Refinement. A triangle or an interior edge whose corners all lie on one circle (i, j)
+  // lies flat in that circle's plane, where the patch of ball j may use it too: split it,
+  // in both modes. In tolerance mode also split every triangle farther than the tolerance
+  // from the sphere.
+  const double unit_tol =
+      request.mode == MeshMode::Tolerance ? request.tolerance / ball.r : HUGE_VAL;
+  const auto& members = *request.vertex_balls;
+  auto on_boundary = [&](Vertex_handle v) { return v->info() < members.size(); };
+  auto share_circle = [&](Vertex_handle u, Vertex_handle v) {
+    if (!on_boundary(u) || !on_boundary(v)) return false;
+    const auto& a = members[u->info()];
+    const auto& b = members[v->info()];
+    for (const std::uint32_t x : a)
+      if (x != request.ball_id && std::binary_search(b.begin(), b.end(), x)) return true;
+    return false;
+  };
+  auto covered = [&](const Vec3& q) {
+    const Vec3 x = ball.c + ball.r * q;
+    for (const Ball& nb : *request.neighbours)
+      if (glm::dot(x - nb.c, x - nb.c) < nb.r * nb.r) return true;
+    return false;
+  };
+  struct Insert {
+    Point2 p;
+    double scale;  // size of the face or edge that asked for it
+  };
+  std::vector<Insert> inserts;
+  for (int pass = 0; pass < 64; ++pass) {
+    inserts.clear();
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (!f->info().in_domain()) continue;
+      const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
+                   &c = f->vertex(2)->point();
+      const bool flat = share_circle(f->vertex(0), f->vertex(1)) &&
+                        share_circle(f->vertex(1), f->vertex(2)) &&
+                        share_circle(f->vertex(0), f->vertex(2));
+      if (!flat) {
+        if (unit_tol == HUGE_VAL) continue;
         const Vec3 qa = proj.lift(a.x(), a.y()), qb = proj.lift(b.x(), b.y()),
                    qc = proj.lift(c.x(), c.y());
         if (unit_sagitta(qa, qb, qc) <= unit_tol) continue;
-        // The planar circumcentre when it falls inside the domain away from the
-        // constraints, else the centroid (always inside this face).
-        Point2 p = CGAL::circumcenter(a, b, c);
-        Cdt::Locate_type lt;
-        int li;
-        const Face_handle at = cdt.locate(p, lt, li, f);
-        const bool usable = (lt == Cdt::FACE && at->info().in_domain()) ||
-                            (lt == Cdt::EDGE && !cdt.is_constrained({at, li}) &&
-                             at->info().in_domain());
-        if (!usable) p = CGAL::centroid(a, b, c);
-        inserts.push_back({p, std::sqrt(CGAL::squared_radius(a, b, c))});
       }
-      if (inserts.empty()) break;
-      if (cdt.number_of_vertices() + inserts.size() > request.max_points)
-        return {StatusCode::InvalidArgument,
-                "the tolerance asks for more triangles than max_triangles allows"};
-      for (const Insert& ins : inserts) {
-        const Point2& p = ins.p;
-        Cdt::Locate_type lt;
-        int li;
-        const Face_handle at = cdt.locate(p, lt, li);
-        if (lt == Cdt::VERTEX) continue;
-        if (lt == Cdt::EDGE && cdt.is_constrained({at, li})) continue;
-        // Neighbouring faces that are nearly cocircular ask for nearly the same point:
-        // insert it once.
-        bool crowded = false;
-        for (int k = 0; k < 3 && !crowded; ++k)
-          if (!cdt.is_infinite(at->vertex(k)))
-            crowded = CGAL::squared_distance(p, at->vertex(k)->point()) <
-                      1e-4 * ins.scale * ins.scale;
-        if (crowded) continue;
-        const Vertex_handle v = cdt.insert(p, lt, at, li);
-        v->info() = 0xFFFFFFFEu;  // interior point, numbered below
-      }
-      mark_nesting(cdt);
+      // The planar circumcentre when it falls inside the domain away from the
+      // constraints, else the centroid (always inside this face).
+      Point2 p = CGAL::circumcenter(a, b, c);
+      Cdt::Locate_type lt;
+      int li;
+      const Face_handle at = cdt.locate(p, lt, li, f);
+      const bool usable = !flat && ((lt == Cdt::FACE && at->info().in_domain()) ||
+                                    (lt == Cdt::EDGE && !cdt.is_constrained({at, li}) &&
+                                     at->info().in_domain()));
+      if (!usable) p = CGAL::centroid(a, b, c);
+      inserts.push_back({p, std::sqrt(CGAL::squared_radius(a, b, c))});
     }
+    for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+      const Face_handle f = e->first;
+      const int k = e->second;
+      if (cdt.is_constrained(*e) || !f->info().in_domain() || !f->neighbor(k)->info().in_domain())
+        continue;
+      const Vertex_handle u = f->vertex(Cdt::cw(k)), v = f->vertex(Cdt::ccw(k));
+      if (!share_circle(u, v)) continue;
+      inserts.push_back({CGAL::midpoint(u->point(), v->point()),
+                         std::sqrt(CGAL::squared_distance(u->point(), v->point()))});
+    }
+    if (inserts.empty()) break;
+    // Insert in a canonical order: the triangulation's own storage order is not one.
+    std::sort(inserts.begin(), inserts.end(), [](const Insert& x, const Insert& y) {
+      return x.p.x() != y.p.x() ? x.p.x() < y.p.x() : x.p.y() < y.p.y();
+    });
+    if (cdt.number_of_vertices() + inserts.size() > request.max_points)
+      return {StatusCode::InvalidArgument,
+              "the tolerance asks for more triangles than max_triangles allows"};
+    for (const Insert& ins : inserts) {
+      const Point2& p = ins.p;
+      Cdt::Locate_type lt;
+      int li;
+      const Face_handle at = cdt.locate(p, lt, li);
+      if (lt == Cdt::VERTEX) continue;
+      if (lt == Cdt::EDGE && cdt.is_constrained({at, li})) continue;
+      // Neighbouring faces that are nearly cocircular ask for nearly the same point:
+      // insert it once.
+      bool crowded = false;
+      for (int k = 0; k < 3 && !crowded; ++k)
+        if (!cdt.is_infinite(at->vertex(k)))
+          crowded = CGAL::squared_distance(p, at->vertex(k)->point()) <
+                    1e-4 * ins.scale * ins.scale;
+      if (crowded) continue;
+      // Between a chord and its arc the polygon is wider than the exposed region: a point
+      // there would lie inside a neighbour, off the union's boundary.
+      if (covered(proj.lift(p.x(), p.y()))) continue;
+      const Vertex_handle v = cdt.insert(p, lt, at, li);
+      v->info() = 0xFFFFFFFEu;  // interior point, numbered below
+    }
+    mark_nesting(cdt);
   }
 
-  // Interior points: lift and number them in a fixed order.
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    if (v->info() != 0xFFFFFFFEu) continue;
+  // Interior points: lift and number them in a canonical order (by planar position).
+  std::vector<Vertex_handle> interior;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if (v->info() == 0xFFFFFFFEu) interior.push_back(v);
+  std::sort(interior.begin(), interior.end(), [](Vertex_handle x, Vertex_handle y) {
+    return x->point().x() != y->point().x() ? x->point().x() < y->point().x()
+                                            : x->point().y() < y->point().y();
+  });
+  for (const Vertex_handle v : interior) {
     v->info() = std::uint32_t(positions.size());
     positions.push_back(ball.c + ball.r * proj.lift(v->point().x(), v->point().y()));
   }
 
   // Counter-clockwise in the (e1, e2) plane faces into the ball (e1 × e2 = pole, and the
-  // plane's origin maps to -pole): emit each triangle reversed so it faces outwards.
+  // plane's origin maps to -pole): emit each triangle reversed so it faces outwards. Each
+  // starts at its smallest index and the patch's triangles are sorted, again for a
+  // canonical order.
   std::vector<Face_handle> domain;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info().in_domain()) domain.push_back(f);
-  for (const Face_handle f : domain) {
-    triangles.push_back(f->vertex(0)->info());
-    triangles.push_back(f->vertex(2)->info());
-    triangles.push_back(f->vertex(1)->info());
+  std::vector<std::array<std::uint32_t, 3>> patch;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!f->info().in_domain()) continue;
+    domain.push_back(f);
+    std::array<std::uint32_t, 3> t = {f->vertex(0)->info(), f->vertex(2)->info(), f->vertex(1)->info()};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    patch.push_back(t);
   }
+  std::sort(patch.begin(), patch.end());
+  for (const auto& t : patch) triangles.insert(triangles.end(), t.begin(), t.end());
 
   // Connected exposed regions: faces of the domain joined across unconstrained edges.
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting *= 2;

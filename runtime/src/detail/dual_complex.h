@@ -17,14 +17,15 @@ namespace ballmesh::detail {
 
 // A point on the union's boundary where spheres ball[0..2] meet.
 struct BoundaryVertex {
-  std::uint32_t ball[3];
+  std::uint32_t ball[3];  // ascending
+  std::uint32_t apex;     // the fourth vertex of the dual cell on this vertex's side
   Vec3 p;
 };
 
 // An exposed arc of the circle S_i ∩ S_j. On the patch of ball i it runs from `start` to
 // `end` turning positively about the axis c_i - c_j (so that the exposed part of S_i lies
 // on its left seen from outside); on the patch of ball j it runs backwards.
-// A full circle has start == end == -1.
+// A full circle has start == end == -1. Always i < j.
 struct CircleArc {
   std::uint32_t i = kNone, j = kNone;
   std::int32_t start = -1, end = -1;
@@ -44,7 +45,9 @@ struct DualComplex {
                 complex_cells = 0;
 };
 
-// Computes the dual complex of `balls` (at least one ball, all radii > 0).
+// Computes the dual complex of `balls` (at least one ball, all radii > 0). The output is in
+// a canonical order (vertices by balls, arcs by balls and start), independent of how the
+// triangulation happens to store its cells.
 // Returns Cancelled when `progress` asks to stop.
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
                             DualComplex& out);

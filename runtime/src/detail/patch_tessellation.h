@@ -14,6 +14,13 @@ namespace ballmesh::detail {
 
 struct PatchRequest {
   Ball ball;
+  std::uint32_t ball_id = kNone;
+  // For each boundary point (the ids below vertex_balls->size()): the balls whose patch
+  // loops pass through it, ascending.
+  const std::vector<std::vector<std::uint32_t>>* vertex_balls = nullptr;
+  // The balls that cut this sphere (those of its arcs): interior points inside one of them
+  // are not inserted.
+  const std::vector<Ball>* neighbours = nullptr;
   // Boundary loops as vertex indices into `positions`, each running with the exposed
   // region on its left seen from outside the ball. Their points lie on the sphere.
   const std::vector<std::vector<std::uint32_t>>* loops = nullptr;
@@ -39,8 +46,10 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
                         std::vector<std::uint32_t>& triangles, PatchResult& result);
 
 // Triangles of a whole sphere, for a ball that touches no other: an icosahedron, subdivided
-// in tolerance mode until every triangle is within `tolerance` of the sphere.
-void tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
-                       std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles);
+// in tolerance mode until every triangle is within `tolerance` of the sphere. Returns false
+// (appending nothing) when that would take more than `max_triangles`.
+bool tessellate_sphere(const Ball& ball, MeshMode mode, double tolerance,
+                       std::uint64_t max_triangles, std::vector<Vec3>& positions,
+                       std::vector<std::uint32_t>& triangles);
 
 }  // namespace ballmesh::detail

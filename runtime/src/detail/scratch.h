@@ -19,6 +19,7 @@ struct Context::Scratch {
   std::vector<std::uint32_t> triangle_ball;
   detail::ArcPoints arc_points;
   std::vector<detail::BallLoops> loops;
+  std::vector<std::vector<std::uint32_t>> boundary_balls;
 };
 
 }  // namespace ballmesh

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Wavefront OBJ output: `v x y z` with round-trip precision, `f a b c` (1-based).
+#pragma once
+
+#include <string>
+
+#include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh::exporters {
+
+// Writes `mesh` to `path` atomically; on failure an existing file is left untouched.
+[[nodiscard]] Status write_obj(const std::string& path, const Mesh& mesh) noexcept;
+
+}  // namespace ballmesh::exporters

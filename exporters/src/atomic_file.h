@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Writing a file so that readers see either the old file or the whole new one.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <ballmesh/status.h>
+
+namespace ballmesh::exporters::detail {
+
+// Writes `bytes` to a temporary file in the target's directory, flushes it, and renames it
+// over `path`. The temporary file is removed on any failure.
+Status write_file_atomically(const std::string& path, std::string_view bytes);
+
+}  // namespace ballmesh::exporters::detail

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "convert.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <ostream>
+
+#include <ballmesh/exporters/obj.h>
+#include <ballmesh/exporters/ply.h>
+#include <ballmesh/importers/xyzr.h>
+
+namespace ballmesh::cli {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
+  const std::string out_ext = lower_extension(s.output);
+  if (out_ext != "ply" && out_ext != "obj") {
+    err << "ballmesh: error: " << s.output << ": unknown output format (use .ply or .obj)\n";
+    return kExitUsage;
+  }
+  Balls balls;
+  importers::ImportReport report;
+  if (Status st = importers::read_xyzr_file(s.input, balls, &report); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+
+  Context context;
+  Mesh mesh;
+  BuildStats stats;
+  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &stats); !st.ok()) {
+    err << "ballmesh: error: " << s.input << ": " << st.message << "\n";
+    return kExitBuild;
+  }
+
+  Status saved = out_ext == "obj"
+                     ? exporters::write_obj(s.output, mesh)
+                     : exporters::write_ply(s.output, mesh, exporters::PlyOptions{!s.ascii_ply});
+  if (!saved.ok()) {
+    err << "ballmesh: error: " << saved.message << "\n";
+    return kExitOutput;
+  }
+  if (!s.quiet) {
+    out << "balls:      " << stats.balls << " (" << stats.hidden_balls << " hidden)\n"
+        << "mode:       "
+        << (s.build.mode == MeshMode::Paper ? std::string("paper")
+                                            : "tolerance " + std::to_string(stats.tolerance_used))
+        << "\n"
+        << "topology:   " << stats.topology.components << " component(s), "
+        << stats.topology.tunnels << " tunnel(s), " << stats.topology.voids << " void(s)\n"
+        << "patches:    " << stats.patches << "\n"
+        << "vertices:   " << mesh.vertex_count() << "\n"
+        << "triangles:  " << mesh.triangle_count() << "\n"
+        << "build time: " << stats.seconds_total << " s\n"
+        << "wrote:      " << s.output << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace ballmesh::cli

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The ballmesh command line tool: argument parsing only, over cli::convert().
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include <ballmesh/version.h>
+
+#include "convert.h"
+
+int main(int argc, char** argv) {
+  using namespace ballmesh;
+  CLI::App app{"ballmesh: the boundary of a union of balls as a closed triangle mesh"};
+  app.set_version_flag("--version", std::string(version_string()));
+  app.require_subcommand(1);
+
+  cli::ConvertSettings settings;
+  double tolerance = 0, relative = 0;
+  bool paper = false;
+  CLI::App* convert = app.add_subcommand("convert", "Mesh a ball file");
+  convert->footer(
+      "Input: text balls, one 'x y z r' per line ('#' comments).\n"
+      "Output: .ply (binary; --ascii for text) or .obj.\n\n"
+      "Examples:\n"
+      "  ballmesh convert balls.xyzr mesh.ply\n"
+      "  ballmesh convert balls.xyzr mesh.obj --relative-tolerance 1e-4\n"
+      "  ballmesh convert balls.xyzr coarse.ply --paper\n\n"
+      "Exit codes: 0 ok, 1 usage, 2 input unreadable, 3 build failed, 4 output not written.");
+  convert->add_option("input", settings.input, "balls file (.xyzr)")->required();
+  convert->add_option("output", settings.output, "mesh file (.ply or .obj)")->required();
+  auto* tol = convert->add_option("--tolerance", tolerance,
+                                  "largest distance between mesh and union, in input units")
+                  ->check(CLI::PositiveNumber);
+  auto* rel = convert->add_option("--relative-tolerance", relative,
+                                  "tolerance as a fraction of the bounding-box diagonal "
+                                  "(default 1e-3)")
+                  ->check(CLI::PositiveNumber);
+  auto* pap = convert->add_flag("--paper", paper,
+                                "the seed paper's coarse surface: boundary vertices only");
+  tol->excludes(rel);
+  pap->excludes(tol);
+  pap->excludes(rel);
+  convert->add_flag("--ascii", settings.ascii_ply, "write ASCII PLY instead of binary");
+  convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? cli::kExitOk : cli::kExitUsage;
+  }
+  if (tolerance > 0) settings.build.tolerance = tolerance;
+  if (relative > 0) settings.build.relative_tolerance = relative;
+  if (paper) settings.build.mode = MeshMode::Paper;
+  return cli::convert(settings, std::cout, std::cerr);
+}

@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+include(Catch)
+
+add_library(ballmesh_test_support STATIC support/union_checks.cpp support/configurations.cpp)
+target_include_directories(ballmesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ballmesh_test_support PUBLIC ballmesh::runtime CGAL::CGAL)
+
+add_executable(test_runtime
+  main.cpp
+  runtime/test_build_invalid.cpp
+  runtime/test_build_configurations.cpp
+  runtime/test_build_blobs.cpp
+  runtime/test_build_contract.cpp
+  runtime/test_mesh_topology.cpp)
+target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2)
+catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
+
+add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp)
+target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Catch2::Catch2)
+target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(test_io)
+
+add_subdirectory(cli)

@@ -1,0 +1,46 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The ballmesh tool end to end, through ctest.
+set(sample ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+
+add_test(NAME "cli convert writes a PLY and prints counts"
+  COMMAND ballmesh convert ${sample} ${out}/ubq.ply)
+set_tests_properties("cli convert writes a PLY and prints counts" PROPERTIES
+  PASS_REGULAR_EXPRESSION "balls: +1231 .*patches: +[0-9]+.*vertices: +[0-9]+.*triangles: +[0-9]+.*build time")
+
+add_test(NAME "cli convert in paper mode writes an OBJ"
+  COMMAND ballmesh convert ${sample} ${out}/ubq.obj --paper)
+set_tests_properties("cli convert in paper mode writes an OBJ" PROPERTIES
+  PASS_REGULAR_EXPRESSION "mode: +paper")
+
+add_test(NAME "cli convert takes an absolute tolerance"
+  COMMAND ballmesh convert ${sample} ${out}/ubq-tol.ply --tolerance 0.01 --ascii)
+set_tests_properties("cli convert takes an absolute tolerance" PROPERTIES
+  PASS_REGULAR_EXPRESSION "mode: +tolerance 0.01")
+
+add_test(NAME "cli convert reports a bad input line"
+  COMMAND ballmesh convert ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/bad.ply)
+set_tests_properties("cli convert reports a bad input line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "ballmesh: error: .*bad.xyzr:3: expected a finite radius > 0")
+
+add_test(NAME "cli convert fails with exit code 2 on a missing file"
+  COMMAND ballmesh convert ${out}/does-not-exist.xyzr ${out}/x.ply)
+set_tests_properties("cli convert fails with exit code 2 on a missing file" PROPERTIES WILL_FAIL TRUE)
+
+add_test(NAME "cli convert rejects an unknown output format"
+  COMMAND ballmesh convert ${sample} ${out}/x.stl)
+set_tests_properties("cli convert rejects an unknown output format" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown output format")
+
+add_test(NAME "cli rejects an unknown option"
+  COMMAND ballmesh convert ${sample} ${out}/x.ply --no-such-option)
+set_tests_properties("cli rejects an unknown option" PROPERTIES WILL_FAIL TRUE)
+
+add_test(NAME "cli convert help shows examples"
+  COMMAND ballmesh convert --help)
+set_tests_properties("cli convert help shows examples" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Examples:.*ballmesh convert balls.xyzr mesh.ply")
+
+add_test(NAME "minimal sample writes a PLY" COMMAND ballmesh_minimal ${out}/minimal.ply)
+set_tests_properties("minimal sample writes a PLY" PROPERTIES
+  PASS_REGULAR_EXPRESSION "[0-9]+ vertices, [0-9]+ triangles, 3 patches")

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Every configuration of issue 2, in both modes: closed, manifold, oriented, the dual
+// complex's topology, vertices on the union, and in tolerance mode within the tolerance
+// both ways and free of self-intersections.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <ballmesh/build.h>
+#include <ballmesh/mesh_topology.h>
+
+#include "configurations.h"
+#include "union_checks.h"
+
+using namespace ballmesh;
+
+namespace {
+
+struct Built {
+  Status status;
+  Mesh mesh;
+  BuildStats stats;
+};
+
+Built build(const std::vector<double>& xyzr, MeshMode mode, double relative_tolerance = 1e-3) {
+  Context context;
+  BuildOptions o;
+  o.mode = mode;
+  o.relative_tolerance = relative_tolerance;
+  Built b;
+  b.status = build_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, b.mesh, &b.stats);
+  return b;
+}
+
+void check_configuration(const test::Configuration& c, const std::vector<double>& xyzr,
+                         MeshMode mode) {
+  const Built b = build(xyzr, mode);
+  INFO(c.name << (mode == MeshMode::Paper ? " (paper)" : " (tolerance)"));
+  INFO(b.status.message);
+  REQUIRE(b.status.ok());
+  CHECK(b.stats.topology.components == c.components);
+  CHECK(b.stats.topology.tunnels == c.tunnels);
+  CHECK(b.stats.topology.voids == c.voids);
+  const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
+  const std::string failures =
+      test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance);
+  CHECK(failures == "");
+}
+
+}  // namespace
+
+TEST_CASE("every core configuration meshes correctly in tolerance mode", "[runtime][build][configurations]") {
+  for (const auto& c : test::core_configurations()) check_configuration(c, c.xyzr, MeshMode::Tolerance);
+}
+
+TEST_CASE("every core configuration meshes correctly in paper mode", "[runtime][build][configurations]") {
+  for (const auto& c : test::core_configurations()) check_configuration(c, c.xyzr, MeshMode::Paper);
+}
+
+TEST_CASE("configurations scaled by 1e-3 and 1e3 mesh the same way", "[runtime][build][configurations]") {
+  for (const auto& c : test::core_configurations()) {
+    const Built unit = build(c.xyzr, MeshMode::Paper);
+    REQUIRE(unit.status.ok());
+    for (const double scale : {1e-3, 1e3}) {
+      const auto xyzr = test::scaled(c.xyzr, scale, 0.0);
+      check_configuration(c, xyzr, MeshMode::Tolerance);
+      check_configuration(c, xyzr, MeshMode::Paper);
+      const Built b = build(xyzr, MeshMode::Paper);
+      INFO(c.name << " at scale " << scale);
+      CHECK(b.stats.patches == unit.stats.patches);
+      CHECK(b.stats.boundary_vertices == unit.stats.boundary_vertices);
+    }
+  }
+}
+
+TEST_CASE("configurations offset by 1e6 mesh correctly", "[runtime][build][configurations]") {
+  for (const auto& c : test::core_configurations()) {
+    const auto xyzr = test::scaled(c.xyzr, 1.0, 1e6);
+    check_configuration(c, xyzr, MeshMode::Tolerance);
+    check_configuration(c, xyzr, MeshMode::Paper);
+  }
+}
+
+TEST_CASE("radii spanning 1e-3 to 1e3 in one union", "[runtime][build][configurations]") {
+  // A chain whose radii double from 1e-3 to about 1e3, each ball overlapping the next.
+  std::vector<double> xyzr;
+  double x = 0;
+  for (double r = 1e-3; r < 1.1e3; r *= 2) {
+    xyzr.insert(xyzr.end(), {x, 0, 0, r});
+    x += 2.2 * r;  // the next ball (radius 2r) starts 0.2r inside this one... overlap
+  }
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    const Built b = build(xyzr, mode);
+    INFO(b.status.message);
+    REQUIRE(b.status.ok());
+    const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
+    CHECK(topo.closed_manifold());
+    CHECK(topo.shells == 1);
+    CHECK(topo.total_genus == 0);
+    // Every ball is exposed, however small: each has at least one triangle.
+    std::vector<int> seen(xyzr.size() / 4, 0);
+    for (const auto ball : b.mesh.triangle_ball) seen[ball] = 1;
+    for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i] == 1);
+    const auto balls = test::spheres_of(xyzr);
+    CHECK(test::max_vertex_offset(balls, b.mesh) <= 1e-9 * test::bounding_diagonal(balls));
+  }
+}
+
+TEST_CASE("the middle ball of three in a row has one patch with two loops", "[runtime][build][configurations]") {
+  const Built b = build({-1.6, 0, 0, 1, 0, 0, 0, 1, 1.6, 0, 0, 1}, MeshMode::Paper);
+  REQUIRE(b.status.ok());
+  CHECK(b.stats.patches == 3);
+  CHECK(b.stats.loops == 4);
+  CHECK(b.stats.boundary_vertices == 0);
+}
+
+TEST_CASE("a ball with its equator covered keeps two caps", "[runtime][build][configurations]") {
+  for (const auto& c : test::core_configurations()) {
+    if (c.name != "two separate caps") continue;
+    const Built b = build(c.xyzr, MeshMode::Tolerance);
+    REQUIRE(b.status.ok());
+    // 12 ring balls with one patch each, and the centre ball's two caps.
+    CHECK(b.stats.patches == 14);
+  }
+}
+
+TEST_CASE("tangent balls do not connect", "[runtime][build][contact]") {
+  // Exactly tangent, and overlapping by a contact circle of radius 1e-6 (below the rule's
+  // threshold of about 4.5e-5 of the radii): two separate shells, no pinch.
+  const double d = 2.0 - 1e-12;  // circle radius ~ sqrt(d_overlap) ~ 1e-6
+  for (const double gap : {2.0, d}) {
+    const std::vector<double> xyzr = {0, 0, 0, 1, gap, 0, 0, 1};
+    const Built b = build(xyzr, MeshMode::Tolerance);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.topology.components == 2);
+    const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
+    CHECK(topo.closed_manifold());
+    CHECK(topo.shells == 2);
+  }
+  // A clear overlap connects.
+  const std::vector<double> xyzr = {0, 0, 0, 1, 1.99, 0, 0, 1};
+  const Built b = build(xyzr, MeshMode::Tolerance);
+  REQUIRE(b.status.ok());
+  CHECK(b.stats.topology.components == 1);
+  CHECK(analyze_mesh_topology(b.mesh).shells == 1);
+}
+
+TEST_CASE("the volume of one ball is within the tolerance bound", "[runtime][build][volume]") {
+  const double r = 2.0;
+  const std::vector<double> xyzr = {0.5, -1, 3, r};
+  const Built b = build(xyzr, MeshMode::Tolerance);
+  REQUIRE(b.status.ok());
+  const double tau = b.stats.tolerance_used;
+  const double pi = 3.14159265358979323846;
+  const double v = mesh_signed_volume(b.mesh);
+  CHECK(v <= 4.0 / 3.0 * pi * r * r * r);
+  CHECK(v >= 4.0 / 3.0 * pi * std::pow(r - tau, 3));
+}
+
+TEST_CASE("the volume of two overlapping balls is within the tolerance bound", "[runtime][build][volume]") {
+  const double r1 = 1.0, r2 = 0.8, d = 1.2;
+  const std::vector<double> xyzr = {0, 0, 0, r1, d, 0, 0, r2};
+  const double pi = 3.14159265358979323846;
+  // Lens of two spheres: π (r1 + r2 - d)² (d² + 2d(r1 + r2) - 3(r1 - r2)²) / (12 d).
+  const double lens = pi * std::pow(r1 + r2 - d, 2) *
+                      (d * d + 2 * d * (r1 + r2) - 3 * (r1 - r2) * (r1 - r2)) / (12 * d);
+  const double exact = 4.0 / 3.0 * pi * (r1 * r1 * r1 + r2 * r2 * r2) - lens;
+  for (const double rel : {1e-2, 1e-3, 1e-4}) {
+    const Built b = build(xyzr, MeshMode::Tolerance, rel);
+    REQUIRE(b.status.ok());
+    const double tau = b.stats.tolerance_used;
+    // The mesh lies inside the union and within τ of its boundary: the missing volume is
+    // at most the boundary area times τ. Area < that of the two whole spheres.
+    const double area_bound = 4 * pi * (r1 * r1 + r2 * r2);
+    const double v = mesh_signed_volume(b.mesh);
+    INFO("relative tolerance " << rel << ": mesh " << v << ", exact " << exact);
+    CHECK(v <= exact);
+    CHECK(exact - v <= area_bound * tau);
+  }
+}

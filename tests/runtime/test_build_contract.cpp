@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The API's promises: determinism, reusable contexts, strided float input, progress and
+// cancellation.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+
+#include "configurations.h"
+
+using namespace ballmesh;
+
+namespace {
+bool same(const Mesh& a, const Mesh& b) {
+  return a.positions == b.positions && a.triangles == b.triangles &&
+         a.vertex_balls == b.vertex_balls && a.triangle_ball == b.triangle_ball;
+}
+}  // namespace
+
+TEST_CASE("the same input gives byte-identical meshes", "[runtime][build][determinism]") {
+  const auto blob = test::random_blob(2000, 3);
+  const auto polar = test::polar_balls(300, 5);
+  for (const auto* xyzr : {&blob, &polar}) {
+    for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+      BuildOptions o;
+      o.mode = mode;
+      Context shared;
+      Mesh first, again, fresh;
+      const BallsView view = BallsView::from_doubles(xyzr->data(), xyzr->size() / 4);
+      REQUIRE(build_mesh(shared, view, o, first).ok());
+      REQUIRE(build_mesh(shared, view, o, again).ok());  // context reused
+      Context other;
+      REQUIRE(build_mesh(other, view, o, fresh).ok());
+      CHECK(same(first, again));
+      CHECK(same(first, fresh));
+    }
+  }
+}
+
+TEST_CASE("strided float input gives the same mesh as packed doubles", "[runtime][build][input]") {
+  // Balls stored as {x, y, z, r, id} floats: stride 20 bytes.
+  const std::vector<double> packed = {0, 0, 0, 1, 1.25, 0.5, 0, 0.75, 0.5, 1, 0.25, 0.5};
+  std::vector<float> strided;
+  for (std::size_t i = 0; i < packed.size(); i += 4)
+    strided.insert(strided.end(), {float(packed[i]), float(packed[i + 1]), float(packed[i + 2]),
+                                   float(packed[i + 3]), 42.0f});
+  Context context;
+  Mesh a, b;
+  REQUIRE(build_mesh(context, BallsView::from_doubles(packed.data(), 3), {}, a).ok());
+  REQUIRE(build_mesh(context, BallsView::from_floats(strided.data(), 3, 5 * sizeof(float)), {}, b).ok());
+  CHECK(same(a, b));  // every value is exact in float
+}
+
+namespace {
+struct ProgressLog {
+  std::vector<std::string> stages;
+  int calls_before_cancel = -1;
+};
+bool on_progress(void* user, const char* stage, double fraction) {
+  auto* log = static_cast<ProgressLog*>(user);
+  if (log->stages.empty() || log->stages.back() != stage) log->stages.push_back(stage);
+  if (fraction < 0 || fraction > 1) return false;
+  if (log->calls_before_cancel == 0) return false;
+  if (log->calls_before_cancel > 0) --log->calls_before_cancel;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("progress reports every stage in order", "[runtime][build][progress]") {
+  const auto xyzr = test::random_blob(500, 1);
+  ProgressLog log;
+  ContextHooks hooks;
+  hooks.progress = on_progress;
+  hooks.progress_user = &log;
+  Context context(hooks);
+  Mesh mesh;
+  REQUIRE(build_mesh(context, BallsView::from_doubles(xyzr.data(), 500), {}, mesh).ok());
+  CHECK(log.stages == std::vector<std::string>{"triangulation", "classification", "patches", "cleanup"});
+}
+
+TEST_CASE("a progress callback returning false cancels the build", "[runtime][build][progress]") {
+  const auto xyzr = test::random_blob(500, 1);
+  for (int after : {0, 3, 10}) {
+    ProgressLog log;
+    log.calls_before_cancel = after;
+    ContextHooks hooks;
+    hooks.progress = on_progress;
+    hooks.progress_user = &log;
+    Context context(hooks);
+    Mesh mesh;
+    const Status s = build_mesh(context, BallsView::from_doubles(xyzr.data(), 500), {}, mesh);
+    CHECK(s.code == StatusCode::Cancelled);
+    CHECK(mesh.triangle_count() == 0);
+  }
+}
+
+TEST_CASE("per-vertex and per-triangle balls name balls the points lie on", "[runtime][build][attributes]") {
+  const std::vector<double> xyzr = {0, 0, 0, 1, 1.2, 0, 0, 1, 0.6, 1.0, 0, 1};
+  Context context;
+  Mesh mesh;
+  REQUIRE(build_mesh(context, BallsView::from_doubles(xyzr.data(), 3), {}, mesh).ok());
+  REQUIRE(mesh.vertex_balls.size() == 3 * mesh.vertex_count());
+  REQUIRE(mesh.triangle_ball.size() == mesh.triangle_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t b = mesh.vertex_balls[3 * v + k];
+      if (k == 0) REQUIRE(b != Mesh::no_ball);
+      if (b == Mesh::no_ball) continue;
+      const double dx = mesh.positions[3 * v] - xyzr[4 * b], dy = mesh.positions[3 * v + 1] - xyzr[4 * b + 1],
+                   dz = mesh.positions[3 * v + 2] - xyzr[4 * b + 2];
+      CHECK(std::abs(std::sqrt(dx * dx + dy * dy + dz * dz) - xyzr[4 * b + 3]) < 1e-8);
+    }
+  }
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t b = mesh.triangle_ball[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = mesh.triangles[3 * t + k];
+      const double dx = mesh.positions[3 * v] - xyzr[4 * b], dy = mesh.positions[3 * v + 1] - xyzr[4 * b + 1],
+                   dz = mesh.positions[3 * v + 2] - xyzr[4 * b + 2];
+      CHECK(std::abs(std::sqrt(dx * dx + dy * dy + dz * dz) - xyzr[4 * b + 3]) < 1e-8);
+    }
+  }
+}
