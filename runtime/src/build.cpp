@@ -36,7 +36,7 @@ using detail::Vec3;
 constexpr double kContactShrink = 1e-9;
 // Boundary points closer than this fraction of their balls' radii are merged into one: the
 // clusters that many spheres through one point leave after the contact shrink.
-constexpr double kMergeDistance = 1e-6;
+constexpr double kMergeDistance = 1e-5;
 constexpr int kMaxResampling = 8;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -190,7 +190,6 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
       request.tolerance = tolerance;
       request.max_points = max_points;
       detail::PatchResult result;
-      const std::size_t before = s.triangles.size();
       if (Status st = detail::tessellate_patch(request, s.positions, s.triangles, result);
           !st.ok()) {
         st.message += " (ball " + std::to_string(bl.ball) + ")";
@@ -201,7 +200,6 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
         continue;
       }
       s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
-      (void)before;
       stats.patches += result.components;
       stats.loops += std::uint32_t(bl.loops.size());
       if (result.components > 0) ++stats.exposed_balls;

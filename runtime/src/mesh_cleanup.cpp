@@ -58,34 +58,12 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
                    std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
                    double relative_edge, CleanupStats& stats) {
   stats = CleanupStats{};
-  struct Candidate {
-    double length2;
-    std::uint32_t a, b;
-  };
-  std::vector<Candidate> candidates;
   const std::size_t tcount = triangles.size() / 3;
-  for (std::size_t t = 0; t < tcount; ++t) {
-    const double min_edge = relative_edge * balls[triangle_ball[t]].r;
-    const double min2 = min_edge * min_edge;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      if (a < b) {
-        const Vec3 d = positions[a] - positions[b];
-        const double l2 = glm::dot(d, d);
-        if (l2 < min2) candidates.push_back({l2, a, b});
-      }
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-    return std::tie(x.length2, x.a, x.b) < std::tie(y.length2, y.a, y.b);
-  });
-
   std::vector<std::vector<std::uint32_t>> incident(positions.size());
   for (std::uint32_t t = 0; t < tcount; ++t)
     for (int k = 0; k < 3; ++k) incident[triangles[3 * t + k]].push_back(t);
   std::vector<std::uint8_t> dead(tcount, 0);
-  std::vector<std::uint32_t> remap(positions.size());
-  for (std::uint32_t v = 0; v < remap.size(); ++v) remap[v] = v;
+  std::vector<std::uint8_t> merged_away(positions.size(), 0);
 
   auto neighbours = [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
     out.clear();
@@ -106,52 +84,88 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
     return glm::cross(p[1] - p[0], p[2] - p[0]);
   };
 
-  std::vector<std::uint32_t> na, nb, common;
-  for (const Candidate& c : candidates) {
-    std::uint32_t a = c.a, b = c.b;
-    if (remap[a] != a || remap[b] != b) continue;  // an end was already merged away
-    neighbours(a, na);
-    if (!std::binary_search(na.begin(), na.end(), b)) continue;
-    neighbours(b, nb);
-    common.clear();
-    std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
-    std::vector<std::uint32_t> shared;
-    for (const std::uint32_t t : incident[a]) {
+  struct Candidate {
+    double length2;
+    std::uint32_t a, b;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<std::uint32_t> na, nb, common, shared;
+  // Collapses can leave new short edges or needles behind: a few rounds settle them.
+  for (int round = 0; round < 4; ++round) {
+    // Candidates: edges shorter than relative_edge·r, and the shortest edge of a needle
+    // (area below kNeedleArea·r²) when that edge is below kNeedleEdge·r.
+    constexpr double kNeedleArea = 1e-10, kNeedleEdge = 1e-4;
+    candidates.clear();
+    for (std::size_t t = 0; t < tcount; ++t) {
       if (dead[t]) continue;
-      for (int k = 0; k < 3; ++k)
-        if (triangles[3 * t + k] == b) shared.push_back(t);
-    }
-    // Link condition for a closed manifold: the edge has two triangles whose third
-    // vertices are the only common neighbours; and neither end's fan is a lone tetrahedron.
-    if (shared.size() != 2 || common.size() != 2 || na.size() <= 3 || nb.size() <= 3) {
-      ++stats.kept_short_edges;
-      continue;
-    }
-    // Keep the end that lies on more spheres: it is the more exact boundary point.
-    if (ball_count(vertex_balls, b) > ball_count(vertex_balls, a)) std::swap(a, b);
-    bool flips = false;
-    for (const std::uint32_t t : incident[b]) {
-      if (dead[t] || t == shared[0] || t == shared[1]) continue;
-      const Vec3 before = normal(t, b, b), after = normal(t, b, a);
-      if (glm::dot(before, after) <= 0) {
-        flips = true;
-        break;
+      const double r = balls[triangle_ball[t]].r;
+      const double min2 = relative_edge * relative_edge * r * r;
+      const std::uint32_t* f = &triangles[3 * t];
+      double l2[3];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
+        l2[k] = glm::dot(d, d);
+        if (l2[k] < min2) candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])});
       }
+      const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]],
+                                                        positions[f[2]] - positions[f[0]]));
+      const int k = int(std::min_element(l2, l2 + 3) - l2);
+      if (area < kNeedleArea * r * r && l2[k] >= min2 && l2[k] < kNeedleEdge * kNeedleEdge * r * r)
+        candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])});
     }
-    if (flips) {
-      ++stats.kept_short_edges;
-      continue;
+    if (candidates.empty()) break;
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return std::tie(x.length2, x.a, x.b) < std::tie(y.length2, y.a, y.b);
+    });
+    const std::uint32_t merged_before = stats.merged_vertices;
+    stats.kept_short_edges = 0;
+    for (const Candidate& c : candidates) {
+      std::uint32_t a = c.a, b = c.b;
+      if (merged_away[a] || merged_away[b]) continue;
+      neighbours(a, na);
+      if (!std::binary_search(na.begin(), na.end(), b)) continue;
+      neighbours(b, nb);
+      common.clear();
+      std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+      shared.clear();
+      for (const std::uint32_t t : incident[a]) {
+        if (dead[t]) continue;
+        for (int k = 0; k < 3; ++k)
+          if (triangles[3 * t + k] == b) shared.push_back(t);
+      }
+      // Link condition for a closed manifold: the edge has two triangles whose third
+      // vertices are the only common neighbours; and neither end's fan is a lone
+      // tetrahedron.
+      if (shared.size() != 2 || common.size() != 2 || na.size() <= 3 || nb.size() <= 3) {
+        ++stats.kept_short_edges;
+        continue;
+      }
+      // Keep the end that lies on more spheres: it is the more exact boundary point.
+      if (ball_count(vertex_balls, b) > ball_count(vertex_balls, a)) std::swap(a, b);
+      bool flips = false;
+      for (const std::uint32_t t : incident[b]) {
+        if (dead[t] || t == shared[0] || t == shared[1]) continue;
+        if (glm::dot(normal(t, b, b), normal(t, b, a)) <= 0) {
+          flips = true;
+          break;
+        }
+      }
+      if (flips) {
+        ++stats.kept_short_edges;
+        continue;
+      }
+      dead[shared[0]] = dead[shared[1]] = 1;
+      for (const std::uint32_t t : incident[b]) {
+        if (dead[t]) continue;
+        for (int k = 0; k < 3; ++k)
+          if (triangles[3 * t + k] == b) triangles[3 * t + k] = a;
+        incident[a].push_back(t);
+      }
+      incident[b].clear();
+      merged_away[b] = 1;
+      ++stats.merged_vertices;
     }
-    dead[shared[0]] = dead[shared[1]] = 1;
-    for (const std::uint32_t t : incident[b]) {
-      if (dead[t]) continue;
-      for (int k = 0; k < 3; ++k)
-        if (triangles[3 * t + k] == b) triangles[3 * t + k] = a;
-      incident[a].push_back(t);
-    }
-    incident[b].clear();
-    remap[b] = a;
-    ++stats.merged_vertices;
+    if (stats.merged_vertices == merged_before) break;
   }
 
   // Compact triangles, then vertices, keeping their order.

@@ -130,7 +130,9 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
       return Status::success();
     }
   }
+  std::vector<std::vector<Vertex_handle>> loop_handles;
   for (const auto& loop : *request.loops) {
+    loop_handles.emplace_back();
     Vertex_handle first, prev;
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const std::uint32_t id = loop[k];
@@ -140,6 +142,7 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
       if (cdt.number_of_vertices() > before) v->info() = id;
       else if (v->info() != id)
         return {StatusCode::Internal, "two boundary points of a patch coincide"};
+      loop_handles.back().push_back(v);
       if (k == 0) first = v;
       else {
         try {
@@ -166,6 +169,28 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
     return Status::success();
   }
   mark_nesting(cdt);
+
+  // Each loop must have the domain on its right in the plane (the projection reverses the
+  // sphere's orientation, on which the exposed side is on the left). A loop that does not
+  // sits in the sliver between another loop's chord and its arc: sample the arcs finer.
+  for (const auto& handles : loop_handles) {
+    for (std::size_t k = 0; k < handles.size(); ++k) {
+      const Vertex_handle u = handles[k], v = handles[(k + 1) % handles.size()];
+      Face_handle f;
+      int i;
+      if (!cdt.is_edge(u, v, f, i))
+        return {StatusCode::Internal, "a loop chord is missing from the patch triangulation"};
+      // f holds the edge as (ccw(i), cw(i)) counter-clockwise: it is on the left of u -> v
+      // when that is its order.
+      const bool f_left = f->vertex(Cdt::ccw(i)) == u;
+      const Face_handle left = f_left ? f : f->neighbor(i);
+      const Face_handle right = f_left ? f->neighbor(i) : f;
+      if (left->info().in_domain() || !right->info().in_domain()) {
+        result.needs_finer_arcs = true;
+        return Status::success();
+      }
+    }
+  }
 
   // Refinement. A triangle or an interior edge whose corners all lie on one circle (i, j)
   // lies flat in that circle's plane, where the patch of ball j may use it too: split it,
