@@ -1,1 +1,5 @@
-
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmarks: not part of ctest. Run: build/bench/bench_build [sizes...]
+add_executable(bench_build bench_build.cpp)
+target_link_libraries(bench_build PRIVATE ballmesh::runtime)
+ballmesh_set_warnings(bench_build)

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// build_mesh throughput and peak memory on random blobs, in both modes.
+//
+//   bench_build [--repeat N] [SIZE...]      (default sizes: 10000 100000 1000000)
+//
+// Each (size, mode) runs in its own child process so that its peak resident memory is its
+// own; the child builds N times (default 3) and reports the median time.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+
+namespace {
+
+// Same density as the tests' blobs: 1,000 balls per cube of side 10, radii 0.5 to 1.5.
+std::vector<double> blob(std::size_t n) {
+  std::mt19937_64 rng(n);
+  const double side = 10.0 * std::cbrt(double(n) / 1000.0);
+  std::uniform_real_distribution<double> pos(0, side), rad(0.5, 1.5);
+  std::vector<double> out;
+  out.reserve(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = pos(rng), y = pos(rng), z = pos(rng);
+    out.insert(out.end(), {x, y, z, rad(rng)});
+  }
+  return out;
+}
+
+struct Result {
+  double median_seconds, complex_seconds, patch_seconds;
+  std::size_t triangles;
+  std::uint32_t patches;
+};
+
+int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int fd) {
+  const std::vector<double> balls = blob(n);
+  ballmesh::Context context;
+  ballmesh::BuildOptions options;
+  options.mode = mode;
+  std::vector<double> times;
+  Result r{};
+  for (int k = 0; k < repeat; ++k) {
+    ballmesh::Mesh mesh;
+    ballmesh::BuildStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ballmesh::Status s =
+        ballmesh::build_mesh(context, ballmesh::BallsView::from_doubles(balls.data(), n), options, mesh, &stats);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (!s.ok()) {
+      std::fprintf(stderr, "build failed: %s\n", s.message.c_str());
+      return 1;
+    }
+    r.complex_seconds = stats.seconds_complex;
+    r.patch_seconds = stats.seconds_patches;
+    r.triangles = mesh.triangle_count();
+    r.patches = stats.patches;
+  }
+  std::sort(times.begin(), times.end());
+  r.median_seconds = times[times.size() / 2];
+  return write(fd, &r, sizeof r) == ssize_t(sizeof r) ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 3;
+  std::vector<std::size_t> sizes;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else sizes.push_back(std::size_t(std::strtoull(argv[i], nullptr, 10)));
+  }
+  if (sizes.empty()) sizes = {10000, 100000, 1000000};
+  std::printf("%10s %-9s %12s %12s %10s %10s %12s %10s %10s\n", "balls", "mode", "median_s",
+              "balls_per_s", "complex_s", "patches_s", "triangles", "patches", "peak_MiB");
+  for (const std::size_t n : sizes) {
+    for (const auto mode : {ballmesh::MeshMode::Tolerance, ballmesh::MeshMode::Paper}) {
+      int pipefd[2];
+      if (pipe(pipefd) != 0) return 1;
+      const pid_t pid = fork();
+      if (pid == 0) {
+        close(pipefd[0]);
+        _exit(child(n, mode, repeat, pipefd[1]));
+      }
+      close(pipefd[1]);
+      Result r{};
+      const bool got = read(pipefd[0], &r, sizeof r) == ssize_t(sizeof r);
+      close(pipefd[0]);
+      int status = 0;
+      rusage usage{};
+      wait4(pid, &status, 0, &usage);
+      if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::printf("%10zu failed\n", n);
+        continue;
+      }
+      std::printf("%10zu %-9s %12.3f %12.0f %10.3f %10.3f %12zu %10u %10.1f\n", n,
+                  mode == ballmesh::MeshMode::Paper ? "paper" : "tolerance", r.median_seconds,
+                  double(n) / r.median_seconds, r.complex_seconds, r.patch_seconds, r.triangles,
+                  r.patches, double(usage.ru_maxrss) / 1024.0);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

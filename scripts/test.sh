@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Install, build, and run the whole test suite through ctest.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+bash "$here/scripts/build.sh"
+cd "$here/build"
+ctest --output-on-failure -j "$(nproc)" --timeout 900
