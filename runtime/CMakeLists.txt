@@ -9,6 +9,8 @@ add_library(ballmesh_runtime
   src/mesh_cleanup.cpp
   src/icosphere.cpp
   src/cgal/dual_complex.cpp
+  src/cgal/boundary_vertices.cpp
+  src/cgal/boundary_arcs.cpp
   src/cgal/patch_tessellation.cpp
 )
 add_library(ballmesh::runtime ALIAS ballmesh_runtime)

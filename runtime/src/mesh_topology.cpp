@@ -5,21 +5,12 @@
 #include <cmath>
 #include <numeric>
 
+#include "detail/union_find.h"
+
 namespace ballmesh {
 namespace {
 
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a); b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
+using detail::UnionFind;
 
 // Volume of the tetrahedron (o, a, b, c), measured from a local origin o so that meshes far
 // from the coordinate origin do not lose the volume to cancellation.
@@ -94,11 +85,12 @@ MeshTopologyReport analyze_mesh_topology(const Mesh& mesh) noexcept {
       std::size_t j = i;
       while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
       ++undirected;
+      const HalfEdge* group = edges.data() + i;
       const std::size_t count = j - i;
       if (count == 1) ++r.boundary_edges;
       else if (count > 2) ++r.nonmanifold_edges;
-      else if (edges[i].forward == edges[i + 1].forward) ++r.misoriented_edges;
-      for (std::size_t k = i + 1; k < j; ++k) shells.unite(edges[i].tri, edges[k].tri);
+      else if (group[0].forward == group[1].forward) ++r.misoriented_edges;
+      for (std::size_t k = 1; k < count; ++k) shells.unite(group[0].tri, group[k].tri);
       i = j;
     }
     std::uint64_t used_vertices = 0;

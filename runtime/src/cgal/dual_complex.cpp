@@ -2,7 +2,8 @@
 // The dual complex of a union of balls (Edelsbrunner 1995, as used by Tam and Heidrich):
 // the regular triangulation R of the weighted centres, each simplex classified as in or out
 // of the complex K at alpha 0 with CGAL's exact predicates, then read off as boundary
-// vertices and arcs (DESIGN.md §1-3).
+// vertices (boundary_vertices.cpp) and arcs (boundary_arcs.cpp), isolated balls, and K's
+// Betti numbers (DESIGN.md §1-3).
 //
 // Four phantom points of weight 0, far outside the union, make R three-dimensional for any
 // input (one ball, collinear or coplanar centres) and keep every real simplex interior. A
@@ -10,109 +11,19 @@
 
 #include "detail/dual_complex.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Regular_triangulation_3.h>
-#include <CGAL/Regular_triangulation_cell_base_3.h>
-#include <CGAL/Regular_triangulation_vertex_base_3.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
-
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 #include <string>
 #include <tuple>
 #include <utility>
 
+#include "cgal/regular_triangulation.h"
+
 namespace ballmesh::detail {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-struct CellInfo {
-  std::uint32_t id = 0;
-  bool in_complex = false;
-  std::uint8_t facet_in_complex = 0;  // bit k: the facet opposite vertex k is in K
-  // bv[k]: the boundary vertex of facet k on this cell's side, or -1.
-  std::array<std::int32_t, 4> bv{{-1, -1, -1, -1}};
-};
-
-using Vb0 = CGAL::Regular_triangulation_vertex_base_3<K>;
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K, Vb0>;
-using Cb0 = CGAL::Regular_triangulation_cell_base_3<K, CGAL::Triangulation_cell_base_3<K>,
-                                                    CGAL::Discard_hidden_points>;
-using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, Cb0>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
-using Rt = CGAL::Regular_triangulation_3<K, Tds>;
-
-using WPoint = K::Weighted_point_3;
-using Point = K::Point_3;
-using Cell_handle = Rt::Cell_handle;
-using Vertex_handle = Rt::Vertex_handle;
-
-constexpr std::uint32_t kPhantom = 0xFFFFFFF0u;  // info of phantom vertices (>= means phantom)
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a); b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
- private:
-  std::vector<std::uint32_t> parent_;
-};
-
-Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
-
-bool is_real(const Rt& rt, Vertex_handle v) {
-  return !rt.is_infinite(v) && v->info() < kPhantom;
-}
-
-bool cell_is_real(const Rt& rt, Cell_handle c) {
-  for (int k = 0; k < 4; ++k)
-    if (!is_real(rt, c->vertex(k))) return false;
-  return true;
-}
-
-// Boundary vertices of facet (c, k): the two points where the three spheres meet,
-// z ± d·n̂, with n̂ pointing towards c's apex. Returns false when they do not meet.
-struct FacetPoints {
-  Vec3 toward_c, away_from_c;
-};
-
-FacetPoints facet_points(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k) {
-  // Computed from the balls in ascending order, so that the same facet reached from either
-  // side, in any vertex order, gives bit-identical points.
-  Vertex_handle v[3] = {c->vertex((k + 1) & 3), c->vertex((k + 2) & 3), c->vertex((k + 3) & 3)};
-  std::sort(v, v + 3, [](Vertex_handle x, Vertex_handle y) { return x->info() < y->info(); });
-  const Ball& b0 = balls[v[0]->info()];
-  const Ball& b1 = balls[v[1]->info()];
-  const Ball& b2 = balls[v[2]->info()];
-  // Orthocentre of the three balls in their plane (relative to b0):
-  // x = (α (b × n) + β (n × a)) / (2|n|²) with 2x·a = α, 2x·b = β.
-  const Vec3 a = b1.c - b0.c, b = b2.c - b0.c;
-  const Vec3 n = glm::cross(a, b);
-  const double nn = glm::dot(n, n);
-  const double alpha = glm::dot(a, a) - b1.r * b1.r + b0.r * b0.r;
-  const double beta = glm::dot(b, b) - b2.r * b2.r + b0.r * b0.r;
-  const Vec3 x = (alpha * glm::cross(b, n) + beta * glm::cross(n, a)) / (2.0 * nn);
-  const double w = glm::dot(x, x) - b0.r * b0.r;  // power of the orthocentre
-  const double d = std::sqrt(std::max(0.0, -w));
-  const Vec3 nhat = n / std::sqrt(nn);
-  const Vec3 z = b0.c + x;
-  const Vec3 plus = z + d * nhat, minus = z - d * nhat;
-  // The exact side of c's apex decides which point faces it; n̂ is only placed in doubles.
-  const CGAL::Orientation side =
-      CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
-                        c->vertex(k)->point().point());
-  return side == CGAL::NEGATIVE ? FacetPoints{minus, plus} : FacetPoints{plus, minus};
-}
+using namespace cgal;
 
 // Sorts vertices by (balls, apex) and arcs by (i, j, start), with i < j on every arc, so the
 // output does not depend on the triangulation's internal storage order (its point location
@@ -209,8 +120,9 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   // orthosphere weight is <= 0. A side whose cell is out carries one boundary vertex.
   std::size_t done = 0;
   const std::size_t facet_total = rt.number_of_finite_facets();
+  const std::size_t work_total = facet_total + rt.number_of_finite_edges();
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f, ++done) {
-    if ((done & 4095) == 0 && !progress.report("classification", done, 3 * facet_total))
+    if ((done & 4095) == 0 && !progress.report("classification", done, work_total))
       return {StatusCode::Cancelled, "cancelled"};
     const Cell_handle c = f->first;
     const int k = f->second;
@@ -236,126 +148,16 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     ++out.complex_triangles;
     c->info().facet_in_complex |= std::uint8_t(1u << k);
     c2->info().facet_in_complex |= std::uint8_t(1u << k2);
-    const bool c_out = !c->info().in_complex, c2_out = !c2->info().in_complex;
-    if (!c_out && !c2_out) continue;
-    const FacetPoints pts = facet_points(balls, rt, c, k);
-    BoundaryVertex base{{v0->info(), v1->info(), v2->info()}, kNone, Vec3(0)};
-    std::sort(base.ball, base.ball + 3);
-    if (c_out) {
-      c->info().bv[k] = std::int32_t(out.vertices.size());
-      out.vertices.push_back(base);
-      out.vertices.back().apex = rt.is_infinite(c->vertex(k)) ? kNone : c->vertex(k)->info();
-      out.vertices.back().p = pts.toward_c;
-    }
-    if (c2_out) {
-      c2->info().bv[k2] = std::int32_t(out.vertices.size());
-      out.vertices.push_back(base);
-      out.vertices.back().apex = rt.is_infinite(c2->vertex(k2)) ? kNone : c2->vertex(k2)->info();
-      out.vertices.back().p = pts.away_from_c;
-    }
+    add_boundary_vertices(balls, rt, c, k, out);
   }
 
-  // 3. Edges: walk around each real edge. Arcs run through the maximal runs of cells that
-  // are out of K, from the vertex one K facet has on the run's side to the next one's.
-  // An edge with no K facet around it is in K as a whole circle iff it is unattached and
-  // the two spheres meet.
+  // 3. Edges: arcs and full circles.
   std::vector<std::uint8_t> ball_in_complex(n, 0);
   UnionFind components(n);
-  struct Step {
-    Cell_handle cell;
-    int to_next;  // index in `cell` of the facet shared with the next cell
-  };
-  std::vector<Step> ring;
-  std::vector<std::uint32_t> apexes;
-  done = 0;
-  const std::size_t edge_total = rt.number_of_finite_edges();
-  for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e, ++done) {
-    if ((done & 4095) == 0 &&
-        !progress.report("classification", facet_total + 2 * done, 3 * facet_total))
-      return {StatusCode::Cancelled, "cancelled"};
-    const Vertex_handle vi = e->first->vertex(e->second), vj = e->first->vertex(e->third);
-    if (!is_real(rt, vi) || !is_real(rt, vj)) continue;
-    ring.clear();
-    auto circ = rt.incident_cells(*e);
-    const auto first = circ;
-    do {
-      const Cell_handle cur = circ;
-      ++circ;
-      const Cell_handle next = circ;
-      ring.push_back({cur, cur->index(next)});
-    } while (circ != first);
-
-    bool any_facet = false;
-    for (const Step& s : ring) any_facet |= (s.cell->info().facet_in_complex >> s.to_next) & 1u;
-
-    const std::uint32_t bi = vi->info(), bj = vj->info();
-    if (!any_facet) {
-      // A circle with no boundary vertex: in K iff the spheres meet and no neighbour
-      // of the edge covers the circle's centre (the edge is unattached).
-      const WPoint &pi = vi->point(), &pj = vj->point();
-      if (CGAL::compare_weighted_squared_radius(pi, pj, 0.0) == CGAL::LARGER) continue;
-      bool attached = false;
-      for (const Step& s : ring) {
-        const Vertex_handle apex = s.cell->vertex(s.to_next);
-        if (!rt.is_infinite(apex) &&
-            CGAL::power_side_of_bounded_power_sphere(pi, pj, apex->point()) ==
-                CGAL::ON_BOUNDED_SIDE) {
-          attached = true;
-          break;
-        }
-      }
-      if (attached) continue;
-      CircleArc arc;
-      arc.i = bi;
-      arc.j = bj;
-      out.arcs.push_back(arc);
-    } else {
-      // The circulation turns a → b about the axis vi → vj, where the first cell is
-      // (vi, vj, a, b) and b is on the facet shared with the second cell.
-      const Cell_handle c0 = ring[0].cell;
-      const Vertex_handle a = c0->vertex(ring[0].to_next);
-      Vertex_handle b;
-      for (int k = 0; k < 4; ++k) {
-        const Vertex_handle v = c0->vertex(k);
-        if (v != vi && v != vj && v != a) b = v;
-      }
-      const bool positive = CGAL::orientation(vi->point().point(), vj->point().point(),
-                                              a->point().point(), b->point().point()) ==
-                            CGAL::POSITIVE;
-      const std::size_t m = ring.size();
-      for (std::size_t t = 0; t < m; ++t) {
-        const Step& s = ring[t];
-        if (!((s.cell->info().facet_in_complex >> s.to_next) & 1u)) continue;
-        const Step& after = ring[(t + 1) % m];
-        if (after.cell->info().in_complex) continue;
-        // Arc starts on facet t, on the side of cell t+1, and runs to the next K facet.
-        const int start = after.cell->info().bv[after.cell->index(s.cell)];
-        std::size_t u = (t + 1) % m;
-        while (!((ring[u].cell->info().facet_in_complex >> ring[u].to_next) & 1u))
-          u = (u + 1) % m;
-        const int end = ring[u].cell->info().bv[ring[u].to_next];
-        if (start < 0 || end < 0)
-          return {StatusCode::Internal, "an arc of the dual complex has no end point"};
-        CircleArc arc;
-        arc.i = bi;
-        arc.j = bj;
-        // In circulation order the arc goes start -> end, turning about vi -> vj in the
-        // sense `positive`. On ball i it must turn positively about vj -> vi.
-        if (positive) {
-          arc.start = end;
-          arc.end = start;
-        } else {
-          arc.start = start;
-          arc.end = end;
-        }
-        arc.wraps = (u == t);
-        out.arcs.push_back(arc);
-      }
-    }
-    ++out.complex_edges;
-    ball_in_complex[bi] = ball_in_complex[bj] = 1;
-    components.unite(bi, bj);
-  }
+  if (Status st = trace_boundary_arcs(rt, progress, facet_total, work_total, out,
+                                      ball_in_complex, components);
+      !st.ok())
+    return st;
 
   // 4. Vertices: a ball with no K edge is exposed whole iff its centre lies in its own
   // power cell (no neighbour's power at the centre is smaller); otherwise it is hidden.

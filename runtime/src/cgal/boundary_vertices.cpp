@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Boundary vertices (the seed paper's singular points, DESIGN.md §2): the points where the
+// three spheres of a dual-complex triangle meet, on the sides whose cell is out of K.
+#include <algorithm>
+#include <cmath>
+
+#include "cgal/regular_triangulation.h"
+
+namespace ballmesh::detail::cgal {
+namespace {
+
+// Boundary vertices of facet (c, k): the two points where the three spheres meet,
+// z ± d·n̂, with n̂ pointing towards c's apex. Returns false when they do not meet.
+struct FacetPoints {
+  Vec3 toward_c, away_from_c;
+};
+
+FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
+  // Computed from the balls in ascending order, so that the same facet reached from either
+  // side, in any vertex order, gives bit-identical points.
+  Vertex_handle v[3] = {c->vertex((k + 1) & 3), c->vertex((k + 2) & 3), c->vertex((k + 3) & 3)};
+  std::sort(v, v + 3, [](Vertex_handle x, Vertex_handle y) { return x->info() < y->info(); });
+  const Ball& b0 = balls[v[0]->info()];
+  const Ball& b1 = balls[v[1]->info()];
+  const Ball& b2 = balls[v[2]->info()];
+  // Orthocentre of the three balls in their plane (relative to b0):
+  // x = (α (b × n) + β (n × a)) / (2|n|²) with 2x·a = α, 2x·b = β.
+  const Vec3 a = b1.c - b0.c, b = b2.c - b0.c;
+  const Vec3 n = glm::cross(a, b);
+  const double nn = glm::dot(n, n);
+  const double alpha = glm::dot(a, a) - b1.r * b1.r + b0.r * b0.r;
+  const double beta = glm::dot(b, b) - b2.r * b2.r + b0.r * b0.r;
+  const Vec3 x = (alpha * glm::cross(b, n) + beta * glm::cross(n, a)) / (2.0 * nn);
+  const double w = glm::dot(x, x) - b0.r * b0.r;  // power of the orthocentre
+  const double d = std::sqrt(std::max(0.0, -w));
+  const Vec3 nhat = n / std::sqrt(nn);
+  const Vec3 z = b0.c + x;
+  const Vec3 plus = z + d * nhat, minus = z - d * nhat;
+  // The exact side of c's apex decides which point faces it; n̂ is only placed in doubles.
+  const CGAL::Orientation side =
+      CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
+                        c->vertex(k)->point().point());
+  return side == CGAL::NEGATIVE ? FacetPoints{minus, plus} : FacetPoints{plus, minus};
+}
+
+}  // namespace
+
+void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k,
+                           DualComplex& out) {
+  const auto mirror = rt.mirror_facet({c, k});
+  const Cell_handle c2 = mirror.first;
+  const int k2 = mirror.second;
+  const bool c_out = !c->info().in_complex, c2_out = !c2->info().in_complex;
+  if (!c_out && !c2_out) return;
+  const FacetPoints pts = facet_points(balls, c, k);
+  BoundaryVertex base{{c->vertex((k + 1) & 3)->info(), c->vertex((k + 2) & 3)->info(),
+                       c->vertex((k + 3) & 3)->info()},
+                      kNone, Vec3(0)};
+  std::sort(base.ball, base.ball + 3);
+  auto add = [&](Cell_handle side, int index, const Vec3& p) {
+    side->info().bv[index] = std::int32_t(out.vertices.size());
+    out.vertices.push_back(base);
+    const Vertex_handle apex = side->vertex(index);
+    out.vertices.back().apex = rt.is_infinite(apex) ? kNone : apex->info();
+    out.vertices.back().p = p;
+  };
+  if (c_out) add(c, k, pts.toward_c);
+  if (c2_out) add(c2, k2, pts.away_from_c);
+}
+
+}  // namespace ballmesh::detail::cgal

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The regular triangulation the dual complex lives in, and the per-cell data the
+// classification leaves on it. Private to runtime/src/cgal/.
+#pragma once
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Regular_triangulation_cell_base_3.h>
+#include <CGAL/Regular_triangulation_vertex_base_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "detail/dual_complex.h"
+#include "detail/union_find.h"
+
+namespace ballmesh::detail::cgal {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+struct CellInfo {
+  std::uint32_t id = 0;
+  bool in_complex = false;
+  std::uint8_t facet_in_complex = 0;  // bit k: the facet opposite vertex k is in K
+  // bv[k]: the boundary vertex of facet k on this cell's side, or -1.
+  std::array<std::int32_t, 4> bv{{-1, -1, -1, -1}};
+};
+
+using Vb0 = CGAL::Regular_triangulation_vertex_base_3<K>;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K, Vb0>;
+using Cb0 = CGAL::Regular_triangulation_cell_base_3<K, CGAL::Triangulation_cell_base_3<K>,
+                                                    CGAL::Discard_hidden_points>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, Cb0>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Rt = CGAL::Regular_triangulation_3<K, Tds>;
+
+using WPoint = K::Weighted_point_3;
+using Point = K::Point_3;
+using Cell_handle = Rt::Cell_handle;
+using Vertex_handle = Rt::Vertex_handle;
+
+// Vertex info of the four phantom points (info >= kPhantom); real balls keep their index.
+constexpr std::uint32_t kPhantom = 0xFFFFFFF0u;
+
+inline bool is_real(const Rt& rt, Vertex_handle v) {
+  return !rt.is_infinite(v) && v->info() < kPhantom;
+}
+
+inline bool cell_is_real(const Rt& rt, Cell_handle c) {
+  for (int k = 0; k < 4; ++k)
+    if (!is_real(rt, c->vertex(k))) return false;
+  return true;
+}
+
+inline bool facet_in_complex(Cell_handle c, int k) { return (c->info().facet_in_complex >> k) & 1u; }
+
+// For facet (c, k) of K: adds the boundary vertex of each side whose cell is out of K to
+// `out.vertices` and records its index in that cell's CellInfo::bv (DESIGN.md §2).
+void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k,
+                           DualComplex& out);
+
+// Walks around every edge of R between real balls: edges of K become arcs between boundary
+// vertices, or full circles (DESIGN.md §3). Marks the balls of K's edges in
+// `ball_in_complex`, joins them in `components`, counts K's edges.
+Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base,
+                           std::size_t progress_total, DualComplex& out,
+                           std::vector<std::uint8_t>& ball_in_complex, UnionFind& components);
+
+}  // namespace ballmesh::detail::cgal
