@@ -4,7 +4,8 @@
 //   bench_build [--repeat N] [SIZE...]      (default sizes: 10000 100000 1000000)
 //
 // Each (size, mode) runs in its own child process so that its peak resident memory is its
-// own; the child builds N times (default 3) and reports the median time.
+// own; the child builds N times (default 3) and reports the median time (the stage times
+// are those of the last build).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,7 +40,7 @@ std::vector<double> blob(std::size_t n) {
 struct Result {
   double median_seconds, complex_seconds, patch_seconds;
   std::size_t triangles;
-  std::uint32_t patches;
+  std::uint32_t patches, resampled;
 };
 
 int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int fd) {
@@ -64,6 +65,7 @@ int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int fd) {
     r.patch_seconds = stats.seconds_patches;
     r.triangles = mesh.triangle_count();
     r.patches = stats.patches;
+    r.resampled = stats.resampled_balls;
   }
   std::sort(times.begin(), times.end());
   r.median_seconds = times[times.size() / 2];
@@ -80,8 +82,9 @@ int main(int argc, char** argv) {
     else sizes.push_back(std::size_t(std::strtoull(argv[i], nullptr, 10)));
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
-  std::printf("%10s %-9s %12s %12s %10s %10s %12s %10s %10s\n", "balls", "mode", "median_s",
-              "balls_per_s", "complex_s", "patches_s", "triangles", "patches", "peak_MiB");
+  std::printf("%10s %-9s %10s %12s %10s %10s %10s %9s %9s %9s\n", "balls", "mode", "median_s",
+              "balls_per_s", "complex_s", "patches_s", "triangles", "patches", "resampled",
+              "peak_MiB");
   for (const std::size_t n : sizes) {
     for (const auto mode : {ballmesh::MeshMode::Tolerance, ballmesh::MeshMode::Paper}) {
       int pipefd[2];
@@ -102,10 +105,10 @@ int main(int argc, char** argv) {
         std::printf("%10zu failed\n", n);
         continue;
       }
-      std::printf("%10zu %-9s %12.3f %12.0f %10.3f %10.3f %12zu %10u %10.1f\n", n,
+      std::printf("%10zu %-9s %10.3f %12.0f %10.3f %10.3f %10zu %9u %9u %9.1f\n", n,
                   mode == ballmesh::MeshMode::Paper ? "paper" : "tolerance", r.median_seconds,
                   double(n) / r.median_seconds, r.complex_seconds, r.patch_seconds, r.triangles,
-                  r.patches, double(usage.ru_maxrss) / 1024.0);
+                  r.patches, r.resampled, double(usage.ru_maxrss) / 1024.0);
       std::fflush(stdout);
     }
   }

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(ballmesh_runtime
   src/build.cpp
+  src/patch_stage.cpp
   src/balls.cpp
   src/status.cpp
   src/mesh_topology.cpp

@@ -23,6 +23,7 @@
 #include "detail/boundary_loops.h"
 #include "detail/dual_complex.h"
 #include "detail/mesh_cleanup.h"
+#include "detail/patch_stage.h"
 #include "detail/patch_tessellation.h"
 #include "detail/progress.h"
 #include "detail/scratch.h"
@@ -37,32 +38,9 @@ constexpr double kContactShrink = 1e-9;
 // Boundary points closer than this fraction of their balls' radii are merged into one: the
 // clusters that many spheres through one point leave after the contact shrink.
 constexpr double kMergeDistance = 1e-5;
-constexpr int kMaxResampling = 8;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
-// (that cap's centre is covered by the neighbour, and deepest inside it).
-Vec3 choose_pole(const std::vector<Ball>& balls, const detail::DualComplex& complex,
-                 const detail::BallLoops& ball_loops) {
-  const Ball& bi = balls[ball_loops.ball];
-  double best_cos = 2.0;
-  Vec3 pole(0, 0, 1);
-  for (const std::uint32_t a : ball_loops.arcs) {
-    const detail::CircleArc& arc = complex.arcs[a];
-    const std::uint32_t other = arc.i == ball_loops.ball ? arc.j : arc.i;
-    const Ball& bj = balls[other];
-    const Vec3 d = bj.c - bi.c;
-    const double len = glm::length(d);
-    const double cos_cap = (bi.r * bi.r + len * len - bj.r * bj.r) / (2.0 * bi.r * len);
-    if (cos_cap < best_cos) {
-      best_cos = cos_cap;
-      pole = d / len;
-    }
-  }
-  return pole;
 }
 
 Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
@@ -116,107 +94,15 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   stats.boundary_vertices = std::uint32_t(complex.vertices.size()) - merged_boundary;
   stats.arcs = std::uint32_t(complex.arcs.size());
 
-  // Arc geometry, computed once: both patches of an arc share its points.
-  std::vector<detail::ArcGeometry> geometry(complex.arcs.size());
-  std::vector<std::uint32_t> segments(complex.arcs.size());
-  for (std::size_t a = 0; a < complex.arcs.size(); ++a) {
-    geometry[a] = detail::arc_geometry(s.balls, complex, complex.arcs[a]);
-    segments[a] = detail::arc_segments(geometry[a], options.mode, tolerance);
-  }
-
+  // Patches: arc points shared by both sides, loops, and each ball's tessellation.
   const auto t_patches = std::chrono::steady_clock::now();
-  const std::uint64_t max_points = options.max_triangles / 2 + 16;
-  std::vector<std::uint32_t> cross_balls;
-  std::vector<Ball> neighbours;
-  for (int round = 0;; ++round) {
-    // Points: boundary vertices first, then arc interiors in arc order.
-    s.positions.clear();
-    s.triangles.clear();
-    s.triangle_ball.clear();
-    for (const detail::BoundaryVertex& v : complex.vertices) s.positions.push_back(v.p);
-    s.arc_points.resize(complex.arcs.size());
-    std::uint64_t point_budget = s.positions.size();
-    for (std::size_t a = 0; a < complex.arcs.size(); ++a) {
-      const detail::CircleArc& arc = complex.arcs[a];
-      auto& pts = s.arc_points[a];
-      pts.clear();
-      const std::uint32_t m = segments[a];
-      point_budget += m;
-      if (point_budget > max_points)
-        return {StatusCode::InvalidArgument,
-                "the tolerance asks for more triangles than max_triangles allows"};
-      if (arc.start >= 0) pts.push_back(std::uint32_t(arc.start));
-      const std::uint32_t first = arc.start >= 0 ? 1 : 0;
-      for (std::uint32_t k = first; k < m; ++k) {
-        pts.push_back(std::uint32_t(s.positions.size()));
-        s.positions.push_back(detail::arc_point(geometry[a], double(k) / double(m)));
-      }
-      if (arc.start >= 0) pts.push_back(std::uint32_t(arc.end));
-    }
-    if (Status st = detail::build_boundary_loops(complex, s.arc_points, s.loops); !st.ok())
-      return st;
-
-    // Which balls' loops pass through each boundary point.
-    s.boundary_balls.assign(s.positions.size(), {});
-    for (const detail::BallLoops& bl : s.loops)
-      for (const auto& loop : bl.loops)
-        for (const std::uint32_t v : loop) s.boundary_balls[v].push_back(bl.ball);
-    for (auto& list : s.boundary_balls) {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
-
-    cross_balls.clear();
-    stats.patches = 0;
-    stats.loops = 0;
-    stats.exposed_balls = 0;
-    std::size_t done = 0;
-    for (const detail::BallLoops& bl : s.loops) {
-      if (!progress.report("patches", done++, s.loops.size()))
-        return {StatusCode::Cancelled, "cancelled"};
-      detail::PatchRequest request;
-      request.ball = s.balls[bl.ball];
-      request.ball_id = bl.ball;
-      request.vertex_balls = &s.boundary_balls;
-      neighbours.clear();
-      for (const std::uint32_t a : bl.arcs) {
-        const detail::CircleArc& arc = complex.arcs[a];
-        neighbours.push_back(s.balls[arc.i == bl.ball ? arc.j : arc.i]);
-      }
-      request.neighbours = &neighbours;
-      request.loops = &bl.loops;
-      request.pole = choose_pole(s.balls, complex, bl);
-      request.mode = options.mode;
-      request.tolerance = tolerance;
-      request.max_points = max_points;
-      detail::PatchResult result;
-      if (Status st = detail::tessellate_patch(request, s.positions, s.triangles, result);
-          !st.ok()) {
-        st.message += " (ball " + std::to_string(bl.ball) + ")";
-        return st;
-      }
-      if (result.needs_finer_arcs) {
-        cross_balls.push_back(bl.ball);
-        continue;
-      }
-      s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
-      stats.patches += result.components;
-      stats.loops += std::uint32_t(bl.loops.size());
-      if (result.components > 0) ++stats.exposed_balls;
-      if (s.triangles.size() / 3 > options.max_triangles)
-        return {StatusCode::InvalidArgument,
-                "the tolerance asks for more triangles than max_triangles allows"};
-    }
-    if (cross_balls.empty()) break;
-    if (round == kMaxResampling)
-      return {StatusCode::Internal, "arc chords of ball " + std::to_string(cross_balls[0]) +
-                                        " still cross after resampling"};
-    // Chords of two arcs crossed in some patch: sample every arc of those balls finer.
-    for (const detail::BallLoops& bl : s.loops) {
-      if (!std::binary_search(cross_balls.begin(), cross_balls.end(), bl.ball)) continue;
-      for (const std::uint32_t a : bl.arcs) segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
-    }
-  }
+  detail::PatchStageStats patch_stats;
+  if (Status st = detail::mesh_patches(s, options, tolerance, progress, patch_stats); !st.ok())
+    return st;
+  stats.patches = patch_stats.patches;
+  stats.loops = patch_stats.loops;
+  stats.exposed_balls = patch_stats.exposed_balls;
+  stats.resampled_balls = patch_stats.resampled_balls;
   for (const std::uint32_t i : complex.isolated_balls) {
     if (!detail::tessellate_sphere(s.balls[i], options.mode, tolerance, options.max_triangles,
                                    s.positions, s.triangles) ||

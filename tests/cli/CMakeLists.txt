@@ -24,17 +24,15 @@ set_tests_properties("cli convert reports a bad input line" PROPERTIES
   PASS_REGULAR_EXPRESSION "ballmesh: error: .*bad.xyzr:3: expected a finite radius > 0")
 
 add_test(NAME "cli convert fails with exit code 2 on a missing file"
-  COMMAND ballmesh convert ${out}/does-not-exist.xyzr ${out}/x.ply)
-set_tests_properties("cli convert fails with exit code 2 on a missing file" PROPERTIES WILL_FAIL TRUE)
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${out}/does-not-exist.xyzr ${out}/x.ply; test $? -eq 2")
 
 add_test(NAME "cli convert rejects an unknown output format"
   COMMAND ballmesh convert ${sample} ${out}/x.stl)
 set_tests_properties("cli convert rejects an unknown output format" PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown output format")
 
-add_test(NAME "cli rejects an unknown option"
-  COMMAND ballmesh convert ${sample} ${out}/x.ply --no-such-option)
-set_tests_properties("cli rejects an unknown option" PROPERTIES WILL_FAIL TRUE)
+add_test(NAME "cli rejects an unknown option with exit code 1"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${sample} ${out}/x.ply --no-such-option; test $? -eq 1")
 
 add_test(NAME "cli convert help shows examples"
   COMMAND ballmesh convert --help)
@@ -44,3 +42,12 @@ set_tests_properties("cli convert help shows examples" PROPERTIES
 add_test(NAME "minimal sample writes a PLY" COMMAND ballmesh_minimal ${out}/minimal.ply)
 set_tests_properties("minimal sample writes a PLY" PROPERTIES
   PASS_REGULAR_EXPRESSION "[0-9]+ vertices, [0-9]+ triangles, 3 patches")
+
+add_test(NAME "cli convert writes the same bytes twice"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-a.ply && $<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-b.ply && cmp ${out}/det-a.ply ${out}/det-b.ply")
+
+add_test(NAME "cli convert leaves no output when the input is bad"
+  COMMAND sh -c "rm -f ${out}/never.ply; ! $<TARGET_FILE:ballmesh> convert ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/never.ply && test ! -e ${out}/never.ply")
+
+add_test(NAME "cli convert exits 4 when the output cannot be written"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/no-such-dir/x.ply; test $? -eq 4")

@@ -53,6 +53,7 @@ struct BuildStats {
   std::uint32_t boundary_vertices = 0;  // points where three spheres meet on the boundary
   std::uint32_t arcs = 0;            // circle arcs between boundary vertices (full circles too)
   std::uint32_t merged_vertices = 0; // vertices removed by the degeneracy clean-up
+  std::uint32_t resampled_balls = 0; // patches whose arcs had to be sampled finer and redone
   Topology topology;                 // of the dual complex (equal to the union's)
   double tolerance_used = 0.0;       // absolute tolerance applied (0 in paper mode)
   double diagonal = 0.0;             // bounding-box diagonal of the union

@@ -198,14 +198,13 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
   // from the sphere.
   const double unit_tol =
       request.mode == MeshMode::Tolerance ? request.tolerance / ball.r : HUGE_VAL;
-  const auto& members = *request.vertex_balls;
+  const BoundaryBalls& members = *request.boundary_balls;
   auto on_boundary = [&](Vertex_handle v) { return v->info() < members.size(); };
   auto share_circle = [&](Vertex_handle u, Vertex_handle v) {
     if (!on_boundary(u) || !on_boundary(v)) return false;
-    const auto& a = members[u->info()];
-    const auto& b = members[v->info()];
-    for (const std::uint32_t x : a)
-      if (x != request.ball_id && std::binary_search(b.begin(), b.end(), x)) return true;
+    const std::uint32_t *b0 = members.begin(v->info()), *b1 = members.end(v->info());
+    for (const std::uint32_t* x = members.begin(u->info()); x != members.end(u->info()); ++x)
+      if (*x != request.ball_id && std::binary_search(b0, b1, *x)) return true;
     return false;
   };
   auto covered = [&](const Vec3& q) {

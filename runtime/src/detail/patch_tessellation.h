@@ -12,12 +12,19 @@
 
 namespace ballmesh::detail {
 
+// For each boundary point v (the first `size()` vertex ids): the balls whose patch loops
+// pass through it, ascending, in balls[offsets[v] .. offsets[v + 1]).
+struct BoundaryBalls {
+  std::vector<std::uint32_t> offsets, balls;
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  const std::uint32_t* begin(std::uint32_t v) const { return balls.data() + offsets[v]; }
+  const std::uint32_t* end(std::uint32_t v) const { return balls.data() + offsets[v + 1]; }
+};
+
 struct PatchRequest {
   Ball ball;
   std::uint32_t ball_id = kNone;
-  // For each boundary point (the ids below vertex_balls->size()): the balls whose patch
-  // loops pass through it, ascending.
-  const std::vector<std::vector<std::uint32_t>>* vertex_balls = nullptr;
+  const BoundaryBalls* boundary_balls = nullptr;
   // The balls that cut this sphere (those of its arcs): interior points inside one of them
   // are not inserted.
   const std::vector<Ball>* neighbours = nullptr;

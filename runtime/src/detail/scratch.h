@@ -8,6 +8,7 @@
 
 #include "detail/boundary_loops.h"
 #include "detail/dual_complex.h"
+#include "detail/patch_tessellation.h"
 
 namespace ballmesh {
 
@@ -19,7 +20,7 @@ struct Context::Scratch {
   std::vector<std::uint32_t> triangle_ball;
   detail::ArcPoints arc_points;
   std::vector<detail::BallLoops> loops;
-  std::vector<std::vector<std::uint32_t>> boundary_balls;
+  detail::BoundaryBalls boundary_balls;
 };
 
 }  // namespace ballmesh

@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "detail/patch_stage.h"
+
+#include <algorithm>
+#include <string>
+
+#include "detail/arc_sampling.h"
+#include "detail/boundary_loops.h"
+#include "detail/patch_tessellation.h"
+
+namespace ballmesh::detail {
+namespace {
+
+constexpr int kMaxResampling = 8;
+
+// The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
+// (that cap's centre is covered by the neighbour, and deepest inside it).
+Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, const BallLoops& bl) {
+  const Ball& bi = balls[bl.ball];
+  double best_cos = 2.0;
+  Vec3 pole(0, 0, 1);
+  for (const std::uint32_t a : bl.arcs) {
+    const CircleArc& arc = complex.arcs[a];
+    const Ball& bj = balls[arc.i == bl.ball ? arc.j : arc.i];
+    const Vec3 d = bj.c - bi.c;
+    const double len = glm::length(d);
+    const double cos_cap = (bi.r * bi.r + len * len - bj.r * bj.r) / (2.0 * bi.r * len);
+    if (cos_cap < best_cos) {
+      best_cos = cos_cap;
+      pole = d / len;
+    }
+  }
+  return pole;
+}
+
+// (Re)places the interior points of arc a, appending them to `positions`.
+void place_arc_points(const DualComplex& complex, const ArcGeometry& g, std::uint32_t segments,
+                      std::size_t a, std::vector<Vec3>& positions, std::vector<std::uint32_t>& pts) {
+  const CircleArc& arc = complex.arcs[a];
+  pts.clear();
+  if (arc.start >= 0) pts.push_back(std::uint32_t(arc.start));
+  for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments; ++k) {
+    pts.push_back(std::uint32_t(positions.size()));
+    positions.push_back(arc_point(g, double(k) / double(segments)));
+  }
+  if (arc.start >= 0) pts.push_back(std::uint32_t(arc.end));
+}
+
+// Which balls' loops pass through each boundary point, as a compressed table.
+void index_boundary_balls(const std::vector<BallLoops>& loops, std::size_t points,
+                          BoundaryBalls& table) {
+  std::vector<std::uint32_t>& offsets = table.offsets;
+  offsets.assign(points + 1, 0);
+  for (const BallLoops& bl : loops)
+    for (const auto& loop : bl.loops)
+      for (const std::uint32_t v : loop) ++offsets[v + 1];
+  for (std::size_t v = 0; v < points; ++v) offsets[v + 1] += offsets[v];
+  table.balls.assign(offsets[points], 0);
+  std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  for (const BallLoops& bl : loops)
+    for (const auto& loop : bl.loops)
+      for (const std::uint32_t v : loop) table.balls[fill[v]++] = bl.ball;
+  // Sort each point's balls and drop repeats (a loop may pass a merged point twice),
+  // compacting the table as we go.
+  std::uint32_t w = 0;
+  for (std::size_t v = 0; v < points; ++v) {
+    auto first = table.balls.begin() + offsets[v], last = table.balls.begin() + offsets[v + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    offsets[v] = w;
+    for (auto it = first; it != last; ++it) table.balls[w++] = *it;
+  }
+  offsets[points] = w;
+  table.balls.resize(w);
+}
+
+// Reorders the triangles so that each ball's are together, balls ascending, keeping their
+// order within a ball (a counting sort).
+void group_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& triangle_ball,
+                   std::size_t ball_count) {
+  std::vector<std::uint32_t> start(ball_count + 1, 0);
+  for (const std::uint32_t b : triangle_ball) ++start[b + 1];
+  for (std::size_t b = 0; b < ball_count; ++b) start[b + 1] += start[b];
+  std::vector<std::uint32_t> sorted(triangles.size()), sorted_ball(triangle_ball.size());
+  for (std::size_t t = 0; t < triangle_ball.size(); ++t) {
+    const std::uint32_t to = start[triangle_ball[t]]++;
+    for (int c = 0; c < 3; ++c) sorted[3 * to + c] = triangles[3 * t + c];
+    sorted_ball[to] = triangle_ball[t];
+  }
+  triangles.swap(sorted);
+  triangle_ball.swap(sorted_ball);
+}
+
+}  // namespace
+
+Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tolerance,
+                    Progress& progress, PatchStageStats& stats) {
+  stats = PatchStageStats{};
+  const DualComplex& complex = s.complex;
+  const std::size_t arcs = complex.arcs.size();
+  std::vector<ArcGeometry> geometry(arcs);
+  std::vector<std::uint32_t> segments(arcs);
+  for (std::size_t a = 0; a < arcs; ++a) {
+    geometry[a] = arc_geometry(s.balls, complex, complex.arcs[a]);
+    segments[a] = arc_segments(geometry[a], options.mode, tolerance);
+  }
+  const std::uint64_t max_points = options.max_triangles / 2 + 16;
+  auto too_many = []() {
+    return Status{StatusCode::InvalidArgument,
+                  "the tolerance asks for more triangles than max_triangles allows"};
+  };
+
+  s.positions.clear();
+  s.triangles.clear();
+  s.triangle_ball.clear();
+  for (const BoundaryVertex& v : complex.vertices) s.positions.push_back(v.p);
+  s.arc_points.resize(arcs);
+  std::uint64_t arc_point_count = 0;
+  for (std::size_t a = 0; a < arcs; ++a) {
+    arc_point_count += segments[a];
+    if (arc_point_count > max_points) return too_many();
+    place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
+  }
+
+  // Balls (indices into s.loops) still to tessellate; all of them at first.
+  std::vector<std::uint32_t> pending;
+  std::vector<std::uint8_t> redo;
+  std::vector<std::uint32_t> failed;
+  std::vector<Ball> neighbours;
+  std::vector<std::uint32_t> components(s.balls.size(), 0);
+  for (int round = 0;; ++round) {
+    if (Status st = build_boundary_loops(complex, s.arc_points, s.loops); !st.ok()) return st;
+    index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
+    if (round == 0) {
+      pending.resize(s.loops.size());
+      for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;
+    }
+    failed.clear();
+    std::size_t done = 0;
+    for (const std::uint32_t k : pending) {
+      if (!progress.report("patches", done++, pending.size()))
+        return {StatusCode::Cancelled, "cancelled"};
+      const BallLoops& bl = s.loops[k];
+      PatchRequest request;
+      request.ball = s.balls[bl.ball];
+      request.ball_id = bl.ball;
+      request.boundary_balls = &s.boundary_balls;
+      neighbours.clear();
+      for (const std::uint32_t a : bl.arcs) {
+        const CircleArc& arc = complex.arcs[a];
+        neighbours.push_back(s.balls[arc.i == bl.ball ? arc.j : arc.i]);
+      }
+      request.neighbours = &neighbours;
+      request.loops = &bl.loops;
+      request.pole = choose_pole(s.balls, complex, bl);
+      request.mode = options.mode;
+      request.tolerance = tolerance;
+      request.max_points = max_points;
+      PatchResult result;
+      const std::size_t before = s.triangles.size();
+      if (Status st = tessellate_patch(request, s.positions, s.triangles, result); !st.ok()) {
+        st.message += " (ball " + std::to_string(bl.ball) + ")";
+        return st;
+      }
+      if (result.needs_finer_arcs) {
+        s.triangles.resize(before);
+        failed.push_back(k);
+        continue;
+      }
+      s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
+      components[bl.ball] = result.components;
+      if (s.triangles.size() / 3 > options.max_triangles) return too_many();
+    }
+    if (failed.empty()) break;
+    if (round == kMaxResampling)
+      return {StatusCode::Internal, "the arcs of ball " + std::to_string(s.loops[failed[0]].ball) +
+                                        " still cross after resampling"};
+    stats.resampled_balls += std::uint32_t(failed.size());
+
+    // Sample every arc of the failed balls finer. Their neighbours across those arcs must
+    // be tessellated again too: drop their triangles and queue them.
+    redo.assign(s.balls.size(), 0);
+    for (const std::uint32_t k : failed) {
+      for (const std::uint32_t a : s.loops[k].arcs) {
+        segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
+        arc_point_count += segments[a];
+        if (arc_point_count > max_points) return too_many();
+        place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
+        redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
+      }
+    }
+    std::size_t w = 0;
+    for (std::size_t t = 0; t < s.triangle_ball.size(); ++t) {
+      if (redo[s.triangle_ball[t]]) continue;
+      for (int c = 0; c < 3; ++c) s.triangles[3 * w + c] = s.triangles[3 * t + c];
+      s.triangle_ball[w++] = s.triangle_ball[t];
+    }
+    s.triangles.resize(3 * w);
+    s.triangle_ball.resize(w);
+    pending.clear();
+    for (std::uint32_t k = 0; k < s.loops.size(); ++k)
+      if (redo[s.loops[k].ball]) pending.push_back(k);
+  }
+  if (stats.resampled_balls > 0) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
+  for (const BallLoops& bl : s.loops) {
+    stats.patches += components[bl.ball];
+    stats.loops += std::uint32_t(bl.loops.size());
+    if (components[bl.ball] > 0) ++stats.exposed_balls;
+  }
+  return Status::success();
+}
+
+}  // namespace ballmesh::detail
