@@ -28,6 +28,7 @@ enum class MeshMode : std::uint8_t {
 struct BuildOptions {
   MeshMode mode = MeshMode::Tolerance;
   // Absolute tolerance in input units. [Limit: >= 0] [Default: 0 = use relative_tolerance]
+  // Tolerances below 1e-7 of the diagonal are raised to it (double precision's limit).
   double tolerance = 0.0;
   // Tolerance as a fraction of the bounding-box diagonal of the union, used when
   // `tolerance` is 0. [Limit: > 0] [Default: 1e-3]
@@ -62,6 +63,10 @@ struct BuildStats {
   double seconds_total = 0.0;
 };
 
+// Contact rule: radii are shrunk by a relative 1e-9 first, so balls that only touch (tangent,
+// or meeting in a circle of radius below about 4.5e-5·sqrt(r_i·r_j)) do not connect and the
+// boundary never pinches; vertices stay within 1e-9 of a radius of the true boundary.
+//
 // Builds the mesh of the union of `balls`. On success `out` holds the mesh (replacing its
 // contents) and `stats`, when non-null, what was built. On failure `out` is empty and the
 // status says why; invalid input names the first offending ball.
