@@ -19,8 +19,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "detail/arc_sampling.h"
-#include "detail/boundary_loops.h"
 #include "detail/dual_complex.h"
 #include "detail/mesh_cleanup.h"
 #include "detail/patch_stage.h"
