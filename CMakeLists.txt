@@ -18,6 +18,8 @@ option(BALLMESH_BUILD_BENCH "Build the benchmarks" ${top_level})
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)  # glTF JSON and GLB container
+find_package(draco REQUIRED)     # KHR_draco_mesh_compression
 
 include(cmake/warnings.cmake)
 

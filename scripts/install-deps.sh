@@ -15,9 +15,15 @@ packages=(
   libglm-dev        # vector math outside the CGAL code
   catch2            # unit tests (Catch2 v2)
   libcli11-dev      # command line parsing for the ballmesh tool
+  libtinygltf-dev   # glTF JSON and GLB container
+  nlohmann-json3-dev  # tinygltf's JSON library
+  libdraco-dev      # KHR_draco_mesh_compression payloads
 )
 
 missing=()
+# Node.js and npm run the Khronos glTF validator in the tests (the npm package itself is
+# installed into the build tree by scripts/install-npm.sh).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
     missing+=("$p")

@@ -21,3 +21,16 @@ target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_S
 catch_discover_tests(test_io)
 
 add_subdirectory(cli)
+
+# glTF: validated with the Khronos validator (npm, installed into build/npm by
+# scripts/install-npm.sh; a missing validator fails these tests, it does not skip them).
+find_program(BALLMESH_NODE_EXECUTABLE node REQUIRED)
+add_executable(test_gltf main.cpp gltf/test_gltf.cpp gltf/tinygltf_with_draco.cpp)
+target_link_libraries(test_gltf PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
+  TinyGLTF::TinyGLTF draco::draco Catch2::Catch2)
+target_compile_definitions(test_gltf PRIVATE
+  BALLMESH_NODE="${BALLMESH_NODE_EXECUTABLE}"
+  BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"
+  BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm"
+  BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
+catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)

@@ -27,8 +27,9 @@ std::string lower_extension(const std::string& path) {
 
 int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
   const std::string out_ext = lower_extension(s.output);
-  if (out_ext != "ply" && out_ext != "obj") {
-    err << "ballmesh: error: " << s.output << ": unknown output format (use .ply or .obj)\n";
+  if (out_ext != "glb" && out_ext != "gltf" && out_ext != "ply" && out_ext != "obj") {
+    err << "ballmesh: error: " << s.output
+        << ": unknown output format (use .glb, .gltf, .ply or .obj)\n";
     return kExitUsage;
   }
   Balls balls;
@@ -46,9 +47,24 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
     return kExitBuild;
   }
 
-  Status saved = out_ext == "obj"
-                     ? exporters::write_obj(s.output, mesh)
-                     : exporters::write_ply(s.output, mesh, exporters::PlyOptions{!s.ascii_ply});
+  Status saved;
+  exporters::GltfReport gltf_report;
+  if (out_ext == "glb" || out_ext == "gltf") {
+    exporters::GltfOptions g = s.gltf;
+    g.binary = out_ext == "glb";
+    g.ball_count = stats.balls;
+    g.mode = s.build.mode == MeshMode::Paper ? "paper" : "tolerance";
+    g.tolerance = stats.tolerance_used;
+    // Compression may add at most a tenth of the mesh tolerance (paper mode: 1e-4 of the
+    // diagonal) unless asked otherwise.
+    if (g.max_position_error == 0)
+      g.max_position_error = stats.tolerance_used > 0 ? 0.1 * stats.tolerance_used : 1e-4 * stats.diagonal;
+    saved = exporters::write_gltf(s.output, mesh, balls.view(), g, &gltf_report);
+  } else if (out_ext == "obj") {
+    saved = exporters::write_obj(s.output, mesh);
+  } else {
+    saved = exporters::write_ply(s.output, mesh, exporters::PlyOptions{!s.ascii_ply});
+  }
   if (!saved.ok()) {
     err << "ballmesh: error: " << saved.message << "\n";
     return kExitOutput;
@@ -64,8 +80,11 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
         << "patches:    " << stats.patches << "\n"
         << "vertices:   " << mesh.vertex_count() << "\n"
         << "triangles:  " << mesh.triangle_count() << "\n"
-        << "build time: " << stats.seconds_total << " s\n"
-        << "wrote:      " << s.output << "\n";
+        << "build time: " << stats.seconds_total << " s\n";
+    if (gltf_report.bytes)
+      out << "file bytes: " << gltf_report.bytes << " (" << gltf_report.vertices
+          << " stored vertices, position error <= " << gltf_report.position_error_bound << ")\n";
+    out << "wrote:      " << s.output << "\n";
   }
   return kExitOk;
 }

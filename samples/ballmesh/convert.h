@@ -6,6 +6,7 @@
 #include <string>
 
 #include <ballmesh/build.h>
+#include <ballmesh/exporters/gltf.h>
 
 namespace ballmesh::cli {
 
@@ -20,8 +21,9 @@ enum ExitCode : int {
 
 struct ConvertSettings {
   std::string input;   // .xyzr (text x y z r)
-  std::string output;  // .ply or .obj
+  std::string output;  // .glb, .gltf (+ .bin), .ply or .obj
   BuildOptions build;
+  exporters::GltfOptions gltf;  // for .glb / .gltf; `binary` follows the extension
   bool ascii_ply = false;
   bool quiet = false;
 };

@@ -20,14 +20,17 @@ int main(int argc, char** argv) {
   CLI::App* convert = app.add_subcommand("convert", "Mesh a ball file");
   convert->footer(
       "Input: text balls, one 'x y z r' per line ('#' comments).\n"
-      "Output: .ply (binary; --ascii for text) or .obj.\n\n"
+      "Output: .glb, .gltf (+ .bin), .ply (binary; --ascii for text) or .obj.\n\n"
       "Examples:\n"
+      "  ballmesh convert balls.xyzr mesh.glb\n"
+      "  ballmesh convert balls.xyzr small.glb --draco --ball-attribute\n"
+      "  ballmesh convert balls.xyzr collision.glb --normals none --quantize\n"
       "  ballmesh convert balls.xyzr mesh.ply\n"
       "  ballmesh convert balls.xyzr mesh.obj --relative-tolerance 1e-4\n"
       "  ballmesh convert balls.xyzr coarse.ply --paper\n\n"
       "Exit codes: 0 ok, 1 usage, 2 input unreadable, 3 build failed, 4 output not written.");
   convert->add_option("input", settings.input, "balls file (.xyzr)")->required();
-  convert->add_option("output", settings.output, "mesh file (.ply or .obj)")->required();
+  convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj)")->required();
   auto* tol = convert->add_option("--tolerance", tolerance,
                                   "largest distance between mesh and union, in input units")
                   ->check(CLI::PositiveNumber);
@@ -41,6 +44,22 @@ int main(int argc, char** argv) {
   pap->excludes(tol);
   pap->excludes(rel);
   convert->add_flag("--ascii", settings.ascii_ply, "write ASCII PLY instead of binary");
+  std::string normals = "exact";
+  convert->add_option("--normals", normals,
+                      "glTF normals: exact (sphere normals, sharp creases; default), smooth, none")
+      ->check(CLI::IsMember({"exact", "smooth", "none"}));
+  bool quantize = false, draco = false;
+  auto* q = convert->add_flag("--quantize", quantize, "glTF with KHR_mesh_quantization (int16 positions)");
+  auto* d = convert->add_flag("--draco", draco, "glTF with KHR_draco_mesh_compression");
+  q->excludes(d);
+  convert->add_flag("--ball-attribute", settings.gltf.ball_attribute,
+                    "glTF per-vertex _BALL: the index of the ball each vertex lies on");
+  convert->add_option("--draco-bits", settings.gltf.draco_position_bits,
+                      "Draco position quantization bits (default: from the tolerance)")
+      ->check(CLI::Range(1, 30));
+  convert->add_option("--draco-speed", settings.gltf.draco_speed,
+                      "Draco encoder speed, 0 smallest .. 10 fastest (default 5)")
+      ->check(CLI::Range(0, 10));
   convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
 
   try {
@@ -52,5 +71,11 @@ int main(int argc, char** argv) {
   if (tolerance > 0) settings.build.tolerance = tolerance;
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
+  settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
+                          : normals == "none" ? exporters::NormalMode::None
+                                              : exporters::NormalMode::Exact;
+  settings.gltf.encoding = draco      ? exporters::Encoding::Draco
+                           : quantize ? exporters::Encoding::Quantized
+                                      : exporters::Encoding::Float;
   return cli::convert(settings, std::cout, std::cerr);
 }

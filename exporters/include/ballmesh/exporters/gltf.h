@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// glTF 2.0 output: GLB or .gltf + .bin; plain float, KHR_mesh_quantization, or
+// KHR_draco_mesh_compression. One mesh, one TRIANGLES primitive, one node.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh::exporters {
+
+enum class NormalMode : std::uint8_t {
+  // Each patch's vertices carry their sphere's exact normal (p - c) / r: vertices are split
+  // along arcs, so the creases between balls stay sharp. The default.
+  Exact,
+  // One vertex per position with the area-weighted mean of the incident spheres' normals:
+  // fewest vertices, creases shaded soft.
+  Smooth,
+  // Positions only (collision meshes).
+  None,
+};
+
+enum class Encoding : std::uint8_t {
+  Float,      // float32 positions (relative to the node's translation), float32 normals
+  Quantized,  // KHR_mesh_quantization: int16 positions dequantized by the node, int8 normals
+  Draco,      // KHR_draco_mesh_compression, encoded with libdraco
+};
+
+struct GltfOptions {
+  bool binary = true;  // true: one .glb; false: .gltf with a .bin of the same name beside it
+  NormalMode normals = NormalMode::Exact;
+  Encoding encoding = Encoding::Float;
+  bool ball_attribute = false;  // per-vertex _BALL: index of the ball the vertex lies on
+  // Largest position error the encoding may add, in mesh units. Draco chooses its
+  // quantization bits from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
+  double max_position_error = 0;
+  int draco_position_bits = 0;  // [Limit: 0 = from max_position_error, else 1..30]
+  int draco_normal_bits = 10;   // [Limit: 1..30]
+  int draco_speed = 5;          // encoder speed [Limit: 0 = smallest .. 10 = fastest]
+
+  // What asset.extras records about the build (left out when unset).
+  std::size_t ball_count = 0;
+  std::string mode;            // "tolerance" or "paper"
+  double tolerance = 0;        // absolute tolerance of the build, in mesh units
+  double measured_error = -1;  // validator's measured deviation (negative: not measured)
+};
+
+// What a write produced.
+struct GltfReport {
+  std::size_t vertices = 0, triangles = 0;  // as stored (after splitting or Draco dedup)
+  std::size_t bytes = 0;                    // total file bytes (.glb, or .gltf + .bin)
+  double position_error_bound = 0;          // worst position error the encoding adds
+};
+
+// Writes `mesh` to `path`. Exact and smooth normals need the balls the mesh was built from
+// (`balls`, the same view given to build_mesh); with NormalMode::None it may be empty.
+// Output is deterministic and atomic: files are written beside the target under temporary
+// names and renamed; on failure no file at `path` is touched.
+[[nodiscard]] Status write_gltf(const std::string& path, const Mesh& mesh,
+                                const BallsView& balls, const GltfOptions& options,
+                                GltfReport* report = nullptr) noexcept;
+
+}  // namespace ballmesh::exporters

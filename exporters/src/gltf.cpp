@@ -1,0 +1,419 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// glTF 2.0 writer on tinygltf (JSON and GLB container) and libdraco (Draco payloads; tinygltf
+// never encodes Draco). See ../shared/research/specs.md §1 for the extension rules.
+#include <ballmesh/exporters/gltf.h>
+
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
+#include <tiny_gltf.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include <ballmesh/version.h>
+
+#include "atomic_file.h"
+#include "vertex_streams.h"
+
+namespace ballmesh::exporters {
+namespace {
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// One buffer, its views 4-byte aligned.
+class BufferBuilder {
+ public:
+  explicit BufferBuilder(tinygltf::Model& model) : model_(model) {}
+  int add_view(const void* bytes, std::size_t size, int stride, int target) {
+    while (data_.size() % 4) data_.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data_.size();
+    view.byteLength = size;
+    view.byteStride = stride;
+    view.target = target;
+    const auto* p = static_cast<const unsigned char*>(bytes);
+    data_.insert(data_.end(), p, p + size);
+    model_.bufferViews.push_back(view);
+    return int(model_.bufferViews.size() - 1);
+  }
+  std::vector<unsigned char> take() {
+    while (data_.size() % 4) data_.push_back(0);
+    return std::move(data_);
+  }
+
+ private:
+  tinygltf::Model& model_;
+  std::vector<unsigned char> data_;
+};
+
+int add_accessor(tinygltf::Model& model, int view, int component, int type, std::size_t count,
+                 bool normalized, std::vector<double> min = {}, std::vector<double> max = {}) {
+  tinygltf::Accessor a;
+  a.bufferView = view;
+  a.byteOffset = 0;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  a.normalized = normalized;
+  a.minValues = std::move(min);
+  a.maxValues = std::move(max);
+  model.accessors.push_back(a);
+  return int(model.accessors.size() - 1);
+}
+
+void float_bounds(const std::vector<float>& xyz, std::vector<double>& lo, std::vector<double>& hi) {
+  lo.assign(3, HUGE_VAL);
+  hi.assign(3, -HUGE_VAL);
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(xyz[i + k]));
+      hi[k] = std::max(hi[k], double(xyz[i + k]));
+    }
+}
+
+// Padded copies: every vertex element starts on a 4-byte boundary.
+template <typename T, int N, int Stride>
+std::vector<unsigned char> strided(const std::vector<T>& values) {
+  const std::size_t n = values.size() / N;
+  std::vector<unsigned char> out(n * Stride, 0);
+  for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[i * Stride], &values[i * N], N * sizeof(T));
+  return out;
+}
+
+struct Ids {
+  int position = -1, normal = -1, ball = -1, indices = -1;
+};
+
+// The _BALL attribute's storage: unsigned short when every index fits, else float (exact to
+// 2^24). UNSIGNED_INT is reserved for indices in glTF.
+bool balls_fit_short(const detail::VertexStreams& vs) {
+  for (const std::uint32_t b : vs.balls)
+    if (b > 65535) return false;
+  return true;
+}
+
+Status add_plain(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs,
+                 const GltfOptions& o, Ids& ids, double& bound) {
+  std::vector<double> lo, hi;
+  const std::size_t n = vs.vertex_count();
+  if (o.encoding == Encoding::Float) {
+    float_bounds(vs.positions, lo, hi);
+    ids.position = add_accessor(model, buf.add_view(vs.positions.data(), vs.positions.size() * 4, 12, kArrayBuffer),
+                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, false, lo, hi);
+    if (!vs.normals.empty())
+      ids.normal = add_accessor(model, buf.add_view(vs.normals.data(), vs.normals.size() * 4, 12, kArrayBuffer),
+                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, false);
+    bound = 0;  // float32 of positions relative to the bounding-box centre
+    for (int k = 0; k < 3; ++k) bound = std::max(bound, std::max(std::fabs(lo[k]), std::fabs(hi[k])));
+    bound *= 5.97e-8 * std::sqrt(3.0);  // half a float32 ulp (2^-24 relative) per axis
+  } else {
+    // Normalized int16 in [-1, 1] times the node's uniform scale s.
+    const double s = vs.half_extent > 0 ? vs.half_extent : 1.0;
+    std::vector<std::int16_t> q(vs.positions.size());
+    std::vector<double> qlo(3, 32767), qhi(3, -32767);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double c = std::round(double(vs.positions[i]) / s * 32767.0);
+      q[i] = std::int16_t(std::clamp(c, -32767.0, 32767.0));
+      qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
+      qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+    }
+    const auto packed = strided<std::int16_t, 3, 8>(q);
+    ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
+                                TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, true, qlo, qhi);
+    if (!vs.normals.empty()) {
+      std::vector<std::int8_t> nq(vs.normals.size());
+      for (std::size_t i = 0; i < nq.size(); ++i)
+        nq[i] = std::int8_t(std::clamp(std::round(double(vs.normals[i]) * 127.0), -127.0, 127.0));
+      const auto npacked = strided<std::int8_t, 3, 4>(nq);
+      ids.normal = add_accessor(model, buf.add_view(npacked.data(), npacked.size(), 4, kArrayBuffer),
+                                TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_TYPE_VEC3, n, true);
+    }
+    // Rounding moves each coordinate by at most half a step of s / 32767; float32 adds a
+    // little on the way in.
+    bound = std::sqrt(3.0) * (0.5 * s / 32767.0 + 6e-8 * s);
+  }
+  if (o.ball_attribute) {
+    if (balls_fit_short(vs)) {
+      std::vector<std::uint16_t> b(vs.balls.begin(), vs.balls.end());
+      const auto packed = strided<std::uint16_t, 1, 4>(b);
+      ids.ball = add_accessor(model, buf.add_view(packed.data(), packed.size(), 4, kArrayBuffer),
+                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, n, false);
+    } else {
+      std::vector<float> b(vs.balls.begin(), vs.balls.end());
+      ids.ball = add_accessor(model, buf.add_view(b.data(), b.size() * 4, 4, kArrayBuffer),
+                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, false);
+    }
+  }
+  if (n <= 65535) {
+    std::vector<std::uint16_t> idx(vs.indices.begin(), vs.indices.end());
+    ids.indices = add_accessor(model, buf.add_view(idx.data(), idx.size() * 2, 0, kElementArrayBuffer),
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, idx.size(), false);
+  } else {
+    ids.indices = add_accessor(model, buf.add_view(vs.indices.data(), vs.indices.size() * 4, 0, kElementArrayBuffer),
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, vs.indices.size(), false);
+  }
+  return Status::success();
+}
+
+// Draco quantization bits that keep the error within `error` for an attribute of extent
+// `range`: step = range / (2^bits - 1), error <= sqrt(3)/2 · step.
+int bits_for(double range, double error) {
+  if (!(range > 0)) return 8;
+  const double steps = range * std::sqrt(3.0) / (2.0 * error);
+  return std::clamp(int(std::ceil(std::log2(steps + 1.0))), 8, 30);
+}
+
+Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs,
+                 const GltfOptions& o, double max_error, tinygltf::Primitive& prim, Ids& ids,
+                 double& bound, std::size_t& points) {
+  const std::size_t nt = vs.indices.size() / 3;
+  draco::TriangleSoupMeshBuilder builder;
+  builder.Start(int(nt));
+  const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
+  const int nrm = vs.normals.empty() ? -1
+                                     : builder.AddAttribute(draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32);
+  const bool short_balls = balls_fit_short(vs);
+  const int bal = !o.ball_attribute ? -1
+                  : builder.AddAttribute(draco::GeometryAttribute::GENERIC, 1,
+                                         short_balls ? draco::DT_UINT16 : draco::DT_FLOAT32);
+  std::vector<std::uint16_t> ball16(vs.balls.begin(), vs.balls.end());
+  std::vector<float> ballf(vs.balls.begin(), vs.balls.end());
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* f = &vs.indices[3 * t];
+    const draco::FaceIndex face{std::uint32_t(t)};
+    builder.SetAttributeValuesForFace(pos, face, &vs.positions[3 * f[0]], &vs.positions[3 * f[1]],
+                                      &vs.positions[3 * f[2]]);
+    if (nrm >= 0)
+      builder.SetAttributeValuesForFace(nrm, face, &vs.normals[3 * f[0]], &vs.normals[3 * f[1]],
+                                        &vs.normals[3 * f[2]]);
+    if (bal >= 0) {
+      if (short_balls)
+        builder.SetAttributeValuesForFace(bal, face, &ball16[f[0]], &ball16[f[1]], &ball16[f[2]]);
+      else
+        builder.SetAttributeValuesForFace(bal, face, &ballf[f[0]], &ballf[f[1]], &ballf[f[2]]);
+    }
+  }
+  std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
+  if (!mesh) return {StatusCode::Internal, "draco could not build the mesh"};
+
+  double range = 0;
+  {
+    std::vector<double> lo, hi;
+    float_bounds(vs.positions, lo, hi);
+    for (int k = 0; k < 3; ++k) range = std::max(range, hi[k] - lo[k]);
+  }
+  const int bits = o.draco_position_bits > 0 ? o.draco_position_bits : bits_for(range, max_error);
+  draco::Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits);
+  if (nrm >= 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, o.draco_normal_bits);
+  encoder.SetSpeedOptions(o.draco_speed, o.draco_speed);
+  draco::EncoderBuffer encoded;
+  const draco::Status es = encoder.EncodeMeshToBuffer(*mesh, &encoded);
+  if (!es.ok()) return {StatusCode::Internal, std::string("draco encoding failed: ") + es.error_msg()};
+  bound = std::sqrt(3.0) * 0.5 * range / (std::pow(2.0, bits) - 1.0);
+
+  // Accessors describe the decoded mesh (Draco may reorder and merge points): decode ours.
+  draco::DecoderBuffer in;
+  in.Init(encoded.data(), encoded.size());
+  draco::Decoder decoder;
+  auto decoded_or = decoder.DecodeMeshFromBuffer(&in);
+  if (!decoded_or.ok()) return {StatusCode::Internal, "draco could not decode its own stream"};
+  const std::unique_ptr<draco::Mesh> decoded = std::move(decoded_or).value();
+  points = decoded->num_points();
+  const draco::PointAttribute* dpos = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  std::vector<double> lo(3, HUGE_VAL), hi(3, -HUGE_VAL);
+  for (draco::PointIndex p(0); p < decoded->num_points(); ++p) {
+    float v[3];
+    dpos->GetMappedValue(p, v);
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(v[k]));
+      hi[k] = std::max(hi[k], double(v[k]));
+    }
+  }
+  const int view = buf.add_view(encoded.data(), encoded.size(), 0, 0);
+  ids.position = add_accessor(model, -1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, points, false, lo, hi);
+  if (nrm >= 0) ids.normal = add_accessor(model, -1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, points, false);
+  if (bal >= 0)
+    ids.ball = add_accessor(model, -1,
+                            short_balls ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_FLOAT,
+                            TINYGLTF_TYPE_SCALAR, points, false);
+  ids.indices = add_accessor(model, -1,
+                             points <= 65535 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                             TINYGLTF_TYPE_SCALAR, 3 * std::size_t(decoded->num_faces()), false);
+
+  // The extension maps glTF semantics to the Draco attributes' unique ids.
+  tinygltf::Value::Object attributes;
+  attributes["POSITION"] = tinygltf::Value(int(mesh->attribute(pos)->unique_id()));
+  if (nrm >= 0) attributes["NORMAL"] = tinygltf::Value(int(mesh->attribute(nrm)->unique_id()));
+  if (bal >= 0) attributes["_BALL"] = tinygltf::Value(int(mesh->attribute(bal)->unique_id()));
+  tinygltf::Value::Object ext;
+  ext["bufferView"] = tinygltf::Value(view);
+  ext["attributes"] = tinygltf::Value(attributes);
+  prim.extensions["KHR_draco_mesh_compression"] = tinygltf::Value(ext);
+  return Status::success();
+}
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+std::string dir_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+std::string stem(const std::string& name) {
+  const auto dot = name.find_last_of('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+}  // namespace
+
+Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls,
+                  const GltfOptions& o, GltfReport* report) noexcept {
+  try {
+    if (o.draco_position_bits < 0 || o.draco_position_bits > 30 || o.draco_normal_bits < 1 ||
+        o.draco_normal_bits > 30 || o.draco_speed < 0 || o.draco_speed > 10)
+      return {StatusCode::InvalidArgument,
+              "draco options out of range (bits 1..30, speed 0..10)"};
+    if (!(o.max_position_error >= 0) || !std::isfinite(o.max_position_error))
+      return {StatusCode::InvalidArgument, "max_position_error must be a finite value >= 0"};
+    detail::VertexStreams vs;
+    if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs); !st.ok()) return st;
+    for (const std::uint32_t b : vs.balls)
+      if (o.ball_attribute && b >= (1u << 24))
+        return {StatusCode::Unsupported, "_BALL stores ball indices below 16,777,216 only"};
+    const double max_error = o.max_position_error > 0 ? o.max_position_error : 1e-4 * vs.diagonal;
+
+    tinygltf::Model model;
+    BufferBuilder buf(model);
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    Ids ids;
+    double bound = 0;
+    std::size_t stored_vertices = vs.vertex_count();
+    if (o.encoding == Encoding::Draco) {
+      if (Status st = add_draco(model, buf, vs, o, max_error, prim, ids, bound, stored_vertices); !st.ok())
+        return st;
+      model.extensionsUsed.push_back("KHR_draco_mesh_compression");
+      model.extensionsRequired.push_back("KHR_draco_mesh_compression");
+    } else {
+      if (Status st = add_plain(model, buf, vs, o, ids, bound); !st.ok()) return st;
+      if (o.encoding == Encoding::Quantized) {
+        model.extensionsUsed.push_back("KHR_mesh_quantization");
+        model.extensionsRequired.push_back("KHR_mesh_quantization");
+      }
+    }
+    prim.attributes["POSITION"] = ids.position;
+    if (ids.normal >= 0) prim.attributes["NORMAL"] = ids.normal;
+    if (ids.ball >= 0) prim.attributes["_BALL"] = ids.ball;
+    prim.indices = ids.indices;
+
+    tinygltf::Mesh gmesh;
+    gmesh.name = "union of balls";
+    gmesh.primitives.push_back(prim);
+    model.meshes.push_back(gmesh);
+    tinygltf::Node node;  // named: a default node would serialise as null
+    node.name = "ballmesh";
+    node.mesh = 0;
+    node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
+    if (o.encoding == Encoding::Quantized) {
+      const double s = vs.half_extent > 0 ? vs.half_extent : 1.0;
+      node.scale = {s, s, s};
+    }
+    model.nodes.push_back(node);
+    tinygltf::Scene scene;
+    scene.name = "ballmesh";
+    scene.nodes.push_back(0);
+    model.scenes.push_back(scene);
+    model.defaultScene = 0;
+
+    tinygltf::Buffer buffer;
+    buffer.data = buf.take();
+    model.buffers.push_back(std::move(buffer));
+
+    model.asset.version = "2.0";
+    model.asset.generator = std::string("ballmesh ") + version_string();
+    tinygltf::Value::Object extras;
+    const char* encodings[] = {"float", "quantized", "draco"};
+    const char* normals[] = {"exact", "smooth", "none"};
+    extras["encoding"] = tinygltf::Value(std::string(encodings[int(o.encoding)]));
+    extras["normals"] = tinygltf::Value(std::string(normals[int(o.normals)]));
+    extras["position_error_bound"] = tinygltf::Value(bound);
+    if (o.ball_count) extras["balls"] = tinygltf::Value(int(std::min<std::size_t>(o.ball_count, 2147483647)));
+    if (!o.mode.empty()) extras["mode"] = tinygltf::Value(o.mode);
+    if (o.tolerance > 0) extras["tolerance"] = tinygltf::Value(o.tolerance);
+    if (o.measured_error >= 0) extras["measured_error"] = tinygltf::Value(o.measured_error);
+    model.asset.extras = tinygltf::Value(extras);
+
+    tinygltf::TinyGLTF writer;
+    std::size_t total = 0;
+    if (o.binary) {
+      std::ostringstream glb;
+      if (!writer.WriteGltfSceneToStream(&model, glb, false, true))
+        return {StatusCode::Internal, path + ": tinygltf could not serialise the model"};
+      const std::string bytes = glb.str();
+      if (Status st = detail::write_file_atomically(path, bytes); !st.ok()) return st;
+      total = bytes.size();
+    } else {
+      // tinygltf writes the .gltf and its .bin into a private folder beside the target;
+      // they are then renamed into place, the .bin first.
+      const std::string dir = dir_name(path), name = base_name(path);
+      const std::string bin_name = stem(name) + ".bin";
+      std::string tmpl = dir + "/." + name + ".tmp-XXXXXX";
+      if (!mkdtemp(tmpl.data()))
+        return {StatusCode::IoError, path + ": cannot create a file there (" + std::strerror(errno) + ")"};
+      const std::string tmp_gltf = tmpl + "/" + name, tmp_bin = tmpl + "/" + bin_name;
+      auto clean = [&]() {
+        std::remove(tmp_gltf.c_str());
+        std::remove(tmp_bin.c_str());
+        ::rmdir(tmpl.c_str());
+      };
+      model.buffers[0].uri = bin_name;
+      const std::size_t bin_size = model.buffers[0].data.size();
+      if (!writer.WriteGltfSceneToFile(&model, tmp_gltf, false, false, true, false)) {
+        clean();
+        return {StatusCode::IoError, path + ": cannot write the .gltf and .bin"};
+      }
+      struct stat st {};
+      if (::stat(tmp_gltf.c_str(), &st) != 0) {
+        clean();
+        return {StatusCode::IoError, path + ": the .gltf was not written"};
+      }
+      total = std::size_t(st.st_size) + bin_size;
+      if (std::rename(tmp_bin.c_str(), (dir + "/" + bin_name).c_str()) != 0 ||
+          std::rename(tmp_gltf.c_str(), path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        clean();
+        return {StatusCode::IoError, path + ": cannot move the files into place (" + reason + ")"};
+      }
+      ::rmdir(tmpl.c_str());
+    }
+    if (report) {
+      report->vertices = stored_vertices;
+      report->triangles = vs.indices.size() / 3;
+      report->bytes = total;
+      report->position_error_bound = bound;
+    }
+    return Status::success();
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    return {StatusCode::Internal, path + ": " + e.what()};
+  } catch (...) {
+    return {StatusCode::Internal, path + ": unexpected error"};
+  }
+}
+
+}  // namespace ballmesh::exporters

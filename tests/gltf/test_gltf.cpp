@@ -1,0 +1,333 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// glTF output: every variant passes the Khronos validator with no error and no warning,
+// reads back with tinygltf, decodes (Draco) or dequantizes within its stated bound, and keeps
+// the volume and the orientation.
+#include <catch2/catch.hpp>
+
+#include <draco/compression/decode.h>
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include <ballmesh/build.h>
+#include <ballmesh/exporters/gltf.h>
+#include <ballmesh/importers/xyzr.h>
+#include <ballmesh/mesh_topology.h>
+
+#include "configurations.h"
+
+using namespace ballmesh;
+using exporters::Encoding;
+using exporters::NormalMode;
+
+namespace {
+
+struct Built {
+  std::string name;
+  std::vector<double> xyzr;
+  Mesh mesh;
+  BuildStats stats;
+};
+
+Built build(const std::string& name, std::vector<double> xyzr) {
+  Built b{name, std::move(xyzr), {}, {}};
+  Context context;
+  const Status s = build_mesh(context, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), {},
+                              b.mesh, &b.stats);
+  REQUIRE(s.ok());
+  return b;
+}
+
+const std::vector<Built>& meshes() {
+  static const std::vector<Built> all = [] {
+    std::vector<Built> m;
+    Balls ubq;
+    REQUIRE(importers::read_xyzr_file(BALLMESH_SAMPLE_XYZR, ubq).ok());
+    m.push_back(build("ubiquitin", ubq.xyzr));
+    m.push_back(build("ring", test::core_configurations()[8].xyzr));
+    m.push_back(build("polar balls", test::polar_balls(300, 5)));
+    m.push_back(build("blob 2000", test::random_blob(2000, 9)));
+    return m;
+  }();
+  return all;
+}
+
+std::string temp_dir() {
+  char tmpl[] = "/tmp/ballmesh-gltf-XXXXXX";
+  return mkdtemp(tmpl);
+}
+
+// Runs the Khronos validator; returns its summary line and messages.
+std::pair<int, std::string> validate(const std::string& file) {
+  const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_VALIDATE_SCRIPT + " " +
+                          BALLMESH_NPM_PREFIX + " '" + file + "' 2>&1";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "cannot run node"};
+  char line[1024];
+  while (fgets(line, sizeof line, p)) out += line;
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::vector<double> read_accessor(const tinygltf::Model& m, int index) {
+  const tinygltf::Accessor& a = m.accessors[index];
+  const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
+  const unsigned char* base = m.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset;
+  const int comps = tinygltf::GetNumComponentsInType(a.type);
+  const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+  const int stride = v.byteStride ? int(v.byteStride) : comps * size;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < a.count; ++i)
+    for (int c = 0; c < comps; ++c) {
+      const unsigned char* p = base + i * stride + c * size;
+      double x = 0;
+      switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); x = f; break; }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t s; std::memcpy(&s, p, 2); x = a.normalized ? std::max(s / 32767.0, -1.0) : s; break; }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t s; std::memcpy(&s, p, 1); x = a.normalized ? std::max(s / 127.0, -1.0) : s; break; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t s; std::memcpy(&s, p, 2); x = s; break; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t s; std::memcpy(&s, p, 4); x = s; break; }
+        default: FAIL("unexpected component type");
+      }
+      out.push_back(x);
+    }
+  return out;
+}
+
+struct Loaded {
+  std::vector<double> positions;  // world
+  std::vector<std::uint32_t> triangles;
+  std::vector<double> balls;
+};
+
+// Positions and triangles of the file's primitive, in world coordinates.
+Loaded load(const std::string& file, bool binary, Encoding encoding, std::string& error) {
+  tinygltf::TinyGLTF reader;
+  tinygltf::Model model;
+  std::string warn;
+  const bool ok = binary ? reader.LoadBinaryFromFile(&model, &error, &warn, file)
+                         : reader.LoadASCIIFromFile(&model, &error, &warn, file);
+  Loaded out;
+  if (!ok) return out;
+  REQUIRE(model.nodes.size() == 1);
+  const tinygltf::Node& node = model.nodes[0];
+  const std::vector<double> t = node.translation.empty() ? std::vector<double>{0, 0, 0} : node.translation;
+  const double s = node.scale.empty() ? 1.0 : node.scale[0];
+  const tinygltf::Primitive& prim = model.meshes.at(0).primitives.at(0);
+  std::vector<double> local;
+  if (encoding == Encoding::Draco) {
+    const auto& ext = prim.extensions.at("KHR_draco_mesh_compression");
+    const int view = ext.Get("bufferView").GetNumberAsInt();
+    const tinygltf::BufferView& v = model.bufferViews[view];
+    draco::DecoderBuffer in;
+    in.Init(reinterpret_cast<const char*>(model.buffers[v.buffer].data.data() + v.byteOffset), v.byteLength);
+    draco::Decoder decoder;
+    auto decoded = decoder.DecodeMeshFromBuffer(&in);
+    REQUIRE(decoded.ok());
+    const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+    const int pos_id = ext.Get("attributes").Get("POSITION").GetNumberAsInt();
+    const draco::PointAttribute* pos = mesh->GetAttributeByUniqueId(pos_id);
+    REQUIRE(pos != nullptr);
+    for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+      float xyz[3];
+      pos->GetMappedValue(p, xyz);
+      local.insert(local.end(), {xyz[0], xyz[1], xyz[2]});
+    }
+    for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) out.triangles.push_back(mesh->face(f)[k].value());
+    CHECK(model.accessors[prim.attributes.at("POSITION")].count == mesh->num_points());
+    CHECK(model.accessors[prim.indices].count == 3 * mesh->num_faces());
+    if (ext.Get("attributes").Has("_BALL")) {
+      const draco::PointAttribute* ball =
+          mesh->GetAttributeByUniqueId(ext.Get("attributes").Get("_BALL").GetNumberAsInt());
+      REQUIRE(ball != nullptr);
+      for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+        float b;
+        ball->ConvertValue<float>(ball->mapped_index(p), 1, &b);
+        out.balls.push_back(b);
+      }
+    }
+  } else {
+    local = read_accessor(model, prim.attributes.at("POSITION"));
+    for (const double i : read_accessor(model, prim.indices)) out.triangles.push_back(std::uint32_t(i));
+    if (prim.attributes.count("_BALL")) out.balls = read_accessor(model, prim.attributes.at("_BALL"));
+  }
+  for (std::size_t i = 0; i < local.size(); ++i) out.positions.push_back(t[i % 3] + s * local[i]);
+  return out;
+}
+
+double volume_of(const std::vector<double>& positions, const std::vector<std::uint32_t>& triangles) {
+  Mesh m;
+  m.positions = positions;
+  m.triangles = triangles;
+  return mesh_signed_volume(m);
+}
+
+std::size_t file_size(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? std::size_t(st.st_size) : 0;
+}
+
+}  // namespace
+
+TEST_CASE("every glTF variant passes the Khronos validator and reads back within its bound", "[exporters][gltf]") {
+  const std::string dir = temp_dir();
+  struct Variant {
+    Encoding encoding;
+    NormalMode normals;
+    bool binary, ball;
+  };
+  const std::vector<Variant> variants = {
+      {Encoding::Float, NormalMode::Exact, true, false},      {Encoding::Float, NormalMode::Exact, false, true},
+      {Encoding::Float, NormalMode::Smooth, true, true},      {Encoding::Float, NormalMode::None, false, false},
+      {Encoding::Quantized, NormalMode::Exact, true, true},   {Encoding::Quantized, NormalMode::Smooth, false, false},
+      {Encoding::Quantized, NormalMode::None, true, false},   {Encoding::Draco, NormalMode::Exact, true, true},
+      {Encoding::Draco, NormalMode::Smooth, false, false},    {Encoding::Draco, NormalMode::None, true, true},
+  };
+  const char* enc_name[] = {"float", "quantized", "draco"};
+  const char* nrm_name[] = {"exact", "smooth", "none"};
+  int n = 0;
+  for (const Built& b : meshes()) {
+    const double original_volume = mesh_signed_volume(b.mesh);
+    for (const Variant& v : variants) {
+      exporters::GltfOptions o;
+      o.encoding = v.encoding;
+      o.normals = v.normals;
+      o.binary = v.binary;
+      o.ball_attribute = v.ball;
+      o.ball_count = b.stats.balls;
+      o.mode = "tolerance";
+      o.tolerance = b.stats.tolerance_used;
+      o.max_position_error = 0.1 * b.stats.tolerance_used;
+      const std::string file = dir + "/m" + std::to_string(n++) + (v.binary ? ".glb" : ".gltf");
+      INFO(b.name << ": " << enc_name[int(v.encoding)] << ", normals " << nrm_name[int(v.normals)]
+                  << (v.binary ? ", glb" : ", gltf+bin") << (v.ball ? ", _BALL" : "") << " -> " << file);
+      exporters::GltfReport report;
+      const Status s = exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report);
+      INFO(s.message);
+      REQUIRE(s.ok());
+      CHECK(report.triangles == b.mesh.triangle_count());
+      CHECK(report.position_error_bound <= o.max_position_error);
+
+      const auto [code, text] = validate(file);
+      INFO(text);
+      CHECK(code == 0);
+      CHECK(text.rfind("errors 0 warnings 0", 0) == 0);
+
+      std::string error;
+      const Loaded l = load(file, v.binary, v.encoding, error);
+      INFO(error);
+      REQUIRE(error.empty());
+      CHECK(l.triangles.size() == b.mesh.triangles.size());
+      const double bound = report.position_error_bound * (1 + 1e-6) + 1e-12;
+      if (v.encoding != Encoding::Draco) {
+        // Stored triangles are the mesh's, in order: compare corner by corner.
+        double worst = 0;
+        for (std::size_t c = 0; c < l.triangles.size(); ++c) {
+          const std::uint32_t a = l.triangles[c], m = b.mesh.triangles[c];
+          double d2 = 0;
+          for (int k = 0; k < 3; ++k) d2 += std::pow(l.positions[3 * a + k] - b.mesh.positions[3 * m + k], 2);
+          worst = std::max(worst, std::sqrt(d2));
+        }
+        CHECK(worst <= bound);
+      } else {
+        // Draco reorders: every decoded point must lie within the bound of a mesh vertex.
+        std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+        const double cell = std::max(bound, 1e-9) * 2;
+        auto key = [&](const double* p) {
+          return std::array<long, 3>{long(std::floor(p[0] / cell)), long(std::floor(p[1] / cell)), long(std::floor(p[2] / cell))};
+        };
+        for (std::uint32_t i = 0; i < b.mesh.vertex_count(); ++i) grid[key(&b.mesh.positions[3 * i])].push_back(i);
+        double worst = 0;
+        for (std::size_t p = 0; p < l.positions.size(); p += 3) {
+          const auto k = key(&l.positions[p]);
+          double best = HUGE_VAL;
+          for (long dx = -1; dx <= 1; ++dx)
+            for (long dy = -1; dy <= 1; ++dy)
+              for (long dz = -1; dz <= 1; ++dz) {
+                const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+                if (it == grid.end()) continue;
+                for (const std::uint32_t i : it->second) {
+                  double d2 = 0;
+                  for (int c = 0; c < 3; ++c) d2 += std::pow(l.positions[p + c] - b.mesh.positions[3 * i + c], 2);
+                  best = std::min(best, std::sqrt(d2));
+                }
+              }
+          worst = std::max(worst, best);
+        }
+        CHECK(worst <= bound);
+      }
+      // Volume and orientation survive: positive, and within the bound times the area.
+      const double volume = volume_of(l.positions, l.triangles);
+      CHECK(volume > 0);
+      CHECK(std::abs(volume - original_volume) <= 1e-3 * original_volume);
+      if (v.ball) {
+        REQUIRE(l.balls.size() == l.positions.size() / 3);
+        for (const double ball : l.balls) CHECK(ball < double(b.stats.balls));
+      }
+    }
+  }
+}
+
+TEST_CASE("glTF output is deterministic", "[exporters][gltf][determinism]") {
+  const Built& b = meshes()[0];
+  const std::string dir = temp_dir();
+  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco}) {
+    exporters::GltfOptions o;
+    o.encoding = e;
+    o.ball_attribute = true;
+    const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+    REQUIRE(exporters::write_gltf(dir + "/a.glb", b.mesh, balls, o).ok());
+    REQUIRE(exporters::write_gltf(dir + "/b.glb", b.mesh, balls, o).ok());
+    std::ifstream fa(dir + "/a.glb", std::ios::binary), fb(dir + "/b.glb", std::ios::binary);
+    std::stringstream sa, sb;
+    sa << fa.rdbuf();
+    sb << fb.rdbuf();
+    CHECK(sa.str() == sb.str());
+    CHECK(!sa.str().empty());
+  }
+}
+
+TEST_CASE("glTF output to an unwritable place fails and leaves the old file", "[exporters][gltf][atomic]") {
+  const Built& b = meshes()[1];
+  const std::string dir = temp_dir();
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  const Status missing = exporters::write_gltf(dir + "/no/such/dir/x.glb", b.mesh, balls, {});
+  CHECK(missing.code == StatusCode::IoError);
+  exporters::GltfOptions text;
+  text.binary = false;
+  CHECK(exporters::write_gltf(dir + "/no/such/dir/x.gltf", b.mesh, balls, text).code == StatusCode::IoError);
+  const std::string existing = dir + "/old.glb";
+  { std::ofstream(existing) << "old"; }
+  CHECK(exporters::write_gltf(existing + "/x.glb", b.mesh, balls, {}).code == StatusCode::IoError);
+  std::ifstream in(existing);
+  std::string content;
+  in >> content;
+  CHECK(content == "old");
+  // Sizes as reported.
+  exporters::GltfReport report;
+  REQUIRE(exporters::write_gltf(dir + "/t.gltf", b.mesh, balls, text, &report).ok());
+  CHECK(report.bytes == file_size(dir + "/t.gltf") + file_size(dir + "/t.bin"));
+}
+
+TEST_CASE("write_gltf rejects bad options and meshes", "[exporters][gltf][invalid]") {
+  const Built& b = meshes()[1];
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  exporters::GltfOptions o;
+  o.draco_speed = 11;
+  CHECK(exporters::write_gltf("/tmp/x.glb", b.mesh, balls, o).code == StatusCode::InvalidArgument);
+  CHECK(exporters::write_gltf("/tmp/x.glb", Mesh{}, balls, {}).code == StatusCode::InvalidArgument);
+  // Sphere normals need the balls.
+  CHECK(exporters::write_gltf("/tmp/x.glb", b.mesh, BallsView{}, {}).code == StatusCode::InvalidArgument);
+}
