@@ -3,3 +3,7 @@
 add_executable(bench_build bench_build.cpp)
 target_link_libraries(bench_build PRIVATE ballmesh::runtime)
 ballmesh_set_warnings(bench_build)
+
+add_executable(bench_gltf bench_gltf.cpp)
+target_link_libraries(bench_gltf PRIVATE ballmesh::runtime ballmesh::importers ballmesh::exporters)
+ballmesh_set_warnings(bench_gltf)

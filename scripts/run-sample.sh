@@ -5,4 +5,4 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bash "$here/scripts/build.sh"
 mkdir -p "$here/out"
-"$here/build/samples/ballmesh/ballmesh" convert "$here/samples/data/ubiquitin.xyzr" "$here/out/ubiquitin.ply"
+"$here/build/samples/ballmesh/ballmesh" convert "$here/samples/data/ubiquitin.xyzr" "$here/out/ubiquitin.glb"

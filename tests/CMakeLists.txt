@@ -20,11 +20,11 @@ target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Ca
 target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_io)
 
-add_subdirectory(cli)
 
 # glTF: validated with the Khronos validator (npm, installed into build/npm by
 # scripts/install-npm.sh; a missing validator fails these tests, it does not skip them).
 find_program(BALLMESH_NODE_EXECUTABLE node REQUIRED)
+add_subdirectory(cli)
 add_executable(test_gltf main.cpp gltf/test_gltf.cpp gltf/tinygltf_with_draco.cpp)
 target_link_libraries(test_gltf PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
   TinyGLTF::TinyGLTF draco::draco Catch2::Catch2)

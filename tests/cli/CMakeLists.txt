@@ -51,3 +51,16 @@ add_test(NAME "cli convert leaves no output when the input is bad"
 
 add_test(NAME "cli convert exits 4 when the output cannot be written"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/no-such-dir/x.ply; test $? -eq 4")
+
+foreach(variant "default" "--quantize" "--draco;--ball-attribute" "--normals;smooth" "--normals;none;--quantize")
+  string(REPLACE ";" " " label "${variant}")
+  string(MAKE_C_IDENTIFIER "${label}" id)
+  add_test(NAME "cli convert writes a valid GLB (${label})"
+    COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/cli-${id}.glb $<$<NOT:$<STREQUAL:${variant},default>>:${label}> && ${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm ${out}/cli-${id}.glb")
+  set_tests_properties("cli convert writes a valid GLB (${label})" PROPERTIES
+    PASS_REGULAR_EXPRESSION "errors 0 warnings 0")
+endforeach()
+
+add_test(NAME "cli convert writes .gltf with its .bin"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/cli.gltf && test -s ${out}/cli.bin && ${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm ${out}/cli.gltf")
+set_tests_properties("cli convert writes .gltf with its .bin" PROPERTIES PASS_REGULAR_EXPRESSION "errors 0 warnings 0")
