@@ -17,7 +17,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/exporters/ply.h>
-#include <ballmesh/importers/xyzr.h>
+#include <ballmesh/importers/import.h>
 
 namespace {
 
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   ballmesh::Balls sample;
-  if (!ballmesh::importers::read_xyzr_file(argv[1], sample).ok()) {
+  if (!ballmesh::importers::import_balls_file(argv[1], {}, sample).ok()) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
     return 1;
   }

@@ -1,7 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-add_library(ballmesh_importers src/xyzr/xyzr.cpp)
+set(ballmesh_importer_sources
+  src/import.cpp src/common/text.cpp src/xyzr/xyzr.cpp src/csv/csv.cpp src/pqr/pqr.cpp
+  src/pdb/pdb.cpp src/pdb/bondi_radii.cpp src/sph/sphere_tree.cpp src/sph/sofa_sph.cpp
+  src/ma/medial_axis.cpp src/gltf/gltf_spheres.cpp src/json/json_balls.cpp)
+add_library(ballmesh_importers ${ballmesh_importer_sources})
 add_library(ballmesh::importers ALIAS ballmesh_importers)
-target_include_directories(ballmesh_importers PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(ballmesh_importers PUBLIC ballmesh::runtime)
+target_include_directories(ballmesh_importers
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ballmesh_importers PUBLIC ballmesh::runtime PRIVATE TinyGLTF::TinyGLTF glm::glm)
 ballmesh_set_warnings(ballmesh_importers)

@@ -11,7 +11,10 @@
 namespace ballmesh::detail {
 namespace {
 
-constexpr int kMaxResampling = 8;
+// Rounds of finer arc sampling before a patch is given up on. Rounds touch only the arcs
+// whose chords crossed (near-tangent arcs need many), so they are cheap.
+constexpr int kMaxResampling = 24;
+constexpr std::uint32_t kMaxArcSegments = 1u << 20;
 
 // The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
 // (that cap's centre is covered by the neighbour, and deepest inside it).
@@ -126,6 +129,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   std::vector<std::uint32_t> pending;
   std::vector<std::uint8_t> redo;
   std::vector<std::uint32_t> failed;
+  std::vector<std::uint32_t> refine;  // arcs to sample finer after this round
   std::vector<Ball> neighbours;
   std::vector<std::uint32_t> components(s.balls.size(), 0);
   for (int round = 0;; ++round) {
@@ -136,6 +140,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;
     }
     failed.clear();
+    refine.clear();
     std::size_t done = 0;
     for (const std::uint32_t k : pending) {
       if (!progress.report("patches", done++, pending.size()))
@@ -165,6 +170,25 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       if (result.needs_finer_arcs) {
         s.triangles.resize(before);
         failed.push_back(k);
+        // Which arcs: those holding a crossing chord, else all of the ball's.
+        std::vector<std::uint32_t> arcs_to_refine;
+        for (const auto& chord : result.bad_chords)
+          for (const std::uint32_t a : bl.arcs) {
+            const auto& pts = s.arc_points[a];
+            bool found = false;
+            for (std::size_t p = 0; p + 1 < pts.size() && !found; ++p)
+              found = (pts[p] == chord.first && pts[p + 1] == chord.second) ||
+                      (pts[p] == chord.second && pts[p + 1] == chord.first);
+            // A full circle closes on itself.
+            if (!found && complex.arcs[a].start < 0 && pts.size() > 1)
+              found = (pts.back() == chord.first && pts.front() == chord.second) ||
+                      (pts.back() == chord.second && pts.front() == chord.first);
+            if (found) arcs_to_refine.push_back(a);
+          }
+        if (arcs_to_refine.empty()) arcs_to_refine = bl.arcs;
+        std::sort(arcs_to_refine.begin(), arcs_to_refine.end());
+        arcs_to_refine.erase(std::unique(arcs_to_refine.begin(), arcs_to_refine.end()), arcs_to_refine.end());
+        refine.insert(refine.end(), arcs_to_refine.begin(), arcs_to_refine.end());
         continue;
       }
       s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
@@ -177,18 +201,23 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
                                         " still cross after resampling"};
     stats.resampled_balls += std::uint32_t(failed.size());
 
-    // Sample every arc of the failed balls finer. Their neighbours across those arcs must
-    // be tessellated again too: drop their triangles and queue them.
+    // Sample the offending arcs finer. The balls on both sides of those arcs must be
+    // tessellated again: drop their triangles and queue them.
     redo.assign(s.balls.size(), 0);
-    for (const std::uint32_t k : failed) {
-      for (const std::uint32_t a : s.loops[k].arcs) {
-        segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
-        arc_point_count += segments[a];
-        if (arc_point_count > max_points) return too_many();
-        place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
-        redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
-      }
+    std::sort(refine.begin(), refine.end());
+    refine.erase(std::unique(refine.begin(), refine.end()), refine.end());
+    for (const std::uint32_t a : refine) {
+      if (segments[a] >= kMaxArcSegments)
+        return {StatusCode::Internal, "arcs of balls " + std::to_string(complex.arcs[a].i) + " and " +
+                                          std::to_string(complex.arcs[a].j) +
+                                          " still cross another arc at the finest sampling"};
+      segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
+      arc_point_count += segments[a];
+      if (arc_point_count > max_points) return too_many();
+      place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
+      redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
     }
+    for (const std::uint32_t k : failed) redo[s.loops[k].ball] = 1;
     std::size_t w = 0;
     for (std::size_t t = 0; t < s.triangle_ball.size(); ++t) {
       if (redo[s.triangle_ball[t]]) continue;

@@ -8,7 +8,7 @@
 
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
-#include <ballmesh/importers/xyzr.h>
+#include <ballmesh/importers/import.h>
 
 namespace ballmesh::cli {
 namespace {
@@ -34,7 +34,7 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
   }
   Balls balls;
   importers::ImportReport report;
-  if (Status st = importers::read_xyzr_file(s.input, balls, &report); !st.ok()) {
+  if (Status st = importers::import_balls_file(s.input, s.import, balls, &report); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";
     return kExitInput;
   }
@@ -70,6 +70,16 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
     return kExitOutput;
   }
   if (!s.quiet) {
+    out << "input:      " << importers::format_name(report.format) << ", " << report.balls
+        << " balls";
+    if (report.skipped) {
+      out << ", " << report.skipped << " records skipped (";
+      for (std::size_t k = 0; k < report.skip_reasons.size(); ++k)
+        out << (k ? ", " : "") << report.skip_reasons[k].second << " " << report.skip_reasons[k].first;
+      out << ")";
+    }
+    out << "\n";
+    for (const std::string& note : report.notes) out << "            " << note << "\n";
     out << "balls:      " << stats.balls << " (" << stats.hidden_balls << " hidden)\n"
         << "mode:       "
         << (s.build.mode == MeshMode::Paper ? std::string("paper")

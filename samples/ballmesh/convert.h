@@ -7,6 +7,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
+#include <ballmesh/importers/import.h>
 
 namespace ballmesh::cli {
 
@@ -20,7 +21,8 @@ enum ExitCode : int {
 };
 
 struct ConvertSettings {
-  std::string input;   // .xyzr (text x y z r)
+  std::string input;   // any format importers::import_balls_file reads
+  importers::ImportOptions import;
   std::string output;  // .glb, .gltf (+ .bin), .ply or .obj
   BuildOptions build;
   exporters::GltfOptions gltf;  // for .glb / .gltf; `binary` follows the extension

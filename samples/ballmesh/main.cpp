@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   bool paper = false;
   CLI::App* convert = app.add_subcommand("convert", "Mesh a ball file");
   convert->footer(
-      "Input: text balls, one 'x y z r' per line ('#' comments).\n"
+      "Input: xyzr, csv, pqr, pdb, sph (sphere tree), sofa-sph, ma (medial axis), gltf/glb\n"
+      "(sphere colliders) or json; detected from content and extension (--format overrides).\n"
       "Output: .glb, .gltf (+ .bin), .ply (binary; --ascii for text) or .obj.\n\n"
       "Examples:\n"
       "  ballmesh convert balls.xyzr mesh.glb\n"
@@ -29,7 +30,23 @@ int main(int argc, char** argv) {
       "  ballmesh convert balls.xyzr mesh.obj --relative-tolerance 1e-4\n"
       "  ballmesh convert balls.xyzr coarse.ply --paper\n\n"
       "Exit codes: 0 ok, 1 usage, 2 input unreadable, 3 build failed, 4 output not written.");
-  convert->add_option("input", settings.input, "balls file (.xyzr)")->required();
+  convert->add_option("input", settings.input, "balls file")->required();
+  std::string format = "auto";
+  convert->add_option("--format", format, "input format (auto, xyzr, csv, pqr, pdb, sph, sofa-sph, ma, gltf, json)")
+      ->check([](const std::string& v) {
+        ballmesh::importers::Format f;
+        return ballmesh::importers::parse_format_name(v, f) ? std::string() : "unknown format '" + v + "'";
+      });
+  convert->add_option("--sph-level", settings.import.sphere_tree.level,
+                      "sphere-tree level to read (0 = root; default the deepest)");
+  convert->add_flag("--sph-inner", settings.import.sphere_tree.inner_nodes,
+                    "also read the sphere tree's levels above --sph-level");
+  convert->add_flag("--pdb-no-hydrogens", settings.import.pdb.drop_hydrogens, "PDB: drop hydrogens");
+  bool keep_waters = false;
+  convert->add_flag("--pdb-keep-waters", keep_waters, "PDB: keep water molecules");
+  convert->add_option("--ma-spacing", settings.import.medial_axis.spacing,
+                      "medial axis: also interpolate balls along edges and faces this far apart")
+      ->check(CLI::NonNegativeNumber);
   convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj)")->required();
   auto* tol = convert->add_option("--tolerance", tolerance,
                                   "largest distance between mesh and union, in input units")
@@ -71,6 +88,8 @@ int main(int argc, char** argv) {
   if (tolerance > 0) settings.build.tolerance = tolerance;
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
+  importers::parse_format_name(format, settings.import.format);
+  settings.import.pdb.drop_waters = !keep_waters;
   settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
                           : normals == "none" ? exporters::NormalMode::None
                                               : exporters::NormalMode::Exact;

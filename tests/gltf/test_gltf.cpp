@@ -21,7 +21,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
-#include <ballmesh/importers/xyzr.h>
+#include <ballmesh/importers/import.h>
 #include <ballmesh/mesh_topology.h>
 
 #include "configurations.h"
@@ -52,7 +52,7 @@ const std::vector<Built>& meshes() {
   static const std::vector<Built> all = [] {
     std::vector<Built> m;
     Balls ubq;
-    REQUIRE(importers::read_xyzr_file(BALLMESH_SAMPLE_XYZR, ubq).ok());
+    REQUIRE(importers::import_balls_file(BALLMESH_SAMPLE_XYZR, {}, ubq).ok());
     m.push_back(build("ubiquitin", ubq.xyzr));
     m.push_back(build("ring", test::core_configurations()[8].xyzr));
     m.push_back(build("polar balls", test::polar_balls(300, 5)));

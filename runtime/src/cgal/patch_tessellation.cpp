@@ -113,6 +113,49 @@ double unit_sagitta(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 1.0 - nearest;
 }
 
+// Chords of the loops that cross another chord or pass through another boundary point, by
+// brute force with exact predicates (only run when the triangulation refused the loops).
+void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
+                          const std::vector<Vec3>& positions, const Ball& ball, const Projection& proj,
+                          PatchResult& result) {
+  result.needs_finer_arcs = true;
+  struct Chord {
+    std::uint32_t a, b;
+    K::Segment_2 s;
+  };
+  std::vector<Chord> chords;
+  for (const auto& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const std::uint32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+      chords.push_back({a, b, K::Segment_2(proj.project(glm::normalize(positions[a] - ball.c)),
+                                           proj.project(glm::normalize(positions[b] - ball.c)))});
+    }
+  std::vector<std::uint8_t> bad(chords.size(), 0);
+  for (std::size_t x = 0; x < chords.size(); ++x)
+    for (std::size_t y = x + 1; y < chords.size(); ++y) {
+      const Chord &p = chords[x], &q = chords[y];
+      const bool share = p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b;
+      bool meet;
+      if (share) {
+        // Chords from one point meet elsewhere only when they overlap.
+        meet = CGAL::collinear(p.s.source(), p.s.target(), q.s.source()) &&
+               CGAL::collinear(p.s.source(), p.s.target(), q.s.target());
+        if (meet) {
+          // Collinear: they overlap when they leave the shared point the same way.
+          const auto shared = (p.a == q.a || p.a == q.b) ? p.s.source() : p.s.target();
+          const auto pf = (shared == p.s.source()) ? p.s.target() : p.s.source();
+          const auto qf = (shared == q.s.source()) ? q.s.target() : q.s.source();
+          meet = CGAL::angle(pf, shared, qf) == CGAL::ACUTE;
+        }
+      } else {
+        meet = CGAL::do_intersect(p.s, q.s);
+      }
+      if (meet) bad[x] = bad[y] = 1;
+    }
+  for (std::size_t x = 0; x < chords.size(); ++x)
+    if (bad[x]) result.bad_chords.emplace_back(chords[x].a, chords[x].b);
+}
+
 }  // namespace
 
 Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& positions,
@@ -148,7 +191,7 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
         try {
           cdt.insert_constraint(prev, v);
         } catch (const Cdt::Intersection_of_constraints_exception&) {
-          result.needs_finer_arcs = true;
+          find_crossing_chords(*request.loops, positions, ball, proj, result);
           return Status::success();
         }
       }
@@ -157,7 +200,7 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
     try {
       cdt.insert_constraint(prev, first);
     } catch (const Cdt::Intersection_of_constraints_exception&) {
-      result.needs_finer_arcs = true;
+      find_crossing_chords(*request.loops, positions, ball, proj, result);
       return Status::success();
     }
   }
@@ -165,7 +208,7 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
   std::size_t boundary_points = 0;
   for (const auto& loop : *request.loops) boundary_points += loop.size();
   if (cdt.number_of_vertices() != boundary_points) {
-    result.needs_finer_arcs = true;
+    find_crossing_chords(*request.loops, positions, ball, proj, result);
     return Status::success();
   }
   mark_nesting(cdt);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <ballmesh/build.h>
@@ -44,6 +45,9 @@ struct PatchResult {
   // Chords of different arcs cross, or a loop has fewer than three points: sample the
   // arcs of this ball finer and try again.
   bool needs_finer_arcs = false;
+  // When known, the chords (pairs of consecutive loop points) that crossed: only their arcs
+  // need finer sampling. Empty means every arc of the ball.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bad_chords;
 };
 
 // Triangulates the region bounded by the loops (projected stereographically from the pole,

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The parsers behind import_balls(): each fills `out` and `report` or throws ParseFailure.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <ballmesh/importers/import.h>
+
+namespace ballmesh::importers::detail {
+
+struct Source {
+  std::string_view bytes;
+  const std::string& name;
+  const ImportOptions& options;
+};
+
+void parse_xyzr(const Source& src, Balls& out, ImportReport& report);
+void parse_csv(const Source& src, Balls& out, ImportReport& report);
+void parse_pqr(const Source& src, Balls& out, ImportReport& report);
+void parse_pdb(const Source& src, Balls& out, ImportReport& report);
+void parse_sphere_tree(const Source& src, Balls& out, ImportReport& report);
+void parse_sofa_sph(const Source& src, Balls& out, ImportReport& report);
+void parse_medial_axis(const Source& src, Balls& out, ImportReport& report);
+void parse_gltf_spheres(const Source& src, Balls& out, ImportReport& report);
+void parse_json_balls(const Source& src, Balls& out, ImportReport& report);
+
+}  // namespace ballmesh::importers::detail
