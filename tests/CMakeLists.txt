@@ -15,10 +15,16 @@ add_executable(test_runtime
 target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2)
 catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 
-add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp)
+add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp importers/test_importers.cpp)
 target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Catch2::Catch2)
 target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_io)
+
+# Real data: ../shared/data beside the checkout.
+add_executable(test_data main.cpp importers/test_real_data.cpp)
+target_link_libraries(test_data PRIVATE ballmesh::importers ballmesh::runtime Catch2::Catch2)
+target_compile_definitions(test_data PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+catch_discover_tests(test_data PROPERTIES TIMEOUT 900)
 
 
 # glTF: validated with the Khronos validator (npm, installed into build/npm by

@@ -27,10 +27,12 @@ std::string element_of(std::string_view line, bool hetatm) {
   // From the atom name: column 13 blank or a digit means a one-letter element in 14.
   if (line.size() < 14) return "";
   const char c13 = line[12], c14 = line[13];
-  if (c13 == ' ' || std::isdigit(static_cast<unsigned char>(c13))) return std::string(1, c14);
+  if (c13 == ' ' || std::isdigit(static_cast<unsigned char>(c13)))
+    return std::isalpha(static_cast<unsigned char>(c14)) ? std::string(1, c14) : std::string();
   // A letter in 13: a two-letter element (FE, ZN) unless it is a 4-character hydrogen name.
+  if (!std::isalpha(static_cast<unsigned char>(c13))) return "";
   if (!hetatm && (c13 == 'H' || c13 == 'D')) return std::string(1, c13);
-  return std::string{c13, c14};
+  return std::isalpha(static_cast<unsigned char>(c14)) ? std::string{c13, c14} : std::string(1, c13);
 }
 
 bool is_water(std::string_view res) {
