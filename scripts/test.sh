@@ -6,3 +6,5 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 bash "$here/scripts/build.sh"
 cd "$here/build"
 ctest --output-on-failure -j "$(nproc)" --timeout 900
+# The importers again under ASan + UBSan (clang-14), with a short run of each fuzzer.
+bash "$here/scripts/test-importers-sanitized.sh"

@@ -111,6 +111,10 @@ void parse_medial_axis(const Source& src, Balls& out, ImportReport& report) {
     const double* b = ball(f[1]);
     const double* c = ball(f[2]);
     const std::size_t m = steps_for(std::max({dist(a, b), dist(b, c), dist(c, a)}));
+    // A face's grid has about m²/2 points; refuse before looping over them.
+    if (double(m) * double(m) / 2 > double(o.max_balls))
+      throw ParseFailure{src.name + ": interpolation at spacing " + std::to_string(o.spacing) +
+                         " would exceed " + std::to_string(o.max_balls) + " balls"};
     for (std::size_t s = 1; s < m; ++s)
       for (std::size_t t = 1; s + t < m; ++t) emit(a, b, c, double(s) / double(m), double(t) / double(m));
     if (edges.empty()) {

@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The importers under AddressSanitizer + UndefinedBehaviorSanitizer, and a libFuzzer target
+# per parser. A project of its own (importers only, no CGAL), built with clang-14 by
+# scripts/test-importers-sanitized.sh:
+#   cmake -S importers/fuzz -B build-sanitize -DCMAKE_CXX_COMPILER=clang++-14 && ...
+# Its ctest runs the importer tests and every fuzzer for BALLMESH_FUZZ_SECONDS seconds.
+cmake_minimum_required(VERSION 3.20)
+project(ballmesh_importer_checks LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the sanitizer and fuzzing build needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+endif()
+set(BALLMESH_FUZZ_SECONDS 5 CACHE STRING "how long each fuzzer runs in ctest")
+
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+find_package(TinyGLTF REQUIRED)
+find_package(glm REQUIRED)
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+enable_testing()
+
+set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
+file(GLOB_RECURSE importer_sources CONFIGURE_DEPENDS ${root}/importers/src/*.cpp)
+add_library(importers_checked STATIC ${importer_sources})
+target_include_directories(importers_checked PUBLIC ${root}/importers/include ${root}/runtime/include
+  PRIVATE ${root}/importers/src)
+target_link_libraries(importers_checked PRIVATE TinyGLTF::TinyGLTF glm::glm)
+target_compile_options(importers_checked PRIVATE ${sanitize} -fsanitize=fuzzer-no-link)
+
+add_executable(test_importers_sanitized ${root}/tests/main.cpp ${root}/tests/importers/test_importers.cpp
+  ${root}/tests/io/test_xyzr.cpp)
+target_compile_definitions(test_importers_sanitized PRIVATE BALLMESH_TEST_DATA="${root}/tests/data")
+target_compile_options(test_importers_sanitized PRIVATE ${sanitize})
+target_link_options(test_importers_sanitized PRIVATE -fsanitize=address,undefined)
+target_link_libraries(test_importers_sanitized PRIVATE importers_checked TinyGLTF::TinyGLTF Catch2::Catch2)
+catch_discover_tests(test_importers_sanitized TEST_PREFIX "sanitized: ")
+
+foreach(format Xyzr Csv Pqr Pdb SphereTree SofaSph MedialAxis Gltf Json Auto)
+  string(TOLOWER ${format} name)
+  add_executable(fuzz_${name} fuzz_import.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE BALLMESH_FUZZ_FORMAT=${format})
+  target_compile_options(fuzz_${name} PRIVATE ${sanitize} -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE importers_checked TinyGLTF::TinyGLTF)
+  # Seeds: the test files; libFuzzer writes what it finds into the working corpus.
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
+  add_test(NAME "fuzz ${name} for ${BALLMESH_FUZZ_SECONDS} s"
+    COMMAND sh -c "mkdir -p ${corpus} && cp ${root}/tests/data/formats/* ${root}/tests/data/bad/* ${root}/tests/data/*.xyzr ${corpus}/ && $<TARGET_FILE:fuzz_${name}> -max_total_time=${BALLMESH_FUZZ_SECONDS} -seed=1 -rss_limit_mb=2048 -timeout=10 ${corpus}")
+endforeach()
