@@ -6,6 +6,9 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -214,4 +217,22 @@ TEST_CASE("medial axis interpolation fills edges and faces", "[importers][ma]") 
   }
   o.medial_axis.max_balls = 5;
   CHECK(importers::import_balls(text, "t.ma", o, filled).message.find("would exceed 5 balls") != std::string::npos);
+}
+
+TEST_CASE("glTF colliders read from a GLB container too", "[importers][gltf]") {
+  std::ifstream in(kData + "/formats/colliders.gltf", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string json = text.str();
+  while (json.size() % 4) json += ' ';
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::string glb = "glTF" + u32(2) + u32(std::uint32_t(12 + 8 + json.size())) +
+                          u32(std::uint32_t(json.size())) + "JSON" + json;
+  Balls balls;
+  importers::ImportReport report;
+  const Status s = importers::import_balls(glb, "colliders.glb", {}, balls, &report);
+  INFO(s.message);
+  REQUIRE(s.ok());
+  CHECK(report.format == Format::Gltf);
+  CHECK(near(balls.xyzr, {10, 2, 0, 1.0, 10, 4, 0, 1.0}));
 }
