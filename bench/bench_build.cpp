@@ -21,21 +21,11 @@
 
 #include <ballmesh/build.h>
 
+#include "random_blob.h"
+
 namespace {
 
-// Same density as the tests' blobs: 1,000 balls per cube of side 10, radii 0.5 to 1.5.
-std::vector<double> blob(std::size_t n) {
-  std::mt19937_64 rng(n);
-  const double side = 10.0 * std::cbrt(double(n) / 1000.0);
-  std::uniform_real_distribution<double> pos(0, side), rad(0.5, 1.5);
-  std::vector<double> out;
-  out.reserve(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = pos(rng), y = pos(rng), z = pos(rng);
-    out.insert(out.end(), {x, y, z, rad(rng)});
-  }
-  return out;
-}
+std::vector<double> blob(std::size_t n) { return ballmesh::test::random_blob(n, n); }
 
 struct Result {
   double median_seconds, complex_seconds, patch_seconds;

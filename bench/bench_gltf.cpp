@@ -15,23 +15,15 @@
 #include <vector>
 
 #include <ballmesh/build.h>
+
+#include "random_blob.h"
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/importers/import.h>
 
 namespace {
 
-std::vector<double> blob(std::size_t n) {
-  std::mt19937_64 rng(n);
-  const double side = 10.0 * std::cbrt(double(n) / 1000.0);
-  std::uniform_real_distribution<double> pos(0, side), rad(0.5, 1.5);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = pos(rng), y = pos(rng), z = pos(rng);
-    out.insert(out.end(), {x, y, z, rad(rng)});
-  }
-  return out;
-}
+std::vector<double> blob(std::size_t n) { return ballmesh::test::random_blob(n, n); }
 
 void run(const char* name, const std::vector<double>& xyzr, const std::string& dir) {
   using namespace ballmesh;

@@ -11,20 +11,6 @@ namespace ballmesh::test {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::vector<double> random_blob(std::size_t n, std::uint32_t seed) {
-  // Balls in a cube whose side grows with n so the density stays that of 1,000 balls in
-  // a cube of side 10: many overlaps, tunnels and voids.
-  std::mt19937_64 rng(seed);
-  const double side = 10.0 * std::cbrt(double(n) / 1000.0);
-  std::uniform_real_distribution<double> pos(0, side), rad(0.5, 1.5);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = pos(rng), y = pos(rng), z = pos(rng);
-    out.insert(out.end(), {x, y, z, rad(rng)});
-  }
-  return out;
-}
-
 std::vector<double> polar_balls(std::size_t samples, std::uint32_t seed) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Dt = CGAL::Delaunay_triangulation_3<K>;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "random_blob.h"
+
 namespace ballmesh::test {
 
 struct Configuration {
@@ -15,7 +17,6 @@ struct Configuration {
   std::uint32_t components, tunnels, voids;
 };
 
-std::vector<double> random_blob(std::size_t n, std::uint32_t seed);
 // Circumballs of the Delaunay cells of points on an ellipsoid whose centres lie inside it:
 // the seed paper's kind of input, with many spheres through each sample point.
 std::vector<double> polar_balls(std::size_t samples, std::uint32_t seed);

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Random blobs of balls, shared by the tests and the benchmarks (header only, no deps).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace ballmesh::test {
+
+// n balls in a cube whose side grows with n so that the density stays that of 1,000 balls
+// in a cube of side 10 (radii 0.5 to 1.5): many overlaps, tunnels and voids.
+inline std::vector<double> random_blob(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double side = 10.0 * std::cbrt(double(n) / 1000.0);
+  std::uniform_real_distribution<double> pos(0, side), rad(0.5, 1.5);
+  std::vector<double> out;
+  out.reserve(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = pos(rng), y = pos(rng), z = pos(rng);
+    out.insert(out.end(), {x, y, z, rad(rng)});
+  }
+  return out;
+}
+
+}  // namespace ballmesh::test
