@@ -13,12 +13,15 @@ add_library(ballmesh_runtime
   src/cgal/boundary_vertices.cpp
   src/cgal/boundary_arcs.cpp
   src/cgal/patch_tessellation.cpp
+  src/ball_grid.cpp
+  src/validation_json.cpp
+  src/embree/validate.cpp
 )
 add_library(ballmesh::runtime ALIAS ballmesh_runtime)
 set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ballmesh_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm)
+target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree)
 target_compile_definitions(ballmesh_runtime PRIVATE BALLMESH_VERSION_STRING="${PROJECT_VERSION}")
 ballmesh_set_warnings(ballmesh_runtime)

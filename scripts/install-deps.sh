@@ -18,6 +18,7 @@ packages=(
   libtinygltf-dev   # glTF JSON and GLB container
   nlohmann-json3-dev  # tinygltf's JSON library
   libdraco-dev      # KHR_draco_mesh_compression payloads
+  libembree-dev     # ray queries of the validator
   clang-14          # the importers' sanitizer and libFuzzer builds
   libclang-rt-14-dev
 )

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// validate_mesh(): checks any triangle mesh against the union of balls it should bound, with
+// Embree ray queries (DESIGN.md §7).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/build.h>
+#include <ballmesh/context.h>
+#include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh {
+
+struct ValidationOptions {
+  std::uint32_t rays = 20000;            // rays from around the bounding sphere towards the object
+  std::uint32_t parity_lines = 2000;     // random lines through the object, all crossings counted
+  std::uint32_t inside_points = 20000;   // random points in the box: mesh parity vs point-in-union
+  std::uint32_t surface_samples = 20000; // per direction of the two-sided distance
+  std::uint32_t volume_samples = 200000; // Monte Carlo points for the union's volume
+  std::uint64_t seed = 1;                // every sample follows from it: same input, same report
+  // Deviation above which the mesh fails, in input units; 0: 1e-3 of the bounding-box
+  // diagonal. [Limit: >= 0]
+  double max_error = 0;
+};
+
+struct ValidationReport {
+  double diagonal = 0;   // of the balls' bounding box
+  double threshold = 0;  // the max_error applied
+
+  // Ray agreement: first hits on mesh and union from outside.
+  std::uint64_t rays = 0, rays_hit_both = 0, rays_missed_both = 0;
+  // Rays that hit one surface but not the other farther than the threshold from it: holes,
+  // missing or extra shells. (Grazing rays within the threshold are counted apart.)
+  std::uint64_t rays_mesh_only = 0, rays_union_only = 0, rays_grazing = 0;
+  std::vector<std::array<double, 3>> one_sided_points;  // where (up to 32)
+  // Deviation of the mesh's first hit from the union's boundary, over rays that hit both.
+  double deviation_max = 0, deviation_mean = 0, deviation_rms = 0, deviation_p99 = 0;
+
+  // Watertightness.
+  std::uint64_t parity_lines = 0, parity_odd = 0;          // lines crossing the mesh an odd number of times
+  std::uint64_t inside_points = 0, inside_disagree = 0;    // mesh parity differs from point-in-union
+
+  // Two-sided distance from samples: mesh points to the union's boundary, and exposed
+  // sphere points (inside no other ball) to the mesh.
+  double mesh_to_union_max = 0, union_to_mesh_max = 0;
+
+  // Volume and area: the mesh's exact, the union's by Monte Carlo with standard errors.
+  double mesh_volume = 0, mesh_area = 0;
+  double union_volume = 0, union_volume_stderr = 0, union_area = 0, union_area_stderr = 0;
+
+  // Topology: the mesh's, and the union's (its dual complex's Betti numbers).
+  bool closed_manifold = false;
+  std::uint32_t mesh_shells = 0, mesh_genus = 0;
+  Topology union_topology;
+
+  bool passed = false;
+  std::string failures;  // why not, one clause per failed check; empty when passed
+};
+
+// Validates `mesh` (any closed or open triangle mesh) against the union of `balls`.
+// Thread safety: one Context per thread.
+[[nodiscard]] Status validate_mesh(Context& context, const BallsView& balls, const Mesh& mesh,
+                                   const ValidationOptions& options,
+                                   ValidationReport& report) noexcept;
+
+// The report as a JSON object (stable key order, for tools).
+std::string validation_report_json(const ValidationReport& report);
+
+}  // namespace ballmesh
