@@ -16,6 +16,7 @@ add_library(ballmesh_runtime
   src/ball_grid.cpp
   src/validation_json.cpp
   src/embree/validate.cpp
+  src/embree/render.cpp
 )
 add_library(ballmesh::runtime ALIAS ballmesh_runtime)
 set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime POSITION_INDEPENDENT_CODE ON)

@@ -20,8 +20,8 @@ target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Ca
 target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_io)
 
-add_executable(test_validate main.cpp validate/test_validate.cpp)
-target_link_libraries(test_validate PRIVATE ballmesh_test_support Catch2::Catch2)
+add_executable(test_validate main.cpp validate/test_validate.cpp render/test_render.cpp)
+target_link_libraries(test_validate PRIVATE ballmesh_test_support ballmesh::exporters Catch2::Catch2)
 catch_discover_tests(test_validate PROPERTIES TIMEOUT 900)
 
 # Real data: ../shared/data beside the checkout.

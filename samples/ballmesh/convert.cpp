@@ -8,6 +8,8 @@
 
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
+#include <ballmesh/exporters/png.h>
+#include <ballmesh/render.h>
 #include <ballmesh/importers/import.h>
 
 namespace ballmesh::cli {
@@ -96,6 +98,33 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
           << " stored vertices, position error <= " << gltf_report.position_error_bound << ")\n";
     out << "wrote:      " << s.output << "\n";
   }
+  return kExitOk;
+}
+
+int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
+  Balls balls;
+  if (Status st = importers::import_balls_file(s.input, {}, balls); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  Context context;
+  Mesh mesh;
+  BuildStats stats;
+  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &stats); !st.ok()) {
+    err << "ballmesh: error: " << s.input << ": " << st.message << "\n";
+    return kExitBuild;
+  }
+  Image image;
+  RenderOptions options;
+  if (Status st = render_preview(context, balls.view(), &mesh, options, image); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitBuild;
+  }
+  if (Status st = exporters::write_png(s.output, image); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitOutput;
+  }
+  out << "wrote " << s.output << " (" << image.width << "x" << image.height << ")\n";
   return kExitOk;
 }
 

@@ -34,4 +34,12 @@ struct ConvertSettings {
 // "ballmesh: error: ..." to `err`. Returns an ExitCode.
 int convert(const ConvertSettings& settings, std::ostream& out, std::ostream& err);
 
+struct RenderSettings {
+  std::string input, output;  // balls file, PNG
+  BuildOptions build;
+};
+
+// `ballmesh render`: builds the mesh and writes the three-panel preview.
+int render(const RenderSettings& settings, std::ostream& out, std::ostream& err);
+
 }  // namespace ballmesh::cli

@@ -79,6 +79,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 10));
   convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
 
+  std::string render_in, render_out;
+  bool render_paper = false;
+  CLI::App* render = app.add_subcommand("render", "Mesh a ball file and draw balls, mesh and deviation to a PNG");
+  render->footer("Example:\n  ballmesh render balls.xyzr preview.png\n\n"
+                 "Three panels: the balls, the mesh, the mesh coloured by its distance to the union.");
+  render->add_option("input", render_in, "balls file")->required();
+  render->add_option("output", render_out, "PNG file")->required();
+  render->add_flag("--paper", render_paper, "mesh in paper mode");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,5 +105,12 @@ int main(int argc, char** argv) {
   settings.gltf.encoding = draco      ? exporters::Encoding::Draco
                            : quantize ? exporters::Encoding::Quantized
                                       : exporters::Encoding::Float;
+  if (render->parsed()) {
+    cli::RenderSettings r;
+    r.input = render_in;
+    r.output = render_out;
+    if (render_paper) r.build.mode = MeshMode::Paper;
+    return cli::render(r, std::cout, std::cerr);
+  }
   return cli::convert(settings, std::cout, std::cerr);
 }

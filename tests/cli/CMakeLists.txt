@@ -64,3 +64,7 @@ endforeach()
 add_test(NAME "cli convert writes .gltf with its .bin"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/cli.gltf && test -s ${out}/cli.bin && ${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm ${out}/cli.gltf")
 set_tests_properties("cli convert writes .gltf with its .bin" PROPERTIES PASS_REGULAR_EXPRESSION "errors 0 warnings 0")
+
+add_test(NAME "cli render writes a three-panel PNG"
+  COMMAND ballmesh render ${sample} ${out}/preview.png)
+set_tests_properties("cli render writes a three-panel PNG" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*preview.png \\(1510x400\\)")
