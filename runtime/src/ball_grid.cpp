@@ -31,20 +31,25 @@ void BallGrid::cell(const Vec3& p, long out[3]) const {
 }
 
 double BallGrid::signed_distance(const Vec3& p) const {
-  double best = HUGE_VAL;
-  for_near(p, 1.01 * rmax_, [&](std::uint32_t i) {
-    best = std::min(best, glm::length(p - balls_[i].c) - balls_[i].r);
-  });
-  if (best > 0.01 * rmax_) {  // far from every ball near p: all of them
-    best = HUGE_VAL;
-    for (const Ball& b : balls_) best = std::min(best, glm::length(p - b.c) - b.r);
+  // Balls whose centres lie beyond `reach` are at least reach - rmax away: grow the search
+  // until the best found is closer than that.
+  const double span = glm::length(Vec3(double(dims_[0]), double(dims_[1]), double(dims_[2]))) * size_;
+  for (double reach = std::max(1.01 * rmax_, size_);; reach *= 2) {
+    double best = HUGE_VAL;
+    for_near(p, reach, [&](std::uint32_t i) {
+      best = std::min(best, glm::length(p - balls_[i].c) - balls_[i].r);
+    });
+    if (best <= reach - rmax_ || reach > 2 * span + glm::length(p - lo_)) {
+      if (best == HUGE_VAL)
+        for (const Ball& b : balls_) best = std::min(best, glm::length(p - b.c) - b.r);
+      return best;
+    }
   }
-  return best;
 }
 
 double BallGrid::exit_distance(const Vec3& p, const Vec3& d, double limit) const {
   std::vector<std::pair<double, double>> spans;
-  for_near(p, rmax_ + std::min(limit, 64 * size_), [&](std::uint32_t i) {
+  for_near(p, rmax_ + limit, [&](std::uint32_t i) {
     const Vec3 oc = p - balls_[i].c;
     const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - balls_[i].r * balls_[i].r;
     const double disc = b * b - c;
@@ -71,7 +76,11 @@ bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b) c
 }
 
 double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const {
-  double best = exit_distance(p, normal, HUGE_VAL);
+  // Along the normal, looked at up to a few ball diameters: still inside there means no
+  // bound from this direction.
+  const double reach = 4 * rmax_;
+  double best = exit_distance(p, normal, reach);
+  if (best >= reach) best = HUGE_VAL;
   if (ball >= balls_.size()) return best;
   const Ball& bi = balls_[ball];
   for_near(p, 1.01 * rmax_, [&](std::uint32_t j) {

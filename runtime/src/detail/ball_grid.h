@@ -19,7 +19,8 @@ class BallGrid {
   // depth in the deepest ball (a lower bound on the distance).
   double signed_distance(const Vec3& p) const;
   bool inside(const Vec3& p) const { return signed_distance(p) < 0; }
-  // How far the ray p + t·d (unit d) stays inside the union, looked at up to `limit`.
+  // How far the ray p + t·d (unit d) stays inside the union, looked at up to `limit` (finite;
+  // the result is at most `limit`).
   double exit_distance(const Vec3& p, const Vec3& d, double limit) const;
   // An upper bound on the distance from p (inside) to the boundary: along `normal`, and to
   // the exposed points of the circles where ball `ball` meets the balls containing p.
