@@ -19,6 +19,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
 #include "detail/mesh_cleanup.h"
 #include "detail/patch_stage.h"
@@ -32,7 +33,7 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-constexpr double kContactShrink = 1e-9;
+using detail::kContactShrink;
 // Boundary points closer than this fraction of their balls' radii are merged into one: the
 // clusters that many spheres through one point leave after the contact shrink.
 constexpr double kMergeDistance = 1e-5;

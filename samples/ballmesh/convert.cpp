@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <ostream>
 
 #include <ballmesh/exporters/obj.h>
@@ -25,6 +24,23 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+// Reads the balls and builds their mesh; returns kExitOk or the exit code of the failure,
+// having said why on `err`.
+int load_and_build(const std::string& input, const importers::ImportOptions& import,
+                   const BuildOptions& build, Balls& balls, importers::ImportReport& report,
+                   Mesh& mesh, BuildStats& stats, std::ostream& err) {
+  if (Status st = importers::import_balls_file(input, import, balls, &report); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  Context context;
+  if (Status st = build_mesh(context, balls.view(), build, mesh, &stats); !st.ok()) {
+    err << "ballmesh: error: " << input << ": " << st.message << "\n";
+    return kExitBuild;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
@@ -36,18 +52,9 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
   }
   Balls balls;
   importers::ImportReport report;
-  if (Status st = importers::import_balls_file(s.input, s.import, balls, &report); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
-
-  Context context;
   Mesh mesh;
   BuildStats stats;
-  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &stats); !st.ok()) {
-    err << "ballmesh: error: " << s.input << ": " << st.message << "\n";
-    return kExitBuild;
-  }
+  if (int code = load_and_build(s.input, s.import, s.build, balls, report, mesh, stats, err)) return code;
 
   Status saved;
   exporters::GltfReport gltf_report;
@@ -103,17 +110,11 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
 
 int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
   Balls balls;
-  if (Status st = importers::import_balls_file(s.input, {}, balls); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
-  Context context;
+  importers::ImportReport report;
   Mesh mesh;
   BuildStats stats;
-  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &stats); !st.ok()) {
-    err << "ballmesh: error: " << s.input << ": " << st.message << "\n";
-    return kExitBuild;
-  }
+  if (int code = load_and_build(s.input, {}, s.build, balls, report, mesh, stats, err)) return code;
+  Context context;
   Image image;
   RenderOptions options;
   if (Status st = render_preview(context, balls.view(), &mesh, options, image); !st.ok()) {

@@ -16,6 +16,7 @@
 #include <ballmesh/mesh_topology.h>
 
 #include "detail/ball_grid.h"
+#include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
 #include "detail/geometry.h"
 #include "detail/progress.h"
@@ -26,7 +27,7 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-constexpr double kContactShrink = 1e-9;  // the contact rule build_mesh applies
+using detail::kContactShrink;
 
 struct Device {
   RTCDevice device = nullptr;
