@@ -39,4 +39,32 @@ if(BALLMESH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# Install and export: find_package(ballmesh) for engine tools.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(ballmesh_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(ballmesh_importers PROPERTIES EXPORT_NAME importers)
+set_target_properties(ballmesh_exporters PROPERTIES EXPORT_NAME exporters)
+set(ballmesh_installed ballmesh_runtime ballmesh_importers ballmesh_exporters)
+if(BALLMESH_BUILD_SAMPLES)
+  set_target_properties(ballmesh PROPERTIES EXPORT_NAME ballmesh)
+  list(APPEND ballmesh_installed ballmesh)
+  add_executable(ballmesh::ballmesh ALIAS ballmesh)
+endif()
+install(TARGETS ${ballmesh_installed} EXPORT ballmeshTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY runtime/include/ importers/include/ exporters/include/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(ballmesh_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ballmesh)
+install(EXPORT ballmeshTargets NAMESPACE ballmesh:: DESTINATION ${ballmesh_cmake_dir})
+configure_package_config_file(cmake/ballmeshConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfig.cmake INSTALL_DESTINATION ${ballmesh_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfigVersion.cmake cmake/ballmeshAsset.cmake
+  DESTINATION ${ballmesh_cmake_dir})
+
 message(STATUS "ballmesh ${PROJECT_VERSION}: samples=${BALLMESH_BUILD_SAMPLES} tests=${BALLMESH_BUILD_TESTS} bench=${BALLMESH_BUILD_BENCH}")

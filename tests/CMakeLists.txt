@@ -12,7 +12,8 @@ add_executable(test_runtime
   runtime/test_build_blobs.cpp
   runtime/test_build_contract.cpp
   runtime/test_mesh_topology.cpp)
-target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2)
+find_package(Threads REQUIRED)
+target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2 Threads::Threads)
 catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 
 add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp importers/test_importers.cpp)
@@ -44,3 +45,10 @@ target_compile_definitions(test_gltf PRIVATE
   BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm"
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)
+
+# find_package(ballmesh) from an installed tree, and ballmesh_add_asset() in a user project.
+add_test(NAME "installed ballmesh works with find_package and ballmesh_add_asset"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
+set_tests_properties("installed ballmesh works with find_package and ballmesh_add_asset" PROPERTIES
+  PASS_REGULAR_EXPRESSION "install, find_package and ballmesh_add_asset: ok" TIMEOUT 600)

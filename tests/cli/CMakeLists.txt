@@ -39,8 +39,8 @@ add_test(NAME "cli convert help shows examples"
 set_tests_properties("cli convert help shows examples" PROPERTIES
   PASS_REGULAR_EXPRESSION "Examples:.*ballmesh convert balls.xyzr mesh.ply")
 
-add_test(NAME "minimal sample writes a PLY" COMMAND ballmesh_minimal ${out}/minimal.ply)
-set_tests_properties("minimal sample writes a PLY" PROPERTIES
+add_test(NAME "minimal sample writes a GLB" COMMAND ballmesh_minimal ${out}/minimal.glb)
+set_tests_properties("minimal sample writes a GLB" PROPERTIES
   PASS_REGULAR_EXPRESSION "[0-9]+ vertices, [0-9]+ triangles, 3 patches")
 
 add_test(NAME "cli convert writes the same bytes twice"

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <ballmesh/build.h>
@@ -121,5 +122,27 @@ TEST_CASE("per-vertex and per-triangle balls name balls the points lie on", "[ru
                    dz = mesh.positions[3 * v + 2] - xyzr[4 * b + 2];
       CHECK(std::abs(std::sqrt(dx * dx + dy * dy + dz * dz) - xyzr[4 * b + 3]) < 1e-8);
     }
+  }
+}
+
+TEST_CASE("contexts building concurrently give the same meshes as one at a time", "[runtime][build][threads]") {
+  std::vector<std::vector<double>> inputs;
+  for (std::uint32_t k = 0; k < 4; ++k) inputs.push_back(test::random_blob(1500, 100 + k));
+  std::vector<Mesh> serial(inputs.size()), parallel(inputs.size());
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    Context c;
+    REQUIRE(build_mesh(c, BallsView::from_doubles(inputs[k].data(), 1500), {}, serial[k]).ok());
+  }
+  std::vector<std::thread> threads;
+  std::vector<int> ok(inputs.size(), 0);
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    threads.emplace_back([&, k] {
+      Context c;
+      ok[k] = build_mesh(c, BallsView::from_doubles(inputs[k].data(), 1500), {}, parallel[k]).ok();
+    });
+  for (auto& t : threads) t.join();
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    CHECK(ok[k] == 1);
+    CHECK(same(serial[k], parallel[k]));
   }
 }
