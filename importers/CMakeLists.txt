@@ -2,7 +2,8 @@
 set(ballmesh_importer_sources
   src/import.cpp src/common/text.cpp src/xyzr/xyzr.cpp src/csv/csv.cpp src/pqr/pqr.cpp
   src/pdb/pdb.cpp src/pdb/bondi_radii.cpp src/sph/sphere_tree.cpp src/sph/sofa_sph.cpp
-  src/ma/medial_axis.cpp src/gltf/gltf_spheres.cpp src/json/json_balls.cpp)
+  src/ma/medial_axis.cpp src/gltf/gltf_spheres.cpp src/json/json_balls.cpp
+  src/mesh/mesh_import.cpp)
 add_library(ballmesh_importers ${ballmesh_importer_sources})
 add_library(ballmesh::importers ALIAS ballmesh_importers)
 target_include_directories(ballmesh_importers

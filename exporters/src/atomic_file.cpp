@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "atomic_file.h"
 
+#include <ballmesh/exporters/file.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -49,3 +51,15 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
 }
 
 }  // namespace ballmesh::exporters::detail
+
+namespace ballmesh::exporters {
+
+Status write_file(const std::string& path, std::string_view bytes) noexcept {
+  try {
+    return detail::write_file_atomically(path, bytes);
+  } catch (...) {
+    return {StatusCode::IoError, path + ": cannot write"};
+  }
+}
+
+}  // namespace ballmesh::exporters

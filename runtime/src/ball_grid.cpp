@@ -81,7 +81,18 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
   const double reach = 4 * rmax_;
   double best = exit_distance(p, normal, reach);
   if (best >= reach) best = HUGE_VAL;
-  if (ball >= balls_.size()) return best;
+  if (ball >= balls_.size()) {
+    // Unknown (a mesh from elsewhere): the ball whose sphere passes nearest.
+    double nearest = HUGE_VAL;
+    for_near(p, 1.01 * rmax_, [&](std::uint32_t i) {
+      const double g = std::fabs(glm::length(p - balls_[i].c) - balls_[i].r);
+      if (g < nearest) {
+        nearest = g;
+        ball = i;
+      }
+    });
+    if (ball >= balls_.size()) return best;
+  }
   const Ball& bi = balls_[ball];
   for_near(p, 1.01 * rmax_, [&](std::uint32_t j) {
     if (j == ball) return;
@@ -100,6 +111,11 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     const Vec3 q = z + (std::sqrt(rho2) / fl) * flat;
     if (!covered_except(q, ball, j)) best = std::min(best, glm::length(p - q));
   });
+  if (best == HUGE_VAL) {
+    // No bound near: look farther along the normal, then the other way.
+    const double far = 64 * rmax_;
+    best = std::min(exit_distance(p, normal, far), exit_distance(p, -normal, far));
+  }
   return best;
 }
 

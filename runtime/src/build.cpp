@@ -181,4 +181,37 @@ Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& 
   }
 }
 
+Status union_topology(Context& context, const BallsView& balls, Topology& out,
+                      std::uint32_t* hidden_balls) noexcept {
+  try {
+    out = Topology{};
+    if (Status v = validate_balls(balls); !v.ok()) return v;
+    std::vector<Ball> working(balls.count);
+    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (std::size_t i = 0; i < balls.count; ++i) {
+      double b[4];
+      read_ball(balls, i, b);
+      working[i] = {Vec3(b[0], b[1], b[2]), b[3]};
+      lo = glm::min(lo, working[i].c - b[3]);
+      hi = glm::max(hi, working[i].c + b[3]);
+    }
+    // The same working frame as build_mesh, so degenerate inputs classify the same way.
+    const Vec3 origin = 0.5 * (lo + hi);
+    for (Ball& b : working) {
+      b.c -= origin;
+      b.r *= 1.0 - kContactShrink;
+    }
+    detail::Progress progress(context.hooks());
+    detail::DualComplex complex;
+    if (Status s = detail::compute_dual_complex(working, progress, complex); !s.ok()) return s;
+    out = complex.topology;
+    if (hidden_balls) *hidden_balls = complex.hidden_balls;
+    return Status::success();
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, "out of memory"};
+  } catch (...) {
+    return {StatusCode::Internal, "unexpected error"};
+  }
+}
+
 }  // namespace ballmesh

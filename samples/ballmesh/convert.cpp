@@ -1,15 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// The ballmesh tool's commands: convert (one file or a folder), validate, render, info.
 #include "convert.h"
 
-#include <algorithm>
-#include <cctype>
-#include <ostream>
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <ballmesh/exporters/file.h>
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/png.h>
+#include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/render.h>
-#include <ballmesh/importers/import.h>
+#include <ballmesh/validate.h>
 
 namespace ballmesh::cli {
 namespace {
@@ -19,105 +33,286 @@ std::string lower_extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
-// Reads the balls and builds their mesh; returns kExitOk or the exit code of the failure,
-// having said why on `err`.
-int load_and_build(const std::string& input, const importers::ImportOptions& import,
-                   const BuildOptions& build, Balls& balls, importers::ImportReport& report,
-                   Mesh& mesh, BuildStats& stats, std::ostream& err) {
-  if (Status st = importers::import_balls_file(input, import, balls, &report); !st.ok()) {
+bool is_directory(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+  }
+  return o + "\"";
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// A one-line progress bar on stderr (only used when stderr is a terminal).
+bool progress_bar(void*, const char* stage, double fraction) {
+  std::fprintf(stderr, "\r%-14s [%-30s] %3d%%", stage, std::string(std::size_t(fraction * 30), '#').c_str(),
+               int(fraction * 100));
+  std::fflush(stderr);
+  return true;
+}
+
+// Reads the balls and applies --up and --scale.
+int load(const std::string& input, const ConvertSettings& s, Balls& balls, importers::ImportReport& report,
+         std::ostream& err) {
+  if (Status st = importers::import_balls_file(input, s.import, balls, &report); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";
     return kExitInput;
   }
-  Context context;
-  if (Status st = build_mesh(context, balls.view(), build, mesh, &stats); !st.ok()) {
-    err << "ballmesh: error: " << input << ": " << st.message << "\n";
-    return kExitBuild;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    double* b = &balls.xyzr[4 * i];
+    if (s.up == "z") {  // Z-up to glTF's Y-up: (x, y, z) -> (x, z, -y)
+      const double y = b[1];
+      b[1] = b[2];
+      b[2] = -y;
+    }
+    for (int k = 0; k < 4; ++k) b[k] *= s.scale;
   }
   return kExitOk;
+}
+
+struct Result {
+  int code = kExitOk;
+  importers::ImportReport report;
+  BuildStats stats;
+  std::size_t vertices = 0, triangles = 0;
+  exporters::GltfReport gltf;
+  bool validated = false;
+  ValidationReport validation;
+};
+
+// One conversion; messages go to `err`.
+Result convert_one(const std::string& input, const std::string& output, const ConvertSettings& s,
+                   std::ostream& err) {
+  Result r;
+  const std::string out_ext = lower_extension(output);
+  Balls balls;
+  if ((r.code = load(input, s, balls, r.report, err))) return r;
+  ContextHooks hooks;
+  if (s.progress) hooks.progress = progress_bar;
+  Context context(hooks);
+  Mesh mesh;
+  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &r.stats); !st.ok()) {
+    if (s.progress) std::fprintf(stderr, "\n");
+    err << "ballmesh: error: " << input << ": " << st.message << "\n";
+    r.code = kExitBuild;
+    return r;
+  }
+  r.vertices = mesh.vertex_count();
+  r.triangles = mesh.triangle_count();
+  if (s.validate) {
+    ValidationOptions vo;
+    vo.max_error = s.max_error > 0 ? s.max_error
+                   : r.stats.tolerance_used > 0 ? r.stats.tolerance_used
+                                                : 1e-3 * r.stats.diagonal;
+    if (Status st = validate_mesh(context, balls.view(), mesh, vo, r.validation); !st.ok()) {
+      err << "ballmesh: error: " << input << ": validation: " << st.message << "\n";
+      r.code = kExitBuild;
+      return r;
+    }
+    r.validated = true;
+  }
+  if (s.progress) std::fprintf(stderr, "\n");
+  Status saved;
+  if (out_ext == "glb" || out_ext == "gltf") {
+    exporters::GltfOptions g = s.gltf;
+    g.binary = out_ext == "glb";
+    g.ball_count = r.stats.balls;
+    g.mode = s.build.mode == MeshMode::Paper ? "paper" : "tolerance";
+    g.tolerance = r.stats.tolerance_used;
+    if (r.validated) g.measured_error = r.validation.deviation_max;
+    // Compression may add at most a tenth of the mesh tolerance (paper mode: 1e-4 of the
+    // diagonal) unless asked otherwise.
+    if (g.max_position_error == 0)
+      g.max_position_error = r.stats.tolerance_used > 0 ? 0.1 * r.stats.tolerance_used : 1e-4 * r.stats.diagonal;
+    saved = exporters::write_gltf(output, mesh, balls.view(), g, &r.gltf);
+  } else if (out_ext == "obj") {
+    saved = exporters::write_obj(output, mesh);
+  } else {
+    saved = exporters::write_ply(output, mesh, exporters::PlyOptions{!s.ascii_ply});
+  }
+  if (!saved.ok()) {
+    err << "ballmesh: error: " << saved.message << "\n";
+    r.code = kExitOutput;
+    return r;
+  }
+  if (r.validated && !r.validation.passed) {
+    err << "ballmesh: error: " << input << ": the mesh fails validation: " << r.validation.failures << "\n";
+    r.code = kExitInvalid;
+  }
+  return r;
+}
+
+std::string result_json(const std::string& input, const std::string& output, const Result& r) {
+  std::string o = "{\"input\": " + json_string(input) + ", \"output\": " + json_string(output);
+  o += ", \"exit_code\": " + std::to_string(r.code);
+  o += ", \"format\": " + json_string(importers::format_name(r.report.format));
+  o += ", \"balls\": " + std::to_string(r.report.balls) + ", \"skipped\": " + std::to_string(r.report.skipped);
+  o += ", \"hidden_balls\": " + std::to_string(r.stats.hidden_balls);
+  o += ", \"components\": " + std::to_string(r.stats.topology.components) + ", \"tunnels\": " +
+       std::to_string(r.stats.topology.tunnels) + ", \"voids\": " + std::to_string(r.stats.topology.voids);
+  o += ", \"patches\": " + std::to_string(r.stats.patches) + ", \"vertices\": " + std::to_string(r.vertices) +
+       ", \"triangles\": " + std::to_string(r.triangles);
+  o += ", \"tolerance\": " + num(r.stats.tolerance_used) + ", \"seconds\": " + num(r.stats.seconds_total);
+  if (r.gltf.bytes) o += ", \"bytes\": " + std::to_string(r.gltf.bytes) + ", \"position_error_bound\": " + num(r.gltf.position_error_bound);
+  if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
+  return o + "}";
+}
+
+void print_human(const Result& r, const std::string& output, const ConvertSettings& s, std::ostream& out) {
+  out << "input:      " << importers::format_name(r.report.format) << ", " << r.report.balls << " balls";
+  if (r.report.skipped) {
+    out << ", " << r.report.skipped << " records skipped (";
+    for (std::size_t k = 0; k < r.report.skip_reasons.size(); ++k)
+      out << (k ? ", " : "") << r.report.skip_reasons[k].second << " " << r.report.skip_reasons[k].first;
+    out << ")";
+  }
+  out << "\n";
+  for (const std::string& note : r.report.notes) out << "            " << note << "\n";
+  out << "balls:      " << r.stats.balls << " (" << r.stats.hidden_balls << " hidden)\n"
+      << "mode:       "
+      << (s.build.mode == MeshMode::Paper ? std::string("paper") : "tolerance " + std::to_string(r.stats.tolerance_used))
+      << "\n"
+      << "topology:   " << r.stats.topology.components << " component(s), " << r.stats.topology.tunnels
+      << " tunnel(s), " << r.stats.topology.voids << " void(s)\n"
+      << "patches:    " << r.stats.patches << "\n"
+      << "vertices:   " << r.vertices << "\n"
+      << "triangles:  " << r.triangles << "\n"
+      << "build time: " << r.stats.seconds_total << " s\n";
+  if (r.gltf.bytes)
+    out << "file bytes: " << r.gltf.bytes << " (" << r.gltf.vertices << " stored vertices, position error <= "
+        << r.gltf.position_error_bound << ")\n";
+  if (r.validated)
+    out << "validation: " << (r.validation.passed ? "passed" : "FAILED") << " (deviation max "
+        << r.validation.deviation_max << ", p99 " << r.validation.deviation_p99 << ", threshold "
+        << r.validation.threshold << ")\n";
+  out << "wrote:      " << output << "\n";
+}
+
+int convert_folder(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> files;
+  if (DIR* d = opendir(s.input.c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name[0] == '.') continue;
+      const std::string path = s.input + "/" + name;
+      if (is_directory(path)) continue;
+      // Only files whose format can be told.
+      std::ifstream in(path, std::ios::binary);
+      std::string head(4096, '\0');
+      in.read(head.data(), std::streamsize(head.size()));
+      head.resize(std::size_t(in.gcount()));
+      if (importers::detect_format(path, head) != importers::Format::Auto) files.push_back(name);
+    }
+    closedir(d);
+  } else {
+    err << "ballmesh: error: " << s.input << ": cannot read the folder\n";
+    return kExitInput;
+  }
+  std::sort(files.begin(), files.end());
+  if (!is_directory(s.output) && ::mkdir(s.output.c_str(), 0755) != 0) {
+    err << "ballmesh: error: " << s.output << ": cannot create the output folder\n";
+    return kExitOutput;
+  }
+  std::vector<Result> results(files.size());
+  std::vector<std::string> messages(files.size());
+  std::atomic<std::size_t> next{0};
+  ConvertSettings each = s;
+  each.progress = false;
+  auto work = [&]() {
+    for (std::size_t k; (k = next++) < files.size();) {
+      const std::string stem = files[k].substr(0, files[k].find_last_of('.'));
+      std::ostringstream e;
+      results[k] = convert_one(s.input + "/" + files[k], s.output + "/" + stem + "." + s.output_format, each, e);
+      messages[k] = e.str();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::max(1, s.jobs); ++j) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  int failed = 0;
+  if (s.json) out << "[";
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string stem = files[k].substr(0, files[k].find_last_of('.'));
+    const std::string output = s.output + "/" + stem + "." + s.output_format;
+    err << messages[k];
+    if (results[k].code) ++failed;
+    if (s.json) out << (k ? ",\n " : "") << result_json(s.input + "/" + files[k], output, results[k]);
+    else if (!s.quiet)
+      out << (results[k].code ? "FAILED " : "ok     ") << files[k] << " -> " << output << " ("
+          << results[k].triangles << " triangles)\n";
+  }
+  if (s.json) out << "]\n";
+  else if (!s.quiet) out << files.size() - std::size_t(failed) << " converted, " << failed << " failed\n";
+  return std::min(failed, 100);
 }
 
 }  // namespace
 
 int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
-  const std::string out_ext = lower_extension(s.output);
-  if (out_ext != "glb" && out_ext != "gltf" && out_ext != "ply" && out_ext != "obj") {
-    err << "ballmesh: error: " << s.output
-        << ": unknown output format (use .glb, .gltf, .ply or .obj)\n";
+  if (s.up != "y" && s.up != "z") {
+    err << "ballmesh: error: --up must be y or z\n";
     return kExitUsage;
   }
-  Balls balls;
-  importers::ImportReport report;
-  Mesh mesh;
-  BuildStats stats;
-  if (int code = load_and_build(s.input, s.import, s.build, balls, report, mesh, stats, err)) return code;
-
-  Status saved;
-  exporters::GltfReport gltf_report;
-  if (out_ext == "glb" || out_ext == "gltf") {
-    exporters::GltfOptions g = s.gltf;
-    g.binary = out_ext == "glb";
-    g.ball_count = stats.balls;
-    g.mode = s.build.mode == MeshMode::Paper ? "paper" : "tolerance";
-    g.tolerance = stats.tolerance_used;
-    // Compression may add at most a tenth of the mesh tolerance (paper mode: 1e-4 of the
-    // diagonal) unless asked otherwise.
-    if (g.max_position_error == 0)
-      g.max_position_error = stats.tolerance_used > 0 ? 0.1 * stats.tolerance_used : 1e-4 * stats.diagonal;
-    saved = exporters::write_gltf(s.output, mesh, balls.view(), g, &gltf_report);
-  } else if (out_ext == "obj") {
-    saved = exporters::write_obj(s.output, mesh);
-  } else {
-    saved = exporters::write_ply(s.output, mesh, exporters::PlyOptions{!s.ascii_ply});
+  if (!(s.scale > 0) || !std::isfinite(s.scale)) {
+    err << "ballmesh: error: --scale must be a finite value > 0\n";
+    return kExitUsage;
   }
-  if (!saved.ok()) {
-    err << "ballmesh: error: " << saved.message << "\n";
-    return kExitOutput;
+  if (is_directory(s.input)) return convert_folder(s, out, err);
+  const std::string out_ext = lower_extension(s.output);
+  if (out_ext != "glb" && out_ext != "gltf" && out_ext != "ply" && out_ext != "obj") {
+    err << "ballmesh: error: " << s.output << ": unknown output format (use .glb, .gltf, .ply or .obj)\n";
+    return kExitUsage;
   }
-  if (!s.quiet) {
-    out << "input:      " << importers::format_name(report.format) << ", " << report.balls
-        << " balls";
-    if (report.skipped) {
-      out << ", " << report.skipped << " records skipped (";
-      for (std::size_t k = 0; k < report.skip_reasons.size(); ++k)
-        out << (k ? ", " : "") << report.skip_reasons[k].second << " " << report.skip_reasons[k].first;
-      out << ")";
+  ConvertSettings one = s;
+  one.progress = s.progress && !s.quiet && ::isatty(2);
+  const Result r = convert_one(s.input, s.output, one, err);
+  if (r.code && r.code != kExitInvalid) return r.code;
+  if (!s.report.empty()) {
+    if (Status st = exporters::write_file(s.report, result_json(s.input, s.output, r) + "\n"); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitOutput;
     }
-    out << "\n";
-    for (const std::string& note : report.notes) out << "            " << note << "\n";
-    out << "balls:      " << stats.balls << " (" << stats.hidden_balls << " hidden)\n"
-        << "mode:       "
-        << (s.build.mode == MeshMode::Paper ? std::string("paper")
-                                            : "tolerance " + std::to_string(stats.tolerance_used))
-        << "\n"
-        << "topology:   " << stats.topology.components << " component(s), "
-        << stats.topology.tunnels << " tunnel(s), " << stats.topology.voids << " void(s)\n"
-        << "patches:    " << stats.patches << "\n"
-        << "vertices:   " << mesh.vertex_count() << "\n"
-        << "triangles:  " << mesh.triangle_count() << "\n"
-        << "build time: " << stats.seconds_total << " s\n";
-    if (gltf_report.bytes)
-      out << "file bytes: " << gltf_report.bytes << " (" << gltf_report.vertices
-          << " stored vertices, position error <= " << gltf_report.position_error_bound << ")\n";
-    out << "wrote:      " << s.output << "\n";
   }
-  return kExitOk;
+  if (s.json) out << result_json(s.input, s.output, r) << "\n";
+  else if (!s.quiet) print_human(r, s.output, s, out);
+  return r.code;
 }
 
 int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
   Balls balls;
-  importers::ImportReport report;
-  Mesh mesh;
-  BuildStats stats;
-  if (int code = load_and_build(s.input, {}, s.build, balls, report, mesh, stats, err)) return code;
+  if (Status st = importers::import_balls_file(s.input, {}, balls); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
   Context context;
+  Mesh mesh;
+  if (!s.mesh.empty()) {
+    if (Status st = importers::import_mesh_file(s.mesh, mesh); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+  } else if (Status st = build_mesh(context, balls.view(), s.build, mesh); !st.ok()) {
+    err << "ballmesh: error: " << s.input << ": " << st.message << "\n";
+    return kExitBuild;
+  }
   Image image;
-  RenderOptions options;
-  if (Status st = render_preview(context, balls.view(), &mesh, options, image); !st.ok()) {
+  if (Status st = render_preview(context, balls.view(), &mesh, RenderOptions{}, image); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";
     return kExitBuild;
   }
@@ -126,6 +321,102 @@ int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
     return kExitOutput;
   }
   out << "wrote " << s.output << " (" << image.width << "x" << image.height << ")\n";
+  return kExitOk;
+}
+
+int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
+  Balls balls;
+  if (Status st = importers::import_balls_file(s.balls, s.import, balls); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  Mesh mesh;
+  if (Status st = importers::import_mesh_file(s.mesh, mesh); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  ValidationOptions o;
+  o.max_error = s.max_error;
+  if (o.max_error == 0) {
+    // A ballmesh glTF records the tolerance it was built with.
+    std::ifstream in(s.mesh, std::ios::binary);
+    std::string head(1 << 16, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    const auto at = head.find("\"tolerance\":");
+    if (at != std::string::npos) o.max_error = std::atof(head.c_str() + at + 12);
+    if (!(o.max_error > 0) || !std::isfinite(o.max_error)) o.max_error = 0;
+  }
+  Context context;
+  ValidationReport r;
+  if (Status st = validate_mesh(context, balls.view(), mesh, o, r); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  if (s.json) {
+    out << validation_report_json(r) << "\n";
+  } else {
+    out << "mesh:        " << mesh.vertex_count() << " vertices, " << mesh.triangle_count() << " triangles, "
+        << (r.closed_manifold ? "closed manifold" : "NOT a closed manifold") << ", " << r.mesh_shells
+        << " shell(s), genus " << r.mesh_genus << "\n"
+        << "union:       " << balls.size() << " balls, " << r.union_topology.components << " component(s), "
+        << r.union_topology.tunnels << " tunnel(s), " << r.union_topology.voids << " void(s)\n"
+        << "rays:        " << r.rays << " (" << r.rays_hit_both << " hit both, " << r.rays_mesh_only
+        << " mesh only, " << r.rays_union_only << " union only, " << r.rays_grazing << " grazing)\n"
+        << "deviation:   max " << r.deviation_max << ", p99 " << r.deviation_p99 << ", RMS " << r.deviation_rms
+        << " (threshold " << r.threshold << ")\n"
+        << "distance:    mesh to union " << r.mesh_to_union_max << ", union to mesh " << r.union_to_mesh_max << "\n"
+        << "parity:      " << r.parity_odd << " of " << r.parity_lines << " lines odd; " << r.inside_disagree
+        << " of " << r.inside_points << " points disagree\n"
+        << "volume:      mesh " << r.mesh_volume << ", union " << r.union_volume << " +- " << r.union_volume_stderr << "\n"
+        << "area:        mesh " << r.mesh_area << ", union " << r.union_area << " +- " << r.union_area_stderr << "\n"
+        << "result:      " << (r.passed ? "passed" : "FAILED: " + r.failures) << "\n";
+  }
+  return r.passed ? kExitOk : kExitInvalid;
+}
+
+int info(const InfoSettings& s, std::ostream& out, std::ostream& err) {
+  Balls balls;
+  importers::ImportReport report;
+  if (Status st = importers::import_balls_file(s.balls, s.import, balls, &report); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double rmin = HUGE_VAL, rmax = 0, rsum = 0;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    const double* b = &balls.xyzr[4 * i];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], b[k] - b[3]);
+      hi[k] = std::max(hi[k], b[k] + b[3]);
+    }
+    rmin = std::min(rmin, b[3]);
+    rmax = std::max(rmax, b[3]);
+    rsum += b[3];
+  }
+  Context context;
+  Topology t;
+  std::uint32_t hidden = 0;
+  if (Status st = union_topology(context, balls.view(), t, &hidden); !st.ok()) {
+    err << "ballmesh: error: " << s.balls << ": " << st.message << "\n";
+    return kExitBuild;
+  }
+  const double mean = rsum / double(balls.size());
+  if (s.json) {
+    out << "{\"file\": " << json_string(s.balls) << ", \"format\": " << json_string(importers::format_name(report.format))
+        << ", \"balls\": " << balls.size() << ", \"skipped\": " << report.skipped << ", \"hidden\": " << hidden
+        << ", \"bounds\": [[" << num(lo[0]) << ", " << num(lo[1]) << ", " << num(lo[2]) << "], [" << num(hi[0]) << ", "
+        << num(hi[1]) << ", " << num(hi[2]) << "]], \"radius_min\": " << num(rmin) << ", \"radius_max\": " << num(rmax)
+        << ", \"radius_mean\": " << num(mean) << ", \"components\": " << t.components << ", \"tunnels\": " << t.tunnels
+        << ", \"voids\": " << t.voids << "}\n";
+  } else {
+    out << "file:       " << s.balls << " (" << importers::format_name(report.format) << ")\n"
+        << "balls:      " << balls.size() << " (" << hidden << " hidden, " << report.skipped << " records skipped)\n"
+        << "bounds:     [" << lo[0] << ", " << lo[1] << ", " << lo[2] << "] to [" << hi[0] << ", " << hi[1] << ", "
+        << hi[2] << "]\n"
+        << "radii:      " << rmin << " to " << rmax << ", mean " << mean << "\n"
+        << "union:      " << t.components << " component(s), " << t.voids << " void(s), " << t.tunnels
+        << " tunnel(s)\n";
+  }
   return kExitOk;
 }
 

@@ -18,7 +18,10 @@ enum ExitCode : int {
   kExitInput = 2,    // the input could not be read or parsed
   kExitBuild = 3,    // the mesh could not be built
   kExitOutput = 4,   // the output could not be written
+  kExitInvalid = 5,  // the mesh failed validation
 };
+// A batch conversion exits with the number of files that failed (at most 100); 0 when all
+// succeeded.
 
 struct ConvertSettings {
   std::string input;   // any format importers::import_balls_file reads
@@ -28,6 +31,15 @@ struct ConvertSettings {
   exporters::GltfOptions gltf;  // for .glb / .gltf; `binary` follows the extension
   bool ascii_ply = false;
   bool quiet = false;
+  bool json = false;          // machine-readable summary on stdout
+  bool progress = false;      // a progress bar on stderr
+  std::string up = "y";       // the input's up axis: "z" turns Z-up data into glTF's Y-up
+  double scale = 1;           // multiplies coordinates and radii (e.g. to metres)
+  bool validate = false;      // run the validator; fail above max_error
+  double max_error = 0;       // 0: the tolerance the mesh was built with (paper: 1e-3 diagonal)
+  std::string report;         // write a JSON report here
+  std::string output_format = "glb";  // for a batch (OUTPUT is a folder)
+  int jobs = 1;               // batch: files converted at once
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics
@@ -36,10 +48,28 @@ int convert(const ConvertSettings& settings, std::ostream& out, std::ostream& er
 
 struct RenderSettings {
   std::string input, output;  // balls file, PNG
+  std::string mesh;           // optional mesh file; built from the balls when empty
   BuildOptions build;
 };
 
-// `ballmesh render`: builds the mesh and writes the three-panel preview.
+// `ballmesh render`: the three-panel preview of the balls and a mesh (built when not given).
 int render(const RenderSettings& settings, std::ostream& out, std::ostream& err);
+
+struct ValidateSettings {
+  std::string balls, mesh;
+  importers::ImportOptions import;
+  double max_error = 0;  // 0: the tolerance recorded in a ballmesh glTF, else 1e-3 diagonal
+  bool json = false;
+};
+// `ballmesh validate`: exits kExitInvalid when the mesh fails.
+int validate(const ValidateSettings& settings, std::ostream& out, std::ostream& err);
+
+struct InfoSettings {
+  std::string balls;
+  importers::ImportOptions import;
+  bool json = false;
+};
+// `ballmesh info`: count, bounds, radii and the union's topology.
+int info(const InfoSettings& settings, std::ostream& out, std::ostream& err);
 
 }  // namespace ballmesh::cli

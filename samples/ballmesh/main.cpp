@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The ballmesh command line tool: argument parsing only, over cli::convert().
+// The ballmesh command line tool: argument parsing only, over the commands in convert.cpp.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -8,62 +8,77 @@
 
 #include "convert.h"
 
+namespace {
+
+const char* kFormats =
+    "Ball files: xyzr, csv, pqr, pdb, sph (sphere tree), sofa-sph, ma (medial axis), gltf/glb\n"
+    "(sphere colliders) or json, detected from content and extension (--format overrides).\n";
+const char* kExitCodes =
+    "Exit codes: 0 ok, 1 usage, 2 input unreadable, 3 build failed, 4 output not written,\n"
+    "5 the mesh failed validation; a folder conversion exits with the number of failed files.\n";
+
+void add_import_options(CLI::App* cmd, ballmesh::importers::ImportOptions& o, std::string& format, bool& keep_waters) {
+  cmd->add_option("--format", format, "input format (auto, xyzr, csv, pqr, pdb, sph, sofa-sph, ma, gltf, json)")
+      ->check([](const std::string& v) {
+        ballmesh::importers::Format f;
+        return ballmesh::importers::parse_format_name(v, f) ? std::string() : "unknown format '" + v + "'";
+      });
+  cmd->add_option("--sph-level", o.sphere_tree.level, "sphere-tree level to read (0 = root; default the deepest)");
+  cmd->add_flag("--sph-inner", o.sphere_tree.inner_nodes, "also read the sphere tree's levels above --sph-level");
+  cmd->add_flag("--pdb-no-hydrogens", o.pdb.drop_hydrogens, "PDB: drop hydrogens");
+  cmd->add_flag("--pdb-keep-waters", keep_waters, "PDB: keep water molecules");
+  cmd->add_option("--ma-spacing", o.medial_axis.spacing,
+                  "medial axis: also interpolate balls along edges and faces this far apart")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void finish_import_options(ballmesh::importers::ImportOptions& o, const std::string& format, bool keep_waters) {
+  ballmesh::importers::parse_format_name(format, o.format);
+  o.pdb.drop_waters = !keep_waters;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace ballmesh;
   CLI::App app{"ballmesh: the boundary of a union of balls as a closed triangle mesh"};
   app.set_version_flag("--version", std::string(version_string()));
   app.require_subcommand(1);
+  app.footer(kExitCodes);
 
+  // convert
   cli::ConvertSettings settings;
+  std::string format = "auto";
+  bool keep_waters = false;
   double tolerance = 0, relative = 0;
   bool paper = false;
-  CLI::App* convert = app.add_subcommand("convert", "Mesh a ball file");
-  convert->footer(
-      "Input: xyzr, csv, pqr, pdb, sph (sphere tree), sofa-sph, ma (medial axis), gltf/glb\n"
-      "(sphere colliders) or json; detected from content and extension (--format overrides).\n"
-      "Output: .glb, .gltf (+ .bin), .ply (binary; --ascii for text) or .obj.\n\n"
-      "Examples:\n"
-      "  ballmesh convert balls.xyzr mesh.glb\n"
-      "  ballmesh convert balls.xyzr small.glb --draco --ball-attribute\n"
-      "  ballmesh convert balls.xyzr collision.glb --normals none --quantize\n"
-      "  ballmesh convert balls.xyzr mesh.ply\n"
-      "  ballmesh convert balls.xyzr mesh.obj --relative-tolerance 1e-4\n"
-      "  ballmesh convert balls.xyzr coarse.ply --paper\n\n"
-      "Exit codes: 0 ok, 1 usage, 2 input unreadable, 3 build failed, 4 output not written.");
-  convert->add_option("input", settings.input, "balls file")->required();
-  std::string format = "auto";
-  convert->add_option("--format", format, "input format (auto, xyzr, csv, pqr, pdb, sph, sofa-sph, ma, gltf, json)")
-      ->check([](const std::string& v) {
-        ballmesh::importers::Format f;
-        return ballmesh::importers::parse_format_name(v, f) ? std::string() : "unknown format '" + v + "'";
-      });
-  convert->add_option("--sph-level", settings.import.sphere_tree.level,
-                      "sphere-tree level to read (0 = root; default the deepest)");
-  convert->add_flag("--sph-inner", settings.import.sphere_tree.inner_nodes,
-                    "also read the sphere tree's levels above --sph-level");
-  convert->add_flag("--pdb-no-hydrogens", settings.import.pdb.drop_hydrogens, "PDB: drop hydrogens");
-  bool keep_waters = false;
-  convert->add_flag("--pdb-keep-waters", keep_waters, "PDB: keep water molecules");
-  convert->add_option("--ma-spacing", settings.import.medial_axis.spacing,
-                      "medial axis: also interpolate balls along edges and faces this far apart")
-      ->check(CLI::NonNegativeNumber);
-  convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj)")->required();
-  auto* tol = convert->add_option("--tolerance", tolerance,
-                                  "largest distance between mesh and union, in input units")
+  CLI::App* convert = app.add_subcommand("convert", "Mesh a ball file (or every ball file in a folder)");
+  convert->footer(std::string(kFormats) +
+                  "Output: .glb, .gltf (+ .bin), .ply (binary; --ascii for text) or .obj; for a folder,\n"
+                  "OUTPUT is a folder and --output-format picks the kind.\n\n"
+                  "Examples:\n"
+                  "  ballmesh convert balls.xyzr mesh.glb\n"
+                  "  ballmesh convert hero.sph hero.glb --validate --report hero.json\n"
+                  "  ballmesh convert balls.xyzr small.glb --draco --ball-attribute\n"
+                  "  ballmesh convert balls.xyzr collision.glb --normals none --quantize --up z --scale 0.01\n"
+                  "  ballmesh convert proxies/ meshes/ -j 2\n"
+                  "  ballmesh convert balls.xyzr coarse.ply --paper\n\n" +
+                  kExitCodes);
+  convert->add_option("input", settings.input, "balls file, or a folder of them")->required();
+  convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj), or a folder")->required();
+  add_import_options(convert, settings.import, format, keep_waters);
+  auto* tol = convert->add_option("--tolerance", tolerance, "largest distance between mesh and union, in input units")
                   ->check(CLI::PositiveNumber);
   auto* rel = convert->add_option("--relative-tolerance", relative,
-                                  "tolerance as a fraction of the bounding-box diagonal "
-                                  "(default 1e-3)")
+                                  "tolerance as a fraction of the bounding-box diagonal (default 1e-3)")
                   ->check(CLI::PositiveNumber);
-  auto* pap = convert->add_flag("--paper", paper,
-                                "the seed paper's coarse surface: boundary vertices only");
+  auto* pap = convert->add_flag("--paper", paper, "the seed paper's coarse surface: boundary vertices only");
   tol->excludes(rel);
   pap->excludes(tol);
   pap->excludes(rel);
   convert->add_flag("--ascii", settings.ascii_ply, "write ASCII PLY instead of binary");
   std::string normals = "exact";
-  convert->add_option("--normals", normals,
-                      "glTF normals: exact (sphere normals, sharp creases; default), smooth, none")
+  convert->add_option("--normals", normals, "glTF normals: exact (sphere normals, sharp creases; default), smooth, none")
       ->check(CLI::IsMember({"exact", "smooth", "none"}));
   bool quantize = false, draco = false;
   auto* q = convert->add_flag("--quantize", quantize, "glTF with KHR_mesh_quantization (int16 positions)");
@@ -74,19 +89,65 @@ int main(int argc, char** argv) {
   convert->add_option("--draco-bits", settings.gltf.draco_position_bits,
                       "Draco position quantization bits (default: from the tolerance)")
       ->check(CLI::Range(1, 30));
-  convert->add_option("--draco-speed", settings.gltf.draco_speed,
-                      "Draco encoder speed, 0 smallest .. 10 fastest (default 5)")
+  convert->add_option("--draco-speed", settings.gltf.draco_speed, "Draco encoder speed, 0 smallest .. 10 fastest (default 5)")
       ->check(CLI::Range(0, 10));
+  convert->add_option("--up", settings.up, "the input's up axis: y (glTF's, default) or z (turned to Y up)")
+      ->check(CLI::IsMember({"y", "z"}));
+  convert->add_option("--scale", settings.scale, "multiply coordinates and radii (e.g. 0.01 for cm to m)")
+      ->check(CLI::PositiveNumber);
+  convert->add_flag("--validate", settings.validate, "check the mesh with the Embree validator; exit 5 if it fails");
+  convert->add_option("--max-error", settings.max_error,
+                      "validation threshold in input units (default: the mesh tolerance)")
+      ->check(CLI::PositiveNumber);
+  convert->add_option("--report", settings.report, "write a JSON report of the conversion here");
+  convert->add_option("--output-format", settings.output_format, "for a folder: glb (default), gltf, ply or obj")
+      ->check(CLI::IsMember({"glb", "gltf", "ply", "obj"}));
+  convert->add_option("-j,--jobs", settings.jobs, "for a folder: files converted at once (default 1)")
+      ->check(CLI::Range(1, 256));
+  convert->add_flag("--json", settings.json, "print a JSON summary instead of text");
   convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
 
-  std::string render_in, render_out;
+  // validate
+  cli::ValidateSettings vs;
+  std::string vformat = "auto";
+  bool vkeep = false;
+  CLI::App* validate = app.add_subcommand("validate", "Check a mesh against the union of its balls");
+  validate->footer(std::string("MESH: .glb, .gltf, .obj, .ply or .off (not Draco-compressed).\n"
+                               "Fails (exit 5) on a deviation above --max-error, a one-sided ray, a parity or\n"
+                               "inside/outside disagreement, a topology mismatch, or an open or non-manifold mesh.\n\n"
+                               "Examples:\n  ballmesh validate balls.xyzr mesh.glb\n"
+                               "  ballmesh validate balls.sph mesh.obj --max-error 0.01 --json\n\n") +
+                   kExitCodes);
+  validate->add_option("balls", vs.balls, "balls file")->required();
+  validate->add_option("mesh", vs.mesh, "mesh file")->required();
+  add_import_options(validate, vs.import, vformat, vkeep);
+  validate->add_option("--max-error", vs.max_error,
+                       "threshold in input units (default: the tolerance a ballmesh glTF records, else 1e-3 of the diagonal)")
+      ->check(CLI::PositiveNumber);
+  validate->add_flag("--json", vs.json, "print the report as JSON");
+
+  // render
+  cli::RenderSettings rs;
+  std::vector<std::string> render_files;
   bool render_paper = false;
-  CLI::App* render = app.add_subcommand("render", "Mesh a ball file and draw balls, mesh and deviation to a PNG");
-  render->footer("Example:\n  ballmesh render balls.xyzr preview.png\n\n"
-                 "Three panels: the balls, the mesh, the mesh coloured by its distance to the union.");
-  render->add_option("input", render_in, "balls file")->required();
-  render->add_option("output", render_out, "PNG file")->required();
-  render->add_flag("--paper", render_paper, "mesh in paper mode");
+  CLI::App* render = app.add_subcommand("render", "Draw the balls, a mesh and its deviation to a PNG");
+  render->footer(std::string("Three panels: the balls, the mesh, the mesh coloured by its distance to the union.\n"
+                             "Without MESH the mesh is built from the balls.\n\n"
+                             "Examples:\n  ballmesh render balls.xyzr preview.png\n"
+                             "  ballmesh render balls.xyzr mesh.glb preview.png\n\n") +
+                 kExitCodes);
+  render->add_option("files", render_files, "BALLS [MESH] OUT.png")->required()->expected(2, 3);
+  render->add_flag("--paper", render_paper, "build the mesh in paper mode");
+
+  // info
+  cli::InfoSettings is;
+  std::string iformat = "auto";
+  bool ikeep = false;
+  CLI::App* info = app.add_subcommand("info", "Describe a ball file: count, bounds, radii, topology");
+  info->footer(std::string("Example:\n  ballmesh info balls.pqr\n\n") + kExitCodes);
+  info->add_option("balls", is.balls, "balls file")->required();
+  add_import_options(info, is.import, iformat, ikeep);
+  info->add_flag("--json", is.json, "print JSON");
 
   try {
     app.parse(argc, argv);
@@ -94,23 +155,31 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? cli::kExitOk : cli::kExitUsage;
   }
+  if (validate->parsed()) {
+    finish_import_options(vs.import, vformat, vkeep);
+    return cli::validate(vs, std::cout, std::cerr);
+  }
+  if (render->parsed()) {
+    rs.input = render_files.front();
+    rs.output = render_files.back();
+    if (render_files.size() == 3) rs.mesh = render_files[1];
+    if (render_paper) rs.build.mode = MeshMode::Paper;
+    return cli::render(rs, std::cout, std::cerr);
+  }
+  if (info->parsed()) {
+    finish_import_options(is.import, iformat, ikeep);
+    return cli::info(is, std::cout, std::cerr);
+  }
   if (tolerance > 0) settings.build.tolerance = tolerance;
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
-  importers::parse_format_name(format, settings.import.format);
-  settings.import.pdb.drop_waters = !keep_waters;
+  finish_import_options(settings.import, format, keep_waters);
+  settings.progress = true;  // shown only when stderr is a terminal
   settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
                           : normals == "none" ? exporters::NormalMode::None
                                               : exporters::NormalMode::Exact;
   settings.gltf.encoding = draco      ? exporters::Encoding::Draco
                            : quantize ? exporters::Encoding::Quantized
                                       : exporters::Encoding::Float;
-  if (render->parsed()) {
-    cli::RenderSettings r;
-    r.input = render_in;
-    r.output = render_out;
-    if (render_paper) r.build.mode = MeshMode::Paper;
-    return cli::render(r, std::cout, std::cerr);
-  }
   return cli::convert(settings, std::cout, std::cerr);
 }

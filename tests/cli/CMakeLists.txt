@@ -37,7 +37,7 @@ add_test(NAME "cli rejects an unknown option with exit code 1"
 add_test(NAME "cli convert help shows examples"
   COMMAND ballmesh convert --help)
 set_tests_properties("cli convert help shows examples" PROPERTIES
-  PASS_REGULAR_EXPRESSION "Examples:.*ballmesh convert balls.xyzr mesh.ply")
+  PASS_REGULAR_EXPRESSION "Examples:.*ballmesh convert balls.xyzr mesh.glb")
 
 add_test(NAME "minimal sample writes a GLB" COMMAND ballmesh_minimal ${out}/minimal.glb)
 set_tests_properties("minimal sample writes a GLB" PROPERTIES
@@ -68,3 +68,49 @@ set_tests_properties("cli convert writes .gltf with its .bin" PROPERTIES PASS_RE
 add_test(NAME "cli render writes a three-panel PNG"
   COMMAND ballmesh render ${sample} ${out}/preview.png)
 set_tests_properties("cli render writes a three-panel PNG" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*preview.png \\(1510x400\\)")
+
+# End to end on real files from ../shared/data, checked with the validator.
+set(data ${PROJECT_SOURCE_DIR}/../shared/data)
+set(bm $<TARGET_FILE:ballmesh>)
+foreach(file sph/bunny-1500.sph molecules/apbs-fkbp-1d7h-dmso-complex.pqr ma/chuyiyao-dolphin250.ma sofa-sph/floor.sph molecules/apbs-1UBQ.pdb)
+  string(MAKE_C_IDENTIFIER "${file}" id)
+  add_test(NAME "cli converts and validates ${file}"
+    COMMAND sh -c "${bm} convert ${data}/${file} ${out}/${id}.glb --validate --report ${out}/${id}.json && grep -q '\"passed\": true' ${out}/${id}.json && ${bm} validate ${data}/${file} ${out}/${id}.glb")
+  set_tests_properties("cli converts and validates ${file}" PROPERTIES PASS_REGULAR_EXPRESSION "result: +passed")
+endforeach()
+
+add_test(NAME "cli validate reads OBJ, PLY and .gltf meshes"
+  COMMAND sh -c "for f in v.obj v.ply v.gltf; do ${bm} convert -q ${sample} ${out}/$f && ${bm} validate ${sample} ${out}/$f | grep -q 'result: *passed' || exit 1; done; echo all-valid")
+set_tests_properties("cli validate reads OBJ, PLY and .gltf meshes" PROPERTIES PASS_REGULAR_EXPRESSION "all-valid")
+
+add_test(NAME "cli validate fails with exit code 5 on the wrong mesh"
+  COMMAND sh -c "${bm} convert -q ${data}/sph/bunny-1500.sph ${out}/bunny.glb && ${bm} validate ${sample} ${out}/bunny.glb; test $? -eq 5")
+
+add_test(NAME "cli validate reads a foreign mesh and reports its topology"
+  COMMAND ${bm} validate ${data}/ma/chuyiyao-dolphin250.ma ${data}/ma/chuyiyao-dolphin.off)
+set_tests_properties("cli validate reads a foreign mesh and reports its topology" PROPERTIES
+  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, 30196 triangles, closed manifold" WILL_FAIL FALSE)
+
+add_test(NAME "cli converts a folder, reports the broken file and exits with the failure count"
+  COMMAND sh -c "rm -rf ${out}/batch-in ${out}/batch-out && mkdir -p ${out}/batch-in && cp ${data}/sph/cup.sph ${data}/sofa-sph/liver.sph ${out}/batch-in/ && cp ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/batch-in/broken.xyzr && ${bm} convert ${out}/batch-in ${out}/batch-out -j 2; code=$?; test -s ${out}/batch-out/cup.glb && test -s ${out}/batch-out/liver.glb && test ! -e ${out}/batch-out/broken.glb && test $code -eq 1 && echo batch-ok")
+set_tests_properties("cli converts a folder, reports the broken file and exits with the failure count" PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 converted, 1 failed.*batch-ok")
+
+add_test(NAME "cli info describes a ball file"
+  COMMAND ${bm} info ${data}/molecules/apbs-ubq.pqr)
+set_tests_properties("cli info describes a ball file" PROPERTIES
+  PASS_REGULAR_EXPRESSION "balls: +1231 .*union: +1 component\\(s\\), 3 void\\(s\\), 187 tunnel\\(s\\)")
+
+add_test(NAME "cli info and convert speak JSON"
+  COMMAND sh -c "${bm} info --json ${sample} && ${bm} convert --json ${sample} ${out}/j.glb")
+set_tests_properties("cli info and convert speak JSON" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"tunnels\": 187.*\"triangles\": [0-9]+")
+
+add_test(NAME "cli convert turns Z-up data to Y-up and scales it"
+  COMMAND sh -c "printf '0 0 5 1\\n' > ${out}/zup.xyzr && ${bm} convert --json --up z --scale 0.5 ${out}/zup.xyzr ${out}/zup.glb && ${bm} info --json ${out}/zup.xyzr")
+set_tests_properties("cli convert turns Z-up data to Y-up and scales it" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"tolerance\": 0.00173")
+
+add_test(NAME "cli render draws a given mesh"
+  COMMAND sh -c "${bm} convert -q ${sample} ${out}/r.glb && ${bm} render ${sample} ${out}/r.glb ${out}/r.png")
+set_tests_properties("cli render draws a given mesh" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*r.png \\(1510x400\\)")

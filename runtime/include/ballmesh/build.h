@@ -76,4 +76,9 @@ struct BuildStats {
                                 const BuildOptions& options, Mesh& out,
                                 BuildStats* stats = nullptr) noexcept;
 
+// The union's topology (its dual complex's Betti numbers under the contact rule) without
+// building a mesh; `hidden_balls`, when non-null, receives the balls that add nothing.
+[[nodiscard]] Status union_topology(Context& context, const BallsView& balls, Topology& out,
+                                    std::uint32_t* hidden_balls = nullptr) noexcept;
+
 }  // namespace ballmesh

@@ -192,6 +192,25 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     normal[t] = l > 0 ? n / l : Vec3(0, 0, 1);
   }
   const detail::BallGrid grid(balls);
+  // Each triangle's ball: given by build_mesh, else the ball whose sphere its corners lie on
+  // most nearly (meshes read from files).
+  std::vector<std::uint32_t> triangle_ball = mesh.triangle_ball;
+  if (triangle_ball.size() != nt) {
+    triangle_ball.assign(nt, detail::kNone);
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t* f = &mesh.triangles[3 * t];
+      const Vec3 centroid = (P[f[0]] + P[f[1]] + P[f[2]]) / 3.0;
+      double best = HUGE_VAL;
+      grid.for_near(centroid, 1.01 * grid.max_radius(), [&](std::uint32_t i) {
+        double worst = 0;
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(glm::length(P[f[k]] - balls[i].c) - balls[i].r));
+        if (worst < best) {
+          best = worst;
+          triangle_ball[t] = i;
+        }
+      });
+    }
+  }
 
   // Embree scenes.
   Device dev;
@@ -250,8 +269,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   auto mesh_point_distance = [&](const Vec3& p, std::size_t t) {
     const double sd = grid.signed_distance(p);
     if (sd >= 0) return sd;
-    const std::uint32_t ball = mesh.triangle_ball.size() == nt ? mesh.triangle_ball[t] : detail::kNone;
-    return grid.inside_distance_bound(p, normal[t], ball);
+    return grid.inside_distance_bound(p, normal[t], triangle_ball[t]);
   };
 
   // 1. Ray agreement.
@@ -296,11 +314,20 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   }
 
   // 2. Watertightness: crossing parity along lines, and inside/outside agreement.
+  // Float ray tracing can slip through a shared edge or count it twice: a line or a point
+  // counts as a defect only when two of three nearby tries agree on it.
+  auto nudge = [&](const Vec3& d) {
+    const Vec3 side = glm::normalize(glm::cross(d, random_direction(rng)));
+    return 1e-5 * diag * side;
+  };
   for (std::uint32_t k = 0; k < o.parity_lines; ++k) {
     const Vec3 from = radius * random_direction(rng);
     const Vec3 d = glm::normalize(in_box() - from);
     ++r.parity_lines;
-    if (crossings(dev.mesh, from, d, eps) % 2) ++r.parity_odd;
+    if (crossings(dev.mesh, from, d, eps) % 2 == 0) continue;
+    int odd = 1;
+    for (int again = 0; again < 2; ++again) odd += crossings(dev.mesh, from + nudge(d), d, eps) % 2;
+    if (odd >= 2) ++r.parity_odd;
   }
   if (!progress.report("inside", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   for (std::uint32_t k = 0; k < o.inside_points; ++k) {
@@ -308,8 +335,9 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     const double sd = grid.signed_distance(q);
     if (std::fabs(sd) <= thr) continue;  // too near the surface to tell within the tolerance
     ++r.inside_points;
-    const bool mesh_inside = crossings(dev.mesh, q, random_direction(rng), eps) % 2 == 1;
-    if (mesh_inside != (sd < 0)) ++r.inside_disagree;
+    int votes = 0;
+    for (int vote = 0; vote < 3; ++vote) votes += crossings(dev.mesh, q, random_direction(rng), eps) % 2;
+    if ((votes >= 2) != (sd < 0)) ++r.inside_disagree;
   }
 
   // 3. Two-sided distance, and the mesh's area.

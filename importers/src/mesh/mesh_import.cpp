@@ -1,0 +1,383 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <ballmesh/importers/mesh_import.h>
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <array>
+#include <functional>
+#include <map>
+#include <new>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "common/text.h"
+
+namespace ballmesh::importers {
+namespace {
+
+using detail::Lines;
+using detail::ParseFailure;
+using detail::split;
+using detail::to_double;
+using detail::to_size;
+
+constexpr std::size_t kMaxLine = 1 << 20;
+
+void add_polygon(Mesh& out, const std::vector<std::uint32_t>& poly, const Lines& lines) {
+  if (poly.size() < 3) lines.fail("a face needs at least 3 vertices");
+  for (std::size_t k = 1; k + 1 < poly.size(); ++k)
+    out.triangles.insert(out.triangles.end(), {poly[0], poly[k], poly[k + 1]});
+}
+
+void check_indices(const Mesh& m, const std::string& name) {
+  for (const std::uint32_t v : m.triangles)
+    if (v >= m.vertex_count()) throw ParseFailure{name + ": a face refers to vertex " + std::to_string(v) + " of " + std::to_string(m.vertex_count())};
+}
+
+void parse_obj(std::string_view text, const std::string& name, Mesh& out) {
+  Lines lines(text, name, kMaxLine);
+  std::string_view line;
+  std::vector<std::uint32_t> poly;
+  while (lines.next(line)) {
+    const auto f = split(line);
+    if (f.empty() || f[0][0] == '#') continue;
+    if (f[0] == "v") {
+      double p[3];
+      if (f.size() < 4 || !to_double(f[1], p[0]) || !to_double(f[2], p[1]) || !to_double(f[3], p[2]))
+        lines.fail("expected 'v x y z'");
+      out.positions.insert(out.positions.end(), p, p + 3);
+    } else if (f[0] == "f") {
+      poly.clear();
+      for (std::size_t k = 1; k < f.size(); ++k) {
+        const std::string_view idx = f[k].substr(0, f[k].find('/'));
+        long long i;
+        double d;
+        if (!to_double(idx, d) || d != std::floor(d)) lines.fail("expected vertex indices in 'f'");
+        i = (long long)d;
+        const long long n = (long long)out.vertex_count();
+        if (i < 0) i = n + i + 1;  // relative indices
+        if (i < 1 || i > n) lines.fail("face index " + std::string(idx) + " out of range");
+        poly.push_back(std::uint32_t(i - 1));
+      }
+      add_polygon(out, poly, lines);
+    }
+  }
+}
+
+void parse_off(std::string_view text, const std::string& name, Mesh& out) {
+  Lines lines(text, name, kMaxLine);
+  std::string_view line;
+  auto next = [&]() {
+    while (lines.next(line)) {
+      const auto t = detail::trim(line);
+      if (!t.empty() && t[0] != '#') return split(t);
+    }
+    lines.fail("unexpected end of file");
+  };
+  auto f = next();
+  if (!f.empty() && (f[0] == "OFF" || f[0] == "COFF" || f[0] == "NOFF")) {
+    f.erase(f.begin());
+    if (f.empty()) f = next();
+  }
+  std::size_t nv, nf;
+  if (f.size() < 2 || !to_size(f[0], nv) || !to_size(f[1], nf)) lines.fail("expected 'vertices faces edges'");
+  if (nv > text.size() / 4 + 1 || nf > text.size() / 6 + 1) lines.fail("the header counts more than the file can hold");
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto v = next();
+    double p[3];
+    if (v.size() < 3 || !to_double(v[0], p[0]) || !to_double(v[1], p[1]) || !to_double(v[2], p[2])) lines.fail("expected 'x y z'");
+    out.positions.insert(out.positions.end(), p, p + 3);
+  }
+  std::vector<std::uint32_t> poly;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const auto v = next();
+    std::size_t k;
+    if (v.empty() || !to_size(v[0], k) || v.size() < k + 1) lines.fail("expected 'n i1 ... in'");
+    poly.clear();
+    for (std::size_t j = 0; j < k; ++j) {
+      std::size_t idx;
+      if (!to_size(v[j + 1], idx) || idx >= nv) lines.fail("face index out of range");
+      poly.push_back(std::uint32_t(idx));
+    }
+    add_polygon(out, poly, lines);
+  }
+}
+
+void parse_ply(std::string_view bytes, const std::string& name, Mesh& out) {
+  // Header.
+  const auto end = bytes.find("end_header");
+  if (bytes.substr(0, 3) != "ply" || end == std::string_view::npos) throw ParseFailure{name + ": not a PLY file (no 'ply' ... 'end_header')"};
+  std::size_t body = bytes.find('\n', end);
+  if (body == std::string_view::npos) throw ParseFailure{name + ": no data after end_header"};
+  ++body;
+  Lines header(bytes.substr(0, body), name, kMaxLine);
+  std::string_view line;
+  enum Fmt { Ascii, Binary } fmt = Ascii;
+  struct Prop {
+    std::string name, type, count_type;
+    bool list = false;
+  };
+  struct Element {
+    std::string name;
+    std::size_t count = 0;
+    std::vector<Prop> props;
+  };
+  std::vector<Element> elements;
+  while (header.next(line)) {
+    const auto f = split(line);
+    if (f.empty()) continue;
+    if (f[0] == "format") {
+      if (f.size() < 2) header.fail("expected 'format ascii|binary_little_endian 1.0'");
+      if (f[1] == "ascii") fmt = Ascii;
+      else if (f[1] == "binary_little_endian") fmt = Binary;
+      else header.fail("unsupported PLY format '" + std::string(f[1]) + "' (ascii and binary_little_endian are read)");
+    } else if (f[0] == "element") {
+      Element e;
+      if (f.size() < 3 || !to_size(f[2], e.count)) header.fail("expected 'element name count'");
+      if (e.count > bytes.size()) header.fail("element count larger than the file");
+      e.name = std::string(f[1]);
+      elements.push_back(e);
+    } else if (f[0] == "property") {
+      if (elements.empty()) header.fail("property before any element");
+      Prop p;
+      if (f.size() >= 5 && f[1] == "list") {
+        p.list = true;
+        p.count_type = std::string(f[2]);
+        p.type = std::string(f[3]);
+        p.name = std::string(f[4]);
+      } else if (f.size() >= 3) {
+        p.type = std::string(f[1]);
+        p.name = std::string(f[2]);
+      } else {
+        header.fail("expected 'property type name'");
+      }
+      elements.back().props.push_back(p);
+    }
+  }
+  auto size_of = [&](const std::string& t) -> std::size_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    throw ParseFailure{name + ": unknown PLY property type '" + t + "'"};
+  };
+  std::size_t pos = body;
+  auto read_binary = [&](const std::string& t) -> double {
+    const std::size_t n = size_of(t);
+    if (pos + n > bytes.size()) throw ParseFailure{name + ": the binary data ends early"};
+    const char* p = bytes.data() + pos;
+    pos += n;
+    if (t == "char" || t == "int8") { std::int8_t v; std::memcpy(&v, p, 1); return v; }
+    if (t == "uchar" || t == "uint8") { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
+    if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, p, 2); return v; }
+    if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+    if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, p, 4); return v; }
+    if (t == "uint" || t == "uint32") { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+    if (t == "float" || t == "float32") { float v; std::memcpy(&v, p, 4); return v; }
+    double v;
+    std::memcpy(&v, p, 8);
+    return v;
+  };
+  Lines data(bytes.substr(body), name, kMaxLine);
+  std::vector<std::string_view> fields;
+  std::size_t field = 0;
+  auto read_ascii = [&]() -> double {
+    while (field >= fields.size()) {
+      if (!data.next(line)) throw ParseFailure{name + ": the data ends early"};
+      fields = split(line);
+      field = 0;
+    }
+    double v;
+    if (!to_double(fields[field++], v)) data.fail("expected a number");
+    return v;
+  };
+  auto read = [&](const std::string& t) { return fmt == Binary ? read_binary(t) : read_ascii(); };
+  std::vector<std::uint32_t> poly;
+  for (const Element& e : elements) {
+    for (std::size_t i = 0; i < e.count; ++i) {
+      double xyz[3] = {0, 0, 0};
+      for (const Prop& p : e.props) {
+        if (p.list) {
+          const double n = read(p.count_type);
+          if (n < 0 || n > 1e6) throw ParseFailure{name + ": a list of " + std::to_string(n) + " items"};
+          poly.clear();
+          for (std::size_t k = 0; k < std::size_t(n); ++k) {
+            const double v = read(p.type);
+            if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+              if (v < 0) throw ParseFailure{name + ": a negative vertex index"};
+              poly.push_back(std::uint32_t(v));
+            }
+          }
+          if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+            if (poly.size() < 3) throw ParseFailure{name + ": a face with fewer than 3 vertices"};
+            for (std::size_t k = 1; k + 1 < poly.size(); ++k) out.triangles.insert(out.triangles.end(), {poly[0], poly[k], poly[k + 1]});
+          }
+        } else {
+          const double v = read(p.type);
+          if (e.name == "vertex") {
+            if (p.name == "x") xyz[0] = v;
+            if (p.name == "y") xyz[1] = v;
+            if (p.name == "z") xyz[2] = v;
+          }
+        }
+      }
+      if (e.name == "vertex") out.positions.insert(out.positions.end(), xyz, xyz + 3);
+    }
+  }
+}
+
+glm::dmat4 local_matrix(const tinygltf::Node& n) {
+  if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
+  glm::dmat4 m(1.0);
+  if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+  if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
+  return m;
+}
+
+double component(const unsigned char* p, int type, bool normalized) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t v; std::memcpy(&v, p, 1); return normalized ? v / 255.0 : v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+    default: return 0;
+  }
+}
+
+std::vector<double> accessor_values(const tinygltf::Model& m, int index, const std::string& name) {
+  if (index < 0 || std::size_t(index) >= m.accessors.size()) throw ParseFailure{name + ": an accessor index out of range"};
+  const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
+  if (a.bufferView < 0 || std::size_t(a.bufferView) >= m.bufferViews.size()) throw ParseFailure{name + ": accessor without data"};
+  const tinygltf::BufferView& v = m.bufferViews[std::size_t(a.bufferView)];
+  const auto& buf = m.buffers.at(std::size_t(v.buffer)).data;
+  const int comps = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+  const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
+  if (comps <= 0 || size <= 0) throw ParseFailure{name + ": unsupported accessor type"};
+  const std::size_t stride = v.byteStride ? v.byteStride : std::size_t(comps * size);
+  const std::size_t start = v.byteOffset + a.byteOffset;
+  if (a.count && start + (a.count - 1) * stride + std::size_t(comps * size) > buf.size()) throw ParseFailure{name + ": accessor outside its buffer"};
+  std::vector<double> out;
+  out.reserve(a.count * std::size_t(comps));
+  for (std::size_t i = 0; i < a.count; ++i)
+    for (int c = 0; c < comps; ++c) out.push_back(component(buf.data() + start + i * stride + std::size_t(c * size), a.componentType, a.normalized));
+  return out;
+}
+
+void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const auto slash = name.find_last_of('/');
+  const std::string base = slash == std::string::npos ? "." : name.substr(0, slash);
+  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  if (bytes.find("KHR_draco_mesh_compression") != std::string_view::npos)
+    throw ParseFailure{name + ": Draco-compressed glTF is not read; validate the uncompressed mesh"};
+  const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), base)
+                      : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
+  if (!ok) throw ParseFailure{name + ": not a readable glTF file: " + err};
+  std::function<void(int, const glm::dmat4&, int)> visit = [&](int index, const glm::dmat4& parent, int depth) {
+    if (index < 0 || std::size_t(index) >= model.nodes.size() || depth > 1000) throw ParseFailure{name + ": bad node hierarchy"};
+    const tinygltf::Node& node = model.nodes[std::size_t(index)];
+    const glm::dmat4 world = parent * local_matrix(node);
+    if (node.mesh >= 0 && std::size_t(node.mesh) < model.meshes.size()) {
+      for (const tinygltf::Primitive& prim : model.meshes[std::size_t(node.mesh)].primitives) {
+        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
+        const auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) continue;
+        const std::vector<double> p = accessor_values(model, pos->second, name);
+        const auto base_vertex = std::uint32_t(out.vertex_count());
+        for (std::size_t i = 0; i + 2 < p.size(); i += 3) {
+          const glm::dvec4 w = world * glm::dvec4(p[i], p[i + 1], p[i + 2], 1.0);
+          out.positions.insert(out.positions.end(), {w.x, w.y, w.z});
+        }
+        const std::size_t n = p.size() / 3;
+        const std::size_t first_index = out.triangles.size();
+        if (prim.indices >= 0) {
+          for (const double i : accessor_values(model, prim.indices, name)) {
+            if (i >= double(n)) throw ParseFailure{name + ": an index out of range"};
+            out.triangles.push_back(base_vertex + std::uint32_t(i));
+          }
+        } else {
+          for (std::size_t i = 0; i < n; ++i) out.triangles.push_back(base_vertex + std::uint32_t(i));
+        }
+        if (out.triangles.size() % 3) throw ParseFailure{name + ": a primitive's index count is not a multiple of 3"};
+        // A mirroring transform turns the winding over: turn it back.
+        if (glm::determinant(glm::dmat3(world)) < 0)
+          for (std::size_t t = first_index; t + 2 < out.triangles.size(); t += 3) std::swap(out.triangles[t + 1], out.triangles[t + 2]);
+      }
+    }
+    for (const int c : node.children) visit(c, world, depth + 1);
+  };
+  std::vector<int> roots;
+  if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) roots = model.scenes[std::size_t(model.defaultScene)].nodes;
+  else for (const auto& s : model.scenes) roots.insert(roots.end(), s.nodes.begin(), s.nodes.end());
+  for (const int r : roots) visit(r, glm::dmat4(1.0), 0);
+  // glTF splits vertices to give them several normals: weld equal positions back.
+  std::map<std::array<double, 3>, std::uint32_t> index;
+  std::vector<std::uint32_t> remap(out.vertex_count());
+  std::vector<double> welded;
+  for (std::size_t v = 0; v < out.vertex_count(); ++v) {
+    const std::array<double, 3> key{out.positions[3 * v], out.positions[3 * v + 1], out.positions[3 * v + 2]};
+    const auto [it, added] = index.emplace(key, std::uint32_t(welded.size() / 3));
+    if (added) welded.insert(welded.end(), key.begin(), key.end());
+    remap[v] = it->second;
+  }
+  for (std::uint32_t& t : out.triangles) t = remap[t];
+  out.positions.swap(welded);
+}
+
+std::string lower_extension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
+  out.clear();
+  try {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return {StatusCode::IoError, path + ": cannot open for reading"};
+    std::ostringstream s;
+    s << in.rdbuf();
+    const std::string bytes = s.str();
+    const std::string ext = lower_extension(path);
+    if (ext == "obj") parse_obj(bytes, path, out);
+    else if (ext == "off") parse_off(bytes, path, out);
+    else if (ext == "ply") parse_ply(bytes, path, out);
+    else if (ext == "gltf" || ext == "glb") parse_gltf(bytes, path, out);
+    else return {StatusCode::Unsupported, path + ": unknown mesh format (use .obj, .ply, .off, .gltf or .glb)"};
+    check_indices(out, path);
+    if (out.triangle_count() == 0) {
+      out.clear();
+      return {StatusCode::ParseError, path + ": no triangles in the file"};
+    }
+    return Status::success();
+  } catch (const ParseFailure& f) {
+    out.clear();
+    return {StatusCode::ParseError, f.message};
+  } catch (const std::bad_alloc&) {
+    out.clear();
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    out.clear();
+    return {StatusCode::ParseError, path + ": " + e.what()};
+  }
+}
+
+}  // namespace ballmesh::importers
