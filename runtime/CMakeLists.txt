@@ -17,6 +17,7 @@ add_library(ballmesh_runtime
   src/validation_json.cpp
   src/embree/validate.cpp
   src/embree/render.cpp
+  src/embree/scenes.cpp
 )
 add_library(ballmesh::runtime ALIAS ballmesh_runtime)
 set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime POSITION_INDEPENDENT_CODE ON)

@@ -26,6 +26,7 @@
 #include "detail/patch_tessellation.h"
 #include "detail/progress.h"
 #include "detail/scratch.h"
+#include "detail/working_frame.h"
 
 namespace ballmesh {
 namespace {
@@ -49,23 +50,12 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   stats.balls = std::uint32_t(n);
 
   // Working frame and the union's bounding box.
-  Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-  s.balls.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    double b[4];
-    read_ball(view, i, b);
-    s.balls[i] = {Vec3(b[0], b[1], b[2]), b[3]};
-    lo = glm::min(lo, s.balls[i].c - b[3]);
-    hi = glm::max(hi, s.balls[i].c + b[3]);
-  }
-  const Vec3 origin = 0.5 * (lo + hi);
-  const double diagonal = glm::length(hi - lo);
+  const detail::WorkingFrame frame = detail::read_working_frame(view, s.balls);
+  const Vec3 origin = frame.origin;
+  const double diagonal = frame.diagonal;
   if (!std::isfinite(diagonal))
     return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
-  for (Ball& b : s.balls) {
-    b.c -= origin;
-    b.r *= 1.0 - kContactShrink;
-  }
+  for (Ball& b : s.balls) b.r *= 1.0 - kContactShrink;
   stats.diagonal = diagonal;
 
   double tolerance = 0;
@@ -186,21 +176,10 @@ Status union_topology(Context& context, const BallsView& balls, Topology& out,
   try {
     out = Topology{};
     if (Status v = validate_balls(balls); !v.ok()) return v;
-    std::vector<Ball> working(balls.count);
-    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-    for (std::size_t i = 0; i < balls.count; ++i) {
-      double b[4];
-      read_ball(balls, i, b);
-      working[i] = {Vec3(b[0], b[1], b[2]), b[3]};
-      lo = glm::min(lo, working[i].c - b[3]);
-      hi = glm::max(hi, working[i].c + b[3]);
-    }
     // The same working frame as build_mesh, so degenerate inputs classify the same way.
-    const Vec3 origin = 0.5 * (lo + hi);
-    for (Ball& b : working) {
-      b.c -= origin;
-      b.r *= 1.0 - kContactShrink;
-    }
+    std::vector<Ball> working;
+    detail::read_working_frame(balls, working);
+    for (Ball& b : working) b.r *= 1.0 - kContactShrink;
     detail::Progress progress(context.hooks());
     detail::DualComplex complex;
     if (Status s = detail::compute_dual_complex(working, progress, complex); !s.ok()) return s;

@@ -4,7 +4,6 @@
 // pixel through the ball grid; the colour bar's labels drawn with stb_easy_font.
 #include <ballmesh/render.h>
 
-#include <embree3/rtcore.h>
 #include <stb/stb_easy_font.h>
 
 #include <algorithm>
@@ -16,6 +15,8 @@
 
 #include "detail/ball_grid.h"
 #include "detail/geometry.h"
+#include "detail/working_frame.h"
+#include "embree/scenes.h"
 
 namespace ballmesh {
 namespace {
@@ -23,49 +24,9 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-struct Scene {
-  RTCDevice device = nullptr;
-  RTCScene balls = nullptr, mesh = nullptr;
-  ~Scene() {
-    if (balls) rtcReleaseScene(balls);
-    if (mesh) rtcReleaseScene(mesh);
-    if (device) rtcReleaseDevice(device);
-  }
-};
+using detail::embree::Hit;
 
-struct Hit {
-  bool hit = false;
-  double t = 0;
-  Vec3 n;
-  unsigned prim = 0;
-};
-
-Hit trace(RTCScene scene, const Vec3& o, const Vec3& d) {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  rh.ray.org_x = float(o.x);
-  rh.ray.org_y = float(o.y);
-  rh.ray.org_z = float(o.z);
-  rh.ray.dir_x = float(d.x);
-  rh.ray.dir_y = float(d.y);
-  rh.ray.dir_z = float(d.z);
-  rh.ray.tnear = 0;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.flags = 0;
-  rh.ray.time = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &ctx, &rh);
-  Hit h;
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
-  h.hit = true;
-  h.t = rh.ray.tfar;
-  h.prim = rh.hit.primID;
-  h.n = glm::normalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-  return h;
-}
+Hit trace(RTCScene scene, const Vec3& o, const Vec3& d) { return detail::embree::first_hit(scene, o, d); }
 
 // A perceptually ordered map from dark blue through green to yellow (viridis-like).
 Vec3 colour_map(double x) {
@@ -114,56 +75,21 @@ Status render_preview(Context& context, const BallsView& view, const Mesh* mesh,
     if (mesh)
       for (const std::uint32_t v : mesh->triangles)
         if (v >= mesh->vertex_count()) return {StatusCode::InvalidArgument, "a triangle index is out of range"};
-    std::vector<Ball> balls(view.count);
-    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-    for (std::size_t i = 0; i < view.count; ++i) {
-      double b[4];
-      read_ball(view, i, b);
-      balls[i] = {Vec3(b[0], b[1], b[2]), b[3]};
-      lo = glm::min(lo, balls[i].c - b[3]);
-      hi = glm::max(hi, balls[i].c + b[3]);
-    }
-    const Vec3 centre = 0.5 * (lo + hi);
-    for (Ball& b : balls) b.c -= centre;
+    std::vector<Ball> balls;
+    const detail::WorkingFrame frame = detail::read_working_frame(view, balls);
     // Frame the balls themselves: the farthest sphere point from the centre.
     double radius = 0;
     for (const Ball& b : balls) radius = std::max(radius, glm::length(b.c) + b.r);
 
-    Scene sc;
-    sc.device = rtcNewDevice(nullptr);
-    if (!sc.device) return {StatusCode::Internal, "Embree: cannot create a device"};
-    sc.balls = rtcNewScene(sc.device);
-    {
-      RTCGeometry g = rtcNewGeometry(sc.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, balls.size()));
-      for (std::size_t i = 0; i < balls.size(); ++i) {
-        vb[4 * i] = float(balls[i].c.x);
-        vb[4 * i + 1] = float(balls[i].c.y);
-        vb[4 * i + 2] = float(balls[i].c.z);
-        vb[4 * i + 3] = float(balls[i].r);
-      }
-      rtcCommitGeometry(g);
-      rtcAttachGeometry(sc.balls, g);
-      rtcReleaseGeometry(g);
-      rtcCommitScene(sc.balls);
-    }
     std::vector<Vec3> P;
+    std::vector<std::uint32_t> no_triangles;
     if (mesh) {
       P.resize(mesh->vertex_count());
       for (std::size_t v = 0; v < P.size(); ++v)
-        P[v] = Vec3(mesh->positions[3 * v], mesh->positions[3 * v + 1], mesh->positions[3 * v + 2]) - centre;
-      sc.mesh = rtcNewScene(sc.device);
-      RTCGeometry g = rtcNewGeometry(sc.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, P.size()));
-      auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, mesh->triangle_count()));
-      for (std::size_t v = 0; v < P.size(); ++v)
-        for (int k = 0; k < 3; ++k) vb[3 * v + k] = float(P[v][k]);
-      std::copy(mesh->triangles.begin(), mesh->triangles.end(), ib);
-      rtcCommitGeometry(g);
-      rtcAttachGeometry(sc.mesh, g);
-      rtcReleaseGeometry(g);
-      rtcCommitScene(sc.mesh);
+        P[v] = Vec3(mesh->positions[3 * v], mesh->positions[3 * v + 1], mesh->positions[3 * v + 2]) - frame.origin;
     }
+    detail::embree::Scenes sc;
+    if (Status st = detail::embree::build_scenes(balls, P, mesh ? mesh->triangles : no_triangles, sc); !st.ok()) return st;
 
     // Orthographic camera framing the bounding sphere.
     Vec3 w = glm::normalize(Vec3(o.view[0], o.view[1], o.view[2]));
@@ -191,19 +117,19 @@ Status render_preview(Context& context, const BallsView& view, const Mesh* mesh,
         const double sx = ((x + 0.5) / o.panel_width * 2 - 1) * half_w;
         const double sy = (1 - (y + 0.5) / o.panel_height * 2) * half_h;
         const Vec3 origin = 3 * radius * w + sx * u + sy * v, d = -w;
-        const Hit hb = trace(sc.balls, origin, d);
+        const Hit hb = trace(sc.spheres, origin, d);
         if (hb.hit) {
           // Embree's geometric normal of a sphere point is the sphere's normal.
-          put(out, x, y, shade(Vec3(0.85, 0.55, 0.35), glm::normalize(hb.n), d));
+          put(out, x, y, shade(Vec3(0.85, 0.55, 0.35), hb.normal, d));
         }
         if (!mesh) continue;
         const Hit hm = trace(sc.mesh, origin, d);
         if (!hm.hit) continue;
-        put(out, o.panel_width + x, y, shade(Vec3(0.75, 0.78, 0.82), hm.n, d));
+        put(out, o.panel_width + x, y, shade(Vec3(0.75, 0.78, 0.82), hm.normal, d));
         const Vec3 p = origin + hm.t * d;
         const double sd = grid.signed_distance(p);
         const std::uint32_t ball = mesh->triangle_ball.size() == mesh->triangle_count() ? mesh->triangle_ball[hm.prim] : detail::kNone;
-        const double dist = sd >= 0 ? sd : grid.inside_distance_bound(p, hm.n, ball);
+        const double dist = sd >= 0 ? sd : grid.inside_distance_bound(p, hm.normal, ball);
         deviation[std::size_t(y) * std::size_t(o.panel_width) + std::size_t(x)] = dist;
         dev_max = std::max(dev_max, dist);
       }

@@ -4,7 +4,6 @@
 // exact distances to the union in double through a grid of the balls.
 #include <ballmesh/validate.h>
 
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +19,8 @@
 #include "detail/dual_complex.h"
 #include "detail/geometry.h"
 #include "detail/progress.h"
+#include "detail/working_frame.h"
+#include "embree/scenes.h"
 
 namespace ballmesh {
 namespace {
@@ -29,48 +30,8 @@ using detail::Vec3;
 
 using detail::kContactShrink;
 
-struct Device {
-  RTCDevice device = nullptr;
-  RTCScene mesh = nullptr, spheres = nullptr;
-  ~Device() {
-    if (mesh) rtcReleaseScene(mesh);
-    if (spheres) rtcReleaseScene(spheres);
-    if (device) rtcReleaseDevice(device);
-  }
-};
-
-struct Hit {
-  bool hit = false;
-  double t = 0;
-  unsigned prim = 0;
-};
-
-Hit first_hit(RTCScene scene, const Vec3& o, const Vec3& d, double tnear = 0) {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  rh.ray.org_x = float(o.x);
-  rh.ray.org_y = float(o.y);
-  rh.ray.org_z = float(o.z);
-  rh.ray.dir_x = float(d.x);
-  rh.ray.dir_y = float(d.y);
-  rh.ray.dir_z = float(d.z);
-  rh.ray.tnear = float(tnear);
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;  // Debian's Embree has ray masks on
-  rh.ray.flags = 0;
-  rh.ray.time = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &ctx, &rh);
-  Hit h;
-  if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-    h.hit = true;
-    h.t = rh.ray.tfar;
-    h.prim = rh.hit.primID;
-  }
-  return h;
-}
+using detail::embree::first_hit;
+using detail::embree::Hit;
 
 // Crossings of the line o + t·d, t > 0, with the mesh; hits at nearly the same t (a shared
 // edge reported by both triangles) count once.
@@ -164,20 +125,10 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     return {StatusCode::InvalidArgument, "max_error must be a finite value >= 0"};
 
   // Working frame: the balls' bounding-box centre.
-  std::vector<Ball> balls(view.count);
-  Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-  for (std::size_t i = 0; i < view.count; ++i) {
-    double b[4];
-    read_ball(view, i, b);
-    balls[i] = {Vec3(b[0], b[1], b[2]), b[3]};
-    lo = glm::min(lo, balls[i].c - b[3]);
-    hi = glm::max(hi, balls[i].c + b[3]);
-  }
-  const Vec3 origin = 0.5 * (lo + hi);
-  for (Ball& b : balls) b.c -= origin;
-  lo -= origin;
-  hi -= origin;
-  const double diag = glm::length(hi - lo);
+  std::vector<Ball> balls;
+  const detail::WorkingFrame frame = detail::read_working_frame(view, balls);
+  const Vec3 origin = frame.origin, lo = frame.lo, hi = frame.hi;
+  const double diag = frame.diagonal;
   r.diagonal = diag;
   r.threshold = o.max_error > 0 ? o.max_error : 1e-3 * diag;
   const double thr = r.threshold;
@@ -212,52 +163,8 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     }
   }
 
-  // Embree scenes.
-  Device dev;
-  dev.device = rtcNewDevice(nullptr);
-  if (!dev.device) return {StatusCode::Internal, "Embree: cannot create a device"};
-  dev.mesh = rtcNewScene(dev.device);
-  rtcSetSceneFlags(dev.mesh, RTC_SCENE_FLAG_ROBUST);
-  {
-    RTCGeometry g = rtcNewGeometry(dev.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                           3 * sizeof(float), nv));
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                              3 * sizeof(unsigned), nt));
-    if (!vb || !ib) {
-      rtcReleaseGeometry(g);
-      return {StatusCode::OutOfMemory, "Embree: cannot allocate the mesh"};
-    }
-    for (std::size_t v = 0; v < nv; ++v)
-      for (int k = 0; k < 3; ++k) vb[3 * v + k] = float(P[v][k]);
-    std::copy(mesh.triangles.begin(), mesh.triangles.end(), ib);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(dev.mesh, g);
-    rtcReleaseGeometry(g);
-  }
-  rtcCommitScene(dev.mesh);
-  dev.spheres = rtcNewScene(dev.device);
-  {
-    RTCGeometry g = rtcNewGeometry(dev.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                           4 * sizeof(float), balls.size()));
-    if (!vb) {
-      rtcReleaseGeometry(g);
-      return {StatusCode::OutOfMemory, "Embree: cannot allocate the balls"};
-    }
-    for (std::size_t i = 0; i < balls.size(); ++i) {
-      vb[4 * i] = float(balls[i].c.x);
-      vb[4 * i + 1] = float(balls[i].c.y);
-      vb[4 * i + 2] = float(balls[i].c.z);
-      vb[4 * i + 3] = float(balls[i].r);
-    }
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(dev.spheres, g);
-    rtcReleaseGeometry(g);
-  }
-  rtcCommitScene(dev.spheres);
-  if (rtcGetDeviceError(dev.device) != RTC_ERROR_NONE)
-    return {StatusCode::Internal, "Embree reported an error building the scenes"};
+  detail::embree::Scenes dev;
+  if (Status st = detail::embree::build_scenes(balls, P, mesh.triangles, dev); !st.ok()) return st;
 
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u01(0, 1);
