@@ -107,9 +107,8 @@ set_tests_properties("cli info and convert speak JSON" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"tunnels\": 187.*\"triangles\": [0-9]+")
 
 add_test(NAME "cli convert turns Z-up data to Y-up and scales it"
-  COMMAND sh -c "printf '0 0 5 1\\n' > ${out}/zup.xyzr && ${bm} convert --json --up z --scale 0.5 ${out}/zup.xyzr ${out}/zup.glb && ${bm} info --json ${out}/zup.xyzr")
-set_tests_properties("cli convert turns Z-up data to Y-up and scales it" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"tolerance\": 0.00173")
+  COMMAND sh -c "printf '0 0 5 1\\n' > ${out}/zup.xyzr && ${bm} convert -q --up z --scale 0.5 ${out}/zup.xyzr ${out}/zup.obj && awk '/^v / { n++; if ($3 < 1.99 || $3 > 3.01 || $2 < -0.51 || $2 > 0.51 || $4 < -0.51 || $4 > 0.51) bad++ } END { if (n > 0 && !bad) print \"up-ok\" }' ${out}/zup.obj")
+set_tests_properties("cli convert turns Z-up data to Y-up and scales it" PROPERTIES PASS_REGULAR_EXPRESSION "up-ok")
 
 add_test(NAME "cli render draws a given mesh"
   COMMAND sh -c "${bm} convert -q ${sample} ${out}/r.glb && ${bm} render ${sample} ${out}/r.glb ${out}/r.png")
