@@ -4,7 +4,6 @@
 // exact distances to the union in double through a grid of the balls.
 #include <ballmesh/validate.h>
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
