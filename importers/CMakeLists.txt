@@ -9,5 +9,5 @@ add_library(ballmesh::importers ALIAS ballmesh_importers)
 target_include_directories(ballmesh_importers
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ballmesh_importers PUBLIC ballmesh::runtime PRIVATE TinyGLTF::TinyGLTF glm::glm)
+target_link_libraries(ballmesh_importers PUBLIC ballmesh::runtime PRIVATE TinyGLTF::TinyGLTF glm::glm draco::draco)
 ballmesh_set_warnings(ballmesh_importers)

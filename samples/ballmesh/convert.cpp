@@ -338,13 +338,19 @@ int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
   ValidationOptions o;
   o.max_error = s.max_error;
   if (o.max_error == 0) {
-    // A ballmesh glTF records the tolerance it was built with.
+    // A ballmesh glTF records the tolerance it was built with, and the error its encoding
+    // adds on top (quantization, Draco).
     std::ifstream in(s.mesh, std::ios::binary);
     std::string head(1 << 16, '\0');
     in.read(head.data(), std::streamsize(head.size()));
-    const auto at = head.find("\"tolerance\":");
-    if (at != std::string::npos) o.max_error = std::atof(head.c_str() + at + 12);
-    if (!(o.max_error > 0) || !std::isfinite(o.max_error)) o.max_error = 0;
+    head.resize(std::size_t(in.gcount()));
+    auto recorded = [&](const std::string& key) {
+      const auto at = head.find("\"" + key + "\":");
+      const double v = at == std::string::npos ? 0 : std::atof(head.c_str() + at + key.size() + 3);
+      return v > 0 && std::isfinite(v) ? v : 0.0;
+    };
+    const double tolerance = recorded("tolerance");
+    if (tolerance > 0) o.max_error = tolerance + recorded("position_error_bound");
   }
   Context context;
   ValidationReport r;

@@ -113,3 +113,8 @@ set_tests_properties("cli convert turns Z-up data to Y-up and scales it" PROPERT
 add_test(NAME "cli render draws a given mesh"
   COMMAND sh -c "${bm} convert -q ${sample} ${out}/r.glb && ${bm} render ${sample} ${out}/r.glb ${out}/r.png")
 set_tests_properties("cli render draws a given mesh" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*r.png \\(1510x400\\)")
+
+add_test(NAME "cli validate reads a Draco GLB"
+  COMMAND sh -c "${bm} convert -q ${sample} ${out}/draco.glb --draco && ${bm} validate ${sample} ${out}/draco.glb; echo code=$?")
+set_tests_properties("cli validate reads a Draco GLB" PROPERTIES
+  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, [0-9]+ triangles.*rays: +20000.*code=[05]")

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <ballmesh/importers/mesh_import.h>
 
+#include <draco/compression/decode.h>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -274,6 +276,132 @@ std::vector<double> accessor_values(const tinygltf::Model& m, int index, const s
   return out;
 }
 
+// glTF splits vertices to give them several normals: weld equal positions back.
+void weld(Mesh& out) {
+  std::map<std::array<double, 3>, std::uint32_t> index;
+  std::vector<std::uint32_t> remap(out.vertex_count());
+  std::vector<double> welded;
+  for (std::size_t v = 0; v < out.vertex_count(); ++v) {
+    const std::array<double, 3> key{out.positions[3 * v], out.positions[3 * v + 1], out.positions[3 * v + 2]};
+    const auto [it, added] = index.emplace(key, std::uint32_t(welded.size() / 3));
+    if (added) welded.insert(welded.end(), key.begin(), key.end());
+    remap[v] = it->second;
+  }
+  for (std::uint32_t& t : out.triangles) t = remap[t];
+  out.positions.swap(welded);
+}
+
+// glTF whose primitives are KHR_draco_mesh_compression: the container and JSON by hand
+// (nlohmann/json), each primitive's Draco stream decoded with libdraco, node transforms
+// applied down the default scene.
+void parse_draco_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
+  std::string_view json_text, bin;
+  std::string external;  // a .gltf's .bin
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  if (bytes.size() >= 12 && bytes.substr(0, 4) == "glTF") {
+    std::size_t at = 12;
+    while (at + 8 <= bytes.size()) {
+      const std::uint32_t length = u32(at), type = u32(at + 4);
+      if (at + 8 + length > bytes.size()) throw ParseFailure{name + ": a GLB chunk runs past the end"};
+      const std::string_view chunk = bytes.substr(at + 8, length);
+      if (type == 0x4E4F534Au) json_text = chunk;       // "JSON"
+      else if (type == 0x004E4942u) bin = chunk;        // "BIN\0"
+      at += 8 + length;
+    }
+  } else {
+    json_text = bytes;
+  }
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json_text.begin(), json_text.end());
+  } catch (const std::exception& e) {
+    throw ParseFailure{name + ": " + e.what()};
+  }
+  try {
+    if (bin.empty() && doc.contains("buffers") && !doc["buffers"].empty() && doc["buffers"][0].contains("uri")) {
+      const auto slash = name.find_last_of('/');
+      const std::string dir = slash == std::string::npos ? "." : name.substr(0, slash);
+      std::ifstream in(dir + "/" + doc["buffers"][0]["uri"].get<std::string>(), std::ios::binary);
+      if (!in) throw ParseFailure{name + ": cannot read its .bin"};
+      std::ostringstream s;
+      s << in.rdbuf();
+      external = s.str();
+      bin = external;
+    }
+    auto local = [&](const nlohmann::json& n) {
+      glm::dmat4 m(1.0);
+      if (n.contains("matrix")) {
+        double v[16];
+        for (int k = 0; k < 16; ++k) v[k] = n["matrix"].at(std::size_t(k)).get<double>();
+        return glm::dmat4(glm::make_mat4(v));
+      }
+      if (n.contains("translation"))
+        m = glm::translate(m, glm::dvec3(n["translation"][0].get<double>(), n["translation"][1].get<double>(), n["translation"][2].get<double>()));
+      if (n.contains("rotation"))
+        m *= glm::mat4_cast(glm::dquat(n["rotation"][3].get<double>(), n["rotation"][0].get<double>(),
+                                       n["rotation"][1].get<double>(), n["rotation"][2].get<double>()));
+      if (n.contains("scale"))
+        m = glm::scale(m, glm::dvec3(n["scale"][0].get<double>(), n["scale"][1].get<double>(), n["scale"][2].get<double>()));
+      return m;
+    };
+    const nlohmann::json& nodes = doc.at("nodes");
+    // Split vertices (several normals at one position) need welding; without normals Draco
+    // keeps the mesh's own vertices, which welding could wrongly merge where quantization
+    // put two of them on one grid point.
+    bool split = false;
+    std::function<void(std::size_t, const glm::dmat4&, int)> visit = [&](std::size_t index, const glm::dmat4& parent, int depth) {
+      if (index >= nodes.size() || depth > 1000) throw ParseFailure{name + ": bad node hierarchy"};
+      const nlohmann::json& node = nodes[index];
+      const glm::dmat4 world = parent * local(node);
+      if (node.contains("mesh")) {
+        for (const auto& prim : doc.at("meshes").at(node["mesh"].get<std::size_t>()).at("primitives")) {
+          if (!prim.contains("extensions") || !prim["extensions"].contains("KHR_draco_mesh_compression"))
+            throw ParseFailure{name + ": a glTF mixing Draco and plain primitives is not read"};
+          const auto& ext = prim["extensions"]["KHR_draco_mesh_compression"];
+          split = split || ext.at("attributes").contains("NORMAL");
+          const auto& view = doc.at("bufferViews").at(ext.at("bufferView").get<std::size_t>());
+          const std::size_t offset = view.value("byteOffset", std::size_t(0)), length = view.at("byteLength").get<std::size_t>();
+          if (offset + length > bin.size()) throw ParseFailure{name + ": a Draco stream runs past its buffer"};
+          draco::DecoderBuffer in;
+          in.Init(bin.data() + offset, length);
+          draco::Decoder decoder;
+          auto decoded = decoder.DecodeMeshFromBuffer(&in);
+          if (!decoded.ok()) throw ParseFailure{name + ": the Draco stream does not decode"};
+          const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+          const draco::PointAttribute* pos = mesh->GetAttributeByUniqueId(ext.at("attributes").at("POSITION").get<int>());
+          if (!pos) throw ParseFailure{name + ": the Draco stream has no POSITION attribute"};
+          const auto base = std::uint32_t(out.vertex_count());
+          for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+            float xyz[3] = {0, 0, 0};
+            pos->ConvertValue<float>(pos->mapped_index(p), 3, xyz);
+            const glm::dvec4 w = world * glm::dvec4(xyz[0], xyz[1], xyz[2], 1.0);
+            out.positions.insert(out.positions.end(), {w.x, w.y, w.z});
+          }
+          const std::size_t first = out.triangles.size();
+          for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+            for (int k = 0; k < 3; ++k) out.triangles.push_back(base + mesh->face(f)[k].value());
+          if (glm::determinant(glm::dmat3(world)) < 0)
+            for (std::size_t t = first; t + 2 < out.triangles.size(); t += 3) std::swap(out.triangles[t + 1], out.triangles[t + 2]);
+        }
+      }
+      if (node.contains("children"))
+        for (const auto& c : node["children"]) visit(c.get<std::size_t>(), world, depth + 1);
+    };
+    std::vector<std::size_t> roots;
+    const std::size_t scene = doc.value("scene", std::size_t(0));
+    if (doc.contains("scenes") && scene < doc["scenes"].size() && doc["scenes"][scene].contains("nodes"))
+      for (const auto& r : doc["scenes"][scene]["nodes"]) roots.push_back(r.get<std::size_t>());
+    for (const std::size_t r : roots) visit(r, glm::dmat4(1.0), 0);
+    if (split) weld(out);
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseFailure{name + ": unexpected glTF structure (" + std::string(e.what()) + ")"};
+  }
+}
+
 void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
@@ -281,8 +409,11 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   const auto slash = name.find_last_of('/');
   const std::string base = slash == std::string::npos ? "." : name.substr(0, slash);
   const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  if (bytes.find("KHR_draco_mesh_compression") != std::string_view::npos)
-    throw ParseFailure{name + ": Draco-compressed glTF is not read; validate the uncompressed mesh"};
+  if (bytes.find("KHR_draco_mesh_compression") != std::string_view::npos) {
+    // Debian's tinygltf cannot load Draco primitives at all: read those files ourselves.
+    parse_draco_gltf(bytes, name, out);
+    return;
+  }
   const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), base)
                       : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
   if (!ok) throw ParseFailure{name + ": not a readable glTF file: " + err};
@@ -323,18 +454,7 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) roots = model.scenes[std::size_t(model.defaultScene)].nodes;
   else for (const auto& s : model.scenes) roots.insert(roots.end(), s.nodes.begin(), s.nodes.end());
   for (const int r : roots) visit(r, glm::dmat4(1.0), 0);
-  // glTF splits vertices to give them several normals: weld equal positions back.
-  std::map<std::array<double, 3>, std::uint32_t> index;
-  std::vector<std::uint32_t> remap(out.vertex_count());
-  std::vector<double> welded;
-  for (std::size_t v = 0; v < out.vertex_count(); ++v) {
-    const std::array<double, 3> key{out.positions[3 * v], out.positions[3 * v + 1], out.positions[3 * v + 2]};
-    const auto [it, added] = index.emplace(key, std::uint32_t(welded.size() / 3));
-    if (added) welded.insert(welded.end(), key.begin(), key.end());
-    remap[v] = it->second;
-  }
-  for (std::uint32_t& t : out.triangles) t = remap[t];
-  out.positions.swap(welded);
+  weld(out);
 }
 
 std::string lower_extension(const std::string& path) {
