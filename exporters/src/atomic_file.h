@@ -2,6 +2,7 @@
 // Writing a file so that readers see either the old file or the whole new one.
 #pragma once
 
+#include <new>
 #include <string>
 #include <string_view>
 
@@ -12,5 +13,17 @@ namespace ballmesh::exporters::detail {
 // Writes `bytes` to a temporary file in the target's directory, flushes it, and renames it
 // over `path`. The temporary file is removed on any failure.
 Status write_file_atomically(const std::string& path, std::string_view bytes);
+
+// Runs an exporter's body, turning exceptions into statuses that name the file.
+template <typename F>
+Status guarded(const std::string& path, F&& body) noexcept {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (...) {
+    return {StatusCode::Internal, path + ": unexpected error"};
+  }
+}
 
 }  // namespace ballmesh::exporters::detail

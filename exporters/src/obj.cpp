@@ -9,7 +9,7 @@
 namespace ballmesh::exporters {
 
 Status write_obj(const std::string& path, const Mesh& mesh) noexcept {
-  try {
+  return detail::guarded(path, [&]() -> Status {
     std::string out = "# written by ballmesh\n";
     out.reserve(mesh.positions.size() * 20 + mesh.triangles.size() * 8);
     char buf[32];
@@ -31,11 +31,7 @@ Status write_obj(const std::string& path, const Mesh& mesh) noexcept {
       out += '\n';
     }
     return detail::write_file_atomically(path, out);
-  } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
-  } catch (...) {
-    return {StatusCode::Internal, path + ": unexpected error"};
-  }
+  });
 }
 
 }  // namespace ballmesh::exporters

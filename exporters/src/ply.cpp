@@ -27,7 +27,7 @@ void put_text(std::string& out, double v) {
 
 Status write_ply(const std::string& path, const Mesh& mesh, const PlyOptions& options) noexcept {
   static_assert(sizeof(double) == 8 && sizeof(std::uint32_t) == 4, "PLY layout");
-  try {
+  return detail::guarded(path, [&]() -> Status {
     const std::size_t nv = mesh.vertex_count(), nt = mesh.triangle_count();
     std::string out;
     out += "ply\nformat ";
@@ -64,11 +64,7 @@ Status write_ply(const std::string& path, const Mesh& mesh, const PlyOptions& op
       }
     }
     return detail::write_file_atomically(path, out);
-  } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
-  } catch (...) {
-    return {StatusCode::Internal, path + ": unexpected error"};
-  }
+  });
 }
 
 }  // namespace ballmesh::exporters

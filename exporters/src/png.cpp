@@ -15,7 +15,7 @@ void append(void* context, void* data, int size) {
 }  // namespace
 
 Status write_png(const std::string& path, const Image& image) noexcept {
-  try {
+  return detail::guarded(path, [&]() -> Status {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgb.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
       return {StatusCode::InvalidArgument, path + ": the image is empty or its size is inconsistent"};
@@ -23,11 +23,7 @@ Status write_png(const std::string& path, const Image& image) noexcept {
     if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
       return {StatusCode::Internal, path + ": PNG encoding failed"};
     return detail::write_file_atomically(path, bytes);
-  } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
-  } catch (...) {
-    return {StatusCode::Internal, path + ": unexpected error"};
-  }
+  });
 }
 
 }  // namespace ballmesh::exporters

@@ -24,14 +24,6 @@ constexpr Named kNames[] = {{Format::Auto, "auto"},       {Format::Xyzr, "xyzr"}
                             {Format::SofaSph, "sofa-sph"}, {Format::MedialAxis, "ma"},
                             {Format::Gltf, "gltf"},       {Format::Json, "json"}};
 
-std::string lower_extension(std::string_view name) {
-  const auto slash = name.find_last_of('/');
-  const auto dot = name.find_last_of('.');
-  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return "";
-  std::string ext(name.substr(dot + 1));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 // The first `n` lines that are not blank or '#' comments.
 std::vector<std::string_view> first_lines(std::string_view bytes, std::size_t n) {
@@ -93,7 +85,7 @@ Format by_content(std::string_view bytes) {
 }
 
 Format by_extension(std::string_view name) {
-  const std::string ext = lower_extension(name);
+  const std::string ext = detail::lower_extension(name);
   if (ext == "xyzr" || ext == "xyz") return Format::Xyzr;
   if (ext == "csv" || ext == "tsv") return Format::Csv;
   if (ext == "pqr") return Format::Pqr;

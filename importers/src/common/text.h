@@ -47,6 +47,9 @@ bool is_blank(std::string_view s);
 bool to_double(std::string_view s, double& out);
 bool to_size(std::string_view s, std::size_t& out);
 
+// The file name's extension in lower case, without the dot ("" when none).
+std::string lower_extension(std::string_view path);
+
 // Counts skipped records by reason; fills the report in first-seen order.
 class Skips {
  public:

@@ -457,14 +457,6 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   weld(out);
 }
 
-std::string lower_extension(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 }  // namespace
 
@@ -476,7 +468,7 @@ Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
     std::ostringstream s;
     s << in.rdbuf();
     const std::string bytes = s.str();
-    const std::string ext = lower_extension(path);
+    const std::string ext = detail::lower_extension(path);
     if (ext == "obj") parse_obj(bytes, path, out);
     else if (ext == "off") parse_off(bytes, path, out);
     else if (ext == "ply") parse_ply(bytes, path, out);
