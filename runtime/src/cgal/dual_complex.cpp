@@ -193,10 +193,8 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     if (components.find(i) == i) ++b0;
   }
   UnionFind outside(cell_count);
-  std::uint32_t out_cells = 0;
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) {
     if (c->info().in_complex) continue;
-    ++out_cells;
     for (int k = 0; k < 4; ++k) {
       const Cell_handle nb = c->neighbor(k);
       if (!nb->info().in_complex && !((c->info().facet_in_complex >> k) & 1u))
@@ -207,7 +205,6 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c)
     if (!c->info().in_complex && outside.find(c->info().id) == c->info().id)
       ++outside_components;
-  (void)out_cells;
   const std::int64_t chi = std::int64_t(out.complex_vertices) - std::int64_t(out.complex_edges) +
                            std::int64_t(out.complex_triangles) - std::int64_t(out.complex_cells);
   out.topology.components = b0;
