@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // build_mesh throughput and peak memory on random blobs, in both modes.
 //
-//   bench_build [--repeat N] [SIZE...]      (default sizes: 10000 100000 1000000)
+//   bench_build [--repeat N] [--threads T] [SIZE...]   (default sizes: 10000 100000 1000000;
+//                                                     threads 0 = all cores, 1 = no threads)
 //
 // Each (size, mode) runs in its own child process so that its peak resident memory is its
 // own; the child builds N times (default 3) and reports the median time (the stage times
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include <ballmesh/build.h>
+#include <ballmesh/parallel.h>
 
 #include "random_blob.h"
 
@@ -33,9 +35,15 @@ struct Result {
   std::uint32_t patches, resampled;
 };
 
-int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int fd) {
+int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int threads, int fd) {
   const std::vector<double> balls = blob(n);
-  ballmesh::Context context;
+  ballmesh::TbbParallel parallel{threads};
+  ballmesh::ContextHooks hooks;
+  if (threads != 1) {
+    hooks.parallel_for = ballmesh::tbb_parallel_for;
+    hooks.parallel_user = &parallel;
+  }
+  ballmesh::Context context(hooks);
   ballmesh::BuildOptions options;
   options.mode = mode;
   std::vector<double> times;
@@ -65,10 +73,11 @@ int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int fd) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int repeat = 3;
+  int repeat = 3, threads = 0;
   std::vector<std::size_t> sizes;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = std::max(0, std::atoi(argv[++i]));
     else sizes.push_back(std::size_t(std::strtoull(argv[i], nullptr, 10)));
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
@@ -82,7 +91,7 @@ int main(int argc, char** argv) {
       const pid_t pid = fork();
       if (pid == 0) {
         close(pipefd[0]);
-        _exit(child(n, mode, repeat, pipefd[1]));
+        _exit(child(n, mode, repeat, threads, pipefd[1]));
       }
       close(pipefd[1]);
       Result r{};

@@ -2,6 +2,7 @@
 add_library(ballmesh_runtime
   src/build.cpp
   src/patch_stage.cpp
+  src/parallel_tbb.cpp
   src/balls.cpp
   src/status.cpp
   src/mesh_topology.cpp
@@ -24,6 +25,6 @@ set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime P
 target_include_directories(ballmesh_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree)
+target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree TBB::tbb)
 target_compile_definitions(ballmesh_runtime PRIVATE BALLMESH_VERSION_STRING="${PROJECT_VERSION}")
 ballmesh_set_warnings(ballmesh_runtime)

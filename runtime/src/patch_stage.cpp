@@ -6,6 +6,7 @@
 
 #include "detail/arc_sampling.h"
 #include "detail/boundary_loops.h"
+#include "detail/parallel.h"
 #include "detail/patch_tessellation.h"
 
 namespace ballmesh::detail {
@@ -94,6 +95,71 @@ void group_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint3
   triangle_ball.swap(sorted_ball);
 }
 
+// Extends the table to the new points [first, end) of arc `arc`: they lie on its two balls.
+// The points between (patch interiors) lie on no loop.
+void extend_boundary_balls(BoundaryBalls& table, std::size_t first, std::size_t end,
+                           const CircleArc& arc) {
+  while (table.size() < first) table.offsets.push_back(table.offsets.back());
+  const std::uint32_t lo = std::min(arc.i, arc.j), hi = std::max(arc.i, arc.j);
+  for (std::size_t p = first; p < end; ++p) {
+    table.balls.push_back(lo);
+    table.balls.push_back(hi);
+    table.offsets.push_back(std::uint32_t(table.balls.size()));
+  }
+}
+
+// One ball's tessellation, done apart from the shared output.
+struct PatchJob {
+  Status status;
+  PatchResult result;
+  std::vector<Vec3> points;
+  std::vector<std::uint32_t> triangles;
+};
+
+void run_patch_job(const Context::Scratch& s, const BallLoops& bl, MeshMode mode, double tolerance,
+                   std::uint64_t max_points, std::vector<Ball>& neighbours, PatchJob& job) {
+  const DualComplex& complex = s.complex;
+  job.points.clear();
+  job.triangles.clear();
+  PatchRequest request;
+  request.ball = s.balls[bl.ball];
+  request.ball_id = bl.ball;
+  request.boundary_balls = &s.boundary_balls;
+  neighbours.clear();
+  for (const std::uint32_t a : bl.arcs) {
+    const CircleArc& arc = complex.arcs[a];
+    neighbours.push_back(s.balls[arc.i == bl.ball ? arc.j : arc.i]);
+  }
+  request.neighbours = &neighbours;
+  request.loops = &bl.loops;
+  request.pole = choose_pole(s.balls, complex, bl);
+  request.mode = mode;
+  request.tolerance = tolerance;
+  request.max_points = max_points;
+  job.status = tessellate_patch(request, s.positions, job.points, job.triangles, job.result);
+}
+
+// The arcs to sample finer for a patch that failed: those holding a crossing chord, else
+// all of the ball's.
+void add_arcs_to_refine(const Context::Scratch& s, const BallLoops& bl, const PatchResult& result,
+                        std::vector<std::uint32_t>& refine) {
+  const std::size_t before = refine.size();
+  for (const auto& chord : result.bad_chords)
+    for (const std::uint32_t a : bl.arcs) {
+      const auto& pts = s.arc_points[a];
+      bool found = false;
+      for (std::size_t p = 0; p + 1 < pts.size() && !found; ++p)
+        found = (pts[p] == chord.first && pts[p + 1] == chord.second) ||
+                (pts[p] == chord.second && pts[p + 1] == chord.first);
+      // A full circle closes on itself.
+      if (!found && s.complex.arcs[a].start < 0 && pts.size() > 1)
+        found = (pts.back() == chord.first && pts.front() == chord.second) ||
+                (pts.back() == chord.second && pts.front() == chord.first);
+      if (found) refine.push_back(a);
+    }
+  if (refine.size() == before) refine.insert(refine.end(), bl.arcs.begin(), bl.arcs.end());
+}
+
 }  // namespace
 
 Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tolerance,
@@ -126,74 +192,56 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   }
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.
-  std::vector<std::uint32_t> pending;
+  if (Status st = build_boundary_loops(complex, s.arc_points, s.loops); !st.ok()) return st;
+  index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
+  std::vector<std::uint32_t> pending(s.loops.size());
+  for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;
   std::vector<std::uint8_t> redo;
   std::vector<std::uint32_t> failed;
   std::vector<std::uint32_t> refine;  // arcs to sample finer after this round
-  std::vector<Ball> neighbours;
   std::vector<std::uint32_t> components(s.balls.size(), 0);
+  // Patches are tessellated a block at a time, concurrently through the context's
+  // parallel_for, each into its own job; the jobs are then appended in order, so the output
+  // is the same whatever the thread count.
+  constexpr std::size_t kBlock = 1024, kGrain = 8;
+  std::vector<PatchJob> jobs(std::min(kBlock, pending.size()));
   for (int round = 0;; ++round) {
-    if (Status st = build_boundary_loops(complex, s.arc_points, s.loops); !st.ok()) return st;
-    index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
-    if (round == 0) {
-      pending.resize(s.loops.size());
-      for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;
-    }
     failed.clear();
     refine.clear();
-    std::size_t done = 0;
-    for (const std::uint32_t k : pending) {
-      if (!progress.report("patches", done++, pending.size()))
+    for (std::size_t first = 0; first < pending.size(); first += kBlock) {
+      if (!progress.report("patches", first, pending.size()))
         return {StatusCode::Cancelled, "cancelled"};
-      const BallLoops& bl = s.loops[k];
-      PatchRequest request;
-      request.ball = s.balls[bl.ball];
-      request.ball_id = bl.ball;
-      request.boundary_balls = &s.boundary_balls;
-      neighbours.clear();
-      for (const std::uint32_t a : bl.arcs) {
-        const CircleArc& arc = complex.arcs[a];
-        neighbours.push_back(s.balls[arc.i == bl.ball ? arc.j : arc.i]);
+      const std::size_t count = std::min(kBlock, pending.size() - first);
+      parallel_for(progress.hooks(), count, kGrain, [&](std::size_t begin, std::size_t end) {
+        std::vector<Ball> neighbours;
+        for (std::size_t x = begin; x < end; ++x)
+          run_patch_job(s, s.loops[pending[first + x]], options.mode, tolerance, max_points,
+                        neighbours, jobs[x]);
+      });
+      for (std::size_t x = 0; x < count; ++x) {
+        if (!progress.report("patches", first + x, pending.size()))
+          return {StatusCode::Cancelled, "cancelled"};
+        const std::uint32_t k = pending[first + x];
+        const BallLoops& bl = s.loops[k];
+        PatchJob& job = jobs[x];
+        if (!job.status.ok()) {
+          job.status.message += " (ball " + std::to_string(bl.ball) + ")";
+          return job.status;
+        }
+        if (job.result.needs_finer_arcs) {
+          failed.push_back(k);
+          add_arcs_to_refine(s, bl, job.result, refine);
+          continue;
+        }
+        if (s.positions.size() + job.points.size() >= kNewPointBase) return too_many();
+        const std::uint32_t base = std::uint32_t(s.positions.size());
+        s.positions.insert(s.positions.end(), job.points.begin(), job.points.end());
+        for (const std::uint32_t v : job.triangles)
+          s.triangles.push_back(v >= kNewPointBase ? base + (v - kNewPointBase) : v);
+        s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
+        components[bl.ball] = job.result.components;
+        if (s.triangles.size() / 3 > options.max_triangles) return too_many();
       }
-      request.neighbours = &neighbours;
-      request.loops = &bl.loops;
-      request.pole = choose_pole(s.balls, complex, bl);
-      request.mode = options.mode;
-      request.tolerance = tolerance;
-      request.max_points = max_points;
-      PatchResult result;
-      const std::size_t before = s.triangles.size();
-      if (Status st = tessellate_patch(request, s.positions, s.triangles, result); !st.ok()) {
-        st.message += " (ball " + std::to_string(bl.ball) + ")";
-        return st;
-      }
-      if (result.needs_finer_arcs) {
-        s.triangles.resize(before);
-        failed.push_back(k);
-        // Which arcs: those holding a crossing chord, else all of the ball's.
-        std::vector<std::uint32_t> arcs_to_refine;
-        for (const auto& chord : result.bad_chords)
-          for (const std::uint32_t a : bl.arcs) {
-            const auto& pts = s.arc_points[a];
-            bool found = false;
-            for (std::size_t p = 0; p + 1 < pts.size() && !found; ++p)
-              found = (pts[p] == chord.first && pts[p + 1] == chord.second) ||
-                      (pts[p] == chord.second && pts[p + 1] == chord.first);
-            // A full circle closes on itself.
-            if (!found && complex.arcs[a].start < 0 && pts.size() > 1)
-              found = (pts.back() == chord.first && pts.front() == chord.second) ||
-                      (pts.back() == chord.second && pts.front() == chord.first);
-            if (found) arcs_to_refine.push_back(a);
-          }
-        if (arcs_to_refine.empty()) arcs_to_refine = bl.arcs;
-        std::sort(arcs_to_refine.begin(), arcs_to_refine.end());
-        arcs_to_refine.erase(std::unique(arcs_to_refine.begin(), arcs_to_refine.end()), arcs_to_refine.end());
-        refine.insert(refine.end(), arcs_to_refine.begin(), arcs_to_refine.end());
-        continue;
-      }
-      s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
-      components[bl.ball] = result.components;
-      if (s.triangles.size() / 3 > options.max_triangles) return too_many();
     }
     if (failed.empty()) break;
     if (round == kMaxResampling)
@@ -214,7 +262,10 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
       arc_point_count += segments[a];
       if (arc_point_count > max_points) return too_many();
+      const std::size_t before = s.positions.size();
       place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
+      // The new points lie on the loops of the arc's two balls only.
+      extend_boundary_balls(s.boundary_balls, before, s.positions.size(), complex.arcs[a]);
       redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
     }
     for (const std::uint32_t k : failed) redo[s.loops[k].ball] = 1;
@@ -228,7 +279,10 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     s.triangle_ball.resize(w);
     pending.clear();
     for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-      if (redo[s.loops[k].ball]) pending.push_back(k);
+      if (redo[s.loops[k].ball]) {
+        pending.push_back(k);
+        if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k]); !st.ok()) return st;
+      }
   }
   if (stats.resampled_balls > 0) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
   for (const BallLoops& bl : s.loops) {

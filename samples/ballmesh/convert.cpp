@@ -22,11 +22,20 @@
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/png.h>
 #include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/parallel.h>
 #include <ballmesh/render.h>
 #include <ballmesh/validate.h>
 
 namespace ballmesh::cli {
 namespace {
+
+// Builds and validations run on TBB unless told to keep to one thread; the output is the
+// same either way.
+void use_threads(ContextHooks& hooks, TbbParallel& parallel) {
+  if (parallel.threads == 1) return;
+  hooks.parallel_for = tbb_parallel_for;
+  hooks.parallel_user = &parallel;
+}
 
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -104,6 +113,8 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   if ((r.code = load(input, s, balls, r.report, err))) return r;
   ContextHooks hooks;
   if (s.progress) hooks.progress = progress_bar;
+  TbbParallel parallel{s.threads};
+  use_threads(hooks, parallel);
   Context context(hooks);
   Mesh mesh;
   if (Status st = build_mesh(context, balls.view(), s.build, mesh, &r.stats); !st.ok()) {
@@ -352,7 +363,10 @@ int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
     const double tolerance = recorded("tolerance");
     if (tolerance > 0) o.max_error = tolerance + recorded("position_error_bound");
   }
-  Context context;
+  ContextHooks hooks;
+  TbbParallel parallel{s.threads};
+  use_threads(hooks, parallel);
+  Context context(hooks);
   ValidationReport r;
   if (Status st = validate_mesh(context, balls.view(), mesh, o, r); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";

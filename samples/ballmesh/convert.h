@@ -40,6 +40,7 @@ struct ConvertSettings {
   std::string report;         // write a JSON report here
   std::string output_format = "glb";  // for a batch (OUTPUT is a folder)
   int jobs = 1;               // batch: files converted at once
+  int threads = 0;            // threads per build and validation; 0: all cores, 1: this one
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics
@@ -60,6 +61,7 @@ struct ValidateSettings {
   importers::ImportOptions import;
   double max_error = 0;  // 0: the tolerance recorded in a ballmesh glTF, else 1e-3 diagonal
   bool json = false;
+  int threads = 0;       // 0: all cores, 1: this thread only
 };
 // `ballmesh validate`: exits kExitInvalid when the mesh fails.
 int validate(const ValidateSettings& settings, std::ostream& out, std::ostream& err);

@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"glb", "gltf", "ply", "obj"}));
   convert->add_option("-j,--jobs", settings.jobs, "for a folder: files converted at once (default 1)")
       ->check(CLI::Range(1, 256));
+  convert->add_option("--threads", settings.threads,
+                      "threads per build and validation (default 0: all cores; 1: no threads); same output")
+      ->check(CLI::Range(0, 1024));
   convert->add_flag("--json", settings.json, "print a JSON summary instead of text");
   convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
 
@@ -125,6 +128,8 @@ int main(int argc, char** argv) {
                        "threshold in input units (default: the tolerance a ballmesh glTF records, else 1e-3 of the diagonal)")
       ->check(CLI::PositiveNumber);
   validate->add_flag("--json", vs.json, "print the report as JSON");
+  validate->add_option("--threads", vs.threads, "threads (default 0: all cores; 1: no threads); same report")
+      ->check(CLI::Range(0, 1024));
 
   // render
   cli::RenderSettings rs;

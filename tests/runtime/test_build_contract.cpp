@@ -3,11 +3,13 @@
 // cancellation.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <ballmesh/build.h>
+#include <ballmesh/parallel.h>
 
 #include "configurations.h"
 
@@ -36,6 +38,54 @@ TEST_CASE("the same input gives byte-identical meshes", "[runtime][build][determ
       REQUIRE(build_mesh(other, view, o, fresh).ok());
       CHECK(same(first, again));
       CHECK(same(first, fresh));
+    }
+  }
+}
+
+namespace {
+// A parallel_for that runs the ranges on new threads, last range first: the most unlike
+// the sequential order, to catch results that depend on it.
+void reversed_threads(void* user, std::size_t count, std::size_t grain, ParallelTaskFn task, void* data) {
+  const std::size_t parts = *static_cast<std::size_t*>(user);
+  const std::size_t step = std::max(grain, (count + parts - 1) / parts);
+  std::vector<std::thread> threads;
+  for (std::size_t begin = (count - 1) / step * step;; begin -= step) {
+    threads.emplace_back(task, data, begin, std::min(count, begin + step));
+    if (begin == 0) break;
+  }
+  for (std::thread& t : threads) t.join();
+}
+}  // namespace
+
+TEST_CASE("the mesh does not depend on the thread count", "[runtime][build][determinism][threads]") {
+  const auto blob = test::random_blob(3000, 11);
+  const auto polar = test::polar_balls(300, 5);
+  for (const auto* xyzr : {&blob, &polar}) {
+    for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+      BuildOptions o;
+      o.mode = mode;
+      const BallsView view = BallsView::from_doubles(xyzr->data(), xyzr->size() / 4);
+      Context serial;
+      Mesh reference;
+      REQUIRE(build_mesh(serial, view, o, reference).ok());
+      for (const int threads : {1, 2, 4}) {
+        TbbParallel tbb{threads};
+        ContextHooks hooks;
+        hooks.parallel_for = tbb_parallel_for;
+        hooks.parallel_user = &tbb;
+        Context context(hooks);
+        Mesh mesh;
+        REQUIRE(build_mesh(context, view, o, mesh).ok());
+        CHECK(same(mesh, reference));
+      }
+      std::size_t parts = 7;
+      ContextHooks hooks;
+      hooks.parallel_for = reversed_threads;
+      hooks.parallel_user = &parts;
+      Context context(hooks);
+      Mesh mesh;
+      REQUIRE(build_mesh(context, view, o, mesh).ok());
+      CHECK(same(mesh, reference));
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/parallel.h>
 #include <ballmesh/validate.h>
 
 #include "configurations.h"
@@ -268,6 +269,28 @@ TEST_CASE("the validator is deterministic and reports JSON", "[validate]") {
   const std::string json = validation_report_json(r1);
   for (const char* key : {"\"passed\": true", "\"deviation_p99\"", "\"parity_odd\": 0", "\"union_volume_stderr\"", "\"union_tunnels\""})
     CHECK(json.find(key) != std::string::npos);
+}
+
+TEST_CASE("the validation report does not depend on the thread count", "[validate][threads]") {
+  const auto xyzr = test::random_blob(2000, 4);
+  const Built b = build(xyzr);
+  const BallsView view = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  ValidationOptions o;
+  o.max_error = b.stats.tolerance_used;
+  Context serial;
+  ValidationReport reference;
+  REQUIRE(validate_mesh(serial, view, b.mesh, o, reference).ok());
+  CHECK(reference.passed);
+  for (const int threads : {2, 4}) {
+    TbbParallel tbb{threads};
+    ContextHooks hooks;
+    hooks.parallel_for = tbb_parallel_for;
+    hooks.parallel_user = &tbb;
+    Context context(hooks);
+    ValidationReport r;
+    REQUIRE(validate_mesh(context, view, b.mesh, o, r).ok());
+    CHECK(validation_report_json(r) == validation_report_json(reference));
+  }
 }
 
 TEST_CASE("validate_mesh rejects bad input", "[validate][invalid]") {

@@ -158,8 +158,9 @@ void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
 
 }  // namespace
 
-Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& positions,
-                        std::vector<std::uint32_t>& triangles, PatchResult& result) {
+Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& positions,
+                        std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
+                        PatchResult& result) {
   result = PatchResult{};
   const Ball& ball = request.ball;
   const Projection proj(request.pole);
@@ -339,8 +340,8 @@ Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& position
                                             : x->point().y() < y->point().y();
   });
   for (const Vertex_handle v : interior) {
-    v->info() = std::uint32_t(positions.size());
-    positions.push_back(ball.c + ball.r * proj.lift(v->point().x(), v->point().y()));
+    v->info() = kNewPointBase + std::uint32_t(new_points.size());
+    new_points.push_back(ball.c + ball.r * proj.lift(v->point().x(), v->point().y()));
   }
 
   // Counter-clockwise in the (e1, e2) plane faces into the ball (e1 × e2 = pole, and the

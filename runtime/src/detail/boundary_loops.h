@@ -27,4 +27,8 @@ struct BallLoops {
 Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
                             std::vector<BallLoops>& out);
 
+// Chains the loops of one ball again from its arcs (`ball.ball`, `ball.arcs`), after some of
+// those arcs were sampled anew.
+Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball);
+
 }  // namespace ballmesh::detail

@@ -22,6 +22,10 @@ struct BoundaryBalls {
   const std::uint32_t* end(std::uint32_t v) const { return balls.data() + offsets[v + 1]; }
 };
 
+// Interior points a patch adds are numbered from here in its own output; the caller
+// renumbers them when it appends them (patches run concurrently, each on its own output).
+constexpr std::uint32_t kNewPointBase = 0x80000000u;
+
 struct PatchRequest {
   Ball ball;
   std::uint32_t ball_id = kNone;
@@ -52,9 +56,12 @@ struct PatchResult {
 
 // Triangulates the region bounded by the loops (projected stereographically from the pole,
 // constrained Delaunay, refined in tolerance mode, lifted back onto the sphere). Appends
-// interior points to `positions` and outward-oriented triangles to `triangles`.
-Status tessellate_patch(const PatchRequest& request, std::vector<Vec3>& positions,
-                        std::vector<std::uint32_t>& triangles, PatchResult& result);
+// interior points to `new_points` (vertex id kNewPointBase + their index there) and
+// outward-oriented triangles to `triangles`. Reads `positions` only: safe to run for
+// several balls at once.
+Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& positions,
+                        std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
+                        PatchResult& result);
 
 // Triangles of a whole sphere, for a ball that touches no other: an icosahedron, subdivided
 // in tolerance mode until every triangle is within `tolerance` of the sphere. Returns false

@@ -2,27 +2,36 @@
 // Progress reporting and cancellation inside a build.
 #pragma once
 
+#include <algorithm>
+#include <atomic>
 #include <cstddef>
+#include <thread>
 
 #include <ballmesh/context.h>
 
 namespace ballmesh::detail {
 
+// Safe to call from parallel tasks: only the thread that made it forwards reports to the
+// callback (the context's contract); every thread sees a cancellation.
 class Progress {
  public:
-  explicit Progress(const ContextHooks& hooks) noexcept : hooks_(hooks) {}
+  explicit Progress(const ContextHooks& hooks) noexcept
+      : hooks_(hooks), owner_(std::this_thread::get_id()) {}
 
   // Reports `done` of `total` for a stage; returns false when the caller cancelled.
   // Cheap to call often: it forwards at most about 100 reports per stage.
   bool report(const char* stage, std::size_t done, std::size_t total) {
-    if (cancelled_) return false;
-    if (!hooks_.progress) return true;
-    if (total > 100 && done != total && done % (total / 100) != 0) return true;
-    const double fraction = total == 0 ? 1.0 : double(done) / double(total);
-    cancelled_ = !hooks_.progress(hooks_.progress_user, stage, fraction);
+    if (cancelled_.load(std::memory_order_relaxed)) return false;
+    if (!hooks_.progress || std::this_thread::get_id() != owner_) return true;
+    const double fraction = total == 0 ? 1.0 : double(std::min(done, total)) / double(total);
+    if (stage == last_stage_ && fraction < last_fraction_ + 0.01 && fraction < 1.0) return true;
+    last_stage_ = stage;
+    last_fraction_ = fraction;
+    if (!hooks_.progress(hooks_.progress_user, stage, fraction)) cancelled_ = true;
     return !cancelled_;
   }
   bool cancelled() const noexcept { return cancelled_; }
+  const ContextHooks& hooks() const noexcept { return hooks_; }
 
   void log(LogLevel level, const char* message) const {
     if (hooks_.log) hooks_.log(hooks_.log_user, level, message);
@@ -30,7 +39,10 @@ class Progress {
 
  private:
   ContextHooks hooks_;
-  bool cancelled_ = false;
+  std::thread::id owner_;
+  const char* last_stage_ = nullptr;
+  double last_fraction_ = 0;
+  std::atomic<bool> cancelled_{false};
 };
 
 }  // namespace ballmesh::detail

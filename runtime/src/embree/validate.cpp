@@ -17,6 +17,7 @@
 #include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
 #include "detail/geometry.h"
+#include "detail/parallel.h"
 #include "detail/progress.h"
 #include "detail/working_frame.h"
 #include "embree/scenes.h"
@@ -103,14 +104,41 @@ double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,
   return std::sqrt(q.best2);
 }
 
-Vec3 random_direction(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0, 1);
-  for (;;) {
-    const Vec3 d(g(rng), g(rng), g(rng));
-    const double l = glm::length(d);
-    if (l > 1e-9) return d / l;
+// Samples per block of the sampling stages: each block draws from its own generator.
+constexpr std::size_t kBlock = 256;
+
+// The random numbers of one block of one stage, from (seed, stage, block) alone.
+class Sampler {
+ public:
+  Sampler(std::uint64_t seed, std::uint64_t stage, std::uint64_t block, const Vec3& lo, const Vec3& hi)
+      : rng_(mix(mix(mix(seed) ^ stage) ^ block)), lo_(lo), hi_(hi) {}
+  double uniform() { return u01_(rng_); }
+  Vec3 in_box() {
+    const double x = uniform(), y = uniform(), z = uniform();
+    return Vec3(lo_.x + x * (hi_.x - lo_.x), lo_.y + y * (hi_.y - lo_.y), lo_.z + z * (hi_.z - lo_.z));
   }
-}
+  Vec3 direction() {
+    for (;;) {
+      const double x = gauss_(rng_), y = gauss_(rng_), z = gauss_(rng_);
+      const Vec3 d(x, y, z);
+      const double l = glm::length(d);
+      if (l > 1e-9) return d / l;
+    }
+  }
+
+ private:
+  // SplitMix64's finaliser: neighbouring (stage, block) pairs get unrelated seeds.
+  static std::uint64_t mix(std::uint64_t z) {
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> u01_{0, 1};
+  std::normal_distribution<double> gauss_{0, 1};
+  Vec3 lo_, hi_;
+};
 
 Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions& o,
                 ValidationReport& r, detail::Progress& progress) {
@@ -165,9 +193,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   detail::embree::Scenes dev;
   if (Status st = detail::embree::build_scenes(balls, P, mesh.triangles, dev); !st.ok()) return st;
 
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> u01(0, 1);
-  auto in_box = [&]() { return Vec3(lo.x + u01(rng) * (hi.x - lo.x), lo.y + u01(rng) * (hi.y - lo.y), lo.z + u01(rng) * (hi.z - lo.z)); };
+  const ContextHooks& hooks = progress.hooks();
   const double radius = 0.6 * diag + 1e-300;
   const double eps = 1e-7 * diag;
   // Distance of a mesh point (on triangle t) to the union's boundary: exact outside, an upper
@@ -178,136 +204,234 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     return grid.inside_distance_bound(p, normal[t], triangle_ball[t]);
   };
 
-  // 1. Ray agreement.
-  std::vector<double> deviations;
-  for (std::uint32_t k = 0; k < o.rays; ++k) {
-    if ((k & 1023) == 0 && !progress.report("rays", k, o.rays)) return {StatusCode::Cancelled, "cancelled"};
-    const Vec3 from = radius * random_direction(rng);
-    const Vec3 d = glm::normalize(in_box() - from);
-    const Hit m = first_hit(dev.mesh, from, d), u = first_hit(dev.spheres, from, d);
-    ++r.rays;
-    if (m.hit && u.hit) {
-      ++r.rays_hit_both;
-      const Vec3 p = from + m.t * d;
-      deviations.push_back(std::min(std::fabs(m.t - u.t), mesh_point_distance(p, m.prim)));
-    } else if (m.hit || u.hit) {
-      const Vec3 p = from + (m.hit ? m.t : u.t) * d;
-      const double gap = m.hit ? grid.signed_distance(p) : distance_to_mesh(dev.mesh, P, mesh.triangles, p);
-      if (gap <= thr) {
-        ++r.rays_grazing;
-      } else {
-        (m.hit ? r.rays_mesh_only : r.rays_union_only) += 1;
-        if (r.one_sided_points.size() < 32) {
-          const Vec3 w = p + origin;
-          r.one_sided_points.push_back({w.x, w.y, w.z});
-        }
-      }
-    } else {
-      ++r.rays_missed_both;
-    }
-  }
-  if (!deviations.empty()) {
-    double sum = 0, sum2 = 0;
-    for (const double x : deviations) {
-      sum += x;
-      sum2 += x * x;
-    }
-    r.deviation_mean = sum / double(deviations.size());
-    r.deviation_rms = std::sqrt(sum2 / double(deviations.size()));
-    std::sort(deviations.begin(), deviations.end());
-    r.deviation_max = deviations.back();
-    r.deviation_p99 = deviations[std::min(deviations.size() - 1, std::size_t(0.99 * double(deviations.size())))];
-  }
-
-  // 2. Watertightness: crossing parity along lines, and inside/outside agreement.
-  // Float ray tracing can slip through a shared edge or count it twice: a line or a point
-  // counts as a defect only when two of three nearby tries agree on it.
-  auto nudge = [&](const Vec3& d) {
-    const Vec3 side = glm::normalize(glm::cross(d, random_direction(rng)));
-    return 1e-5 * diag * side;
-  };
-  for (std::uint32_t k = 0; k < o.parity_lines; ++k) {
-    const Vec3 from = radius * random_direction(rng);
-    const Vec3 d = glm::normalize(in_box() - from);
-    ++r.parity_lines;
-    if (crossings(dev.mesh, from, d, eps) % 2 == 0) continue;
-    int odd = 1;
-    for (int again = 0; again < 2; ++again) odd += crossings(dev.mesh, from + nudge(d), d, eps) % 2;
-    if (odd >= 2) ++r.parity_odd;
-  }
-  if (!progress.report("inside", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
-  for (std::uint32_t k = 0; k < o.inside_points; ++k) {
-    const Vec3 q = in_box();
-    const double sd = grid.signed_distance(q);
-    if (std::fabs(sd) <= thr) continue;  // too near the surface to tell within the tolerance
-    ++r.inside_points;
-    int votes = 0;
-    for (int vote = 0; vote < 3; ++vote) votes += crossings(dev.mesh, q, random_direction(rng), eps) % 2;
-    if ((votes >= 2) != (sd < 0)) ++r.inside_disagree;
-  }
-
-  // 3. Two-sided distance, and the mesh's area.
-  std::vector<double> cdf(nt);
-  double area = 0;
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::uint32_t* f = &mesh.triangles[3 * t];
-    area += 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
-    cdf[t] = area;
-  }
-  r.mesh_area = area;
-  for (std::uint32_t k = 0; k < o.surface_samples && area > 0; ++k) {
-    const std::size_t t = std::min<std::size_t>(nt - 1, std::size_t(std::lower_bound(cdf.begin(), cdf.end(), u01(rng) * area) - cdf.begin()));
-    double a = u01(rng), b = u01(rng);
-    if (a + b > 1) {
-      a = 1 - a;
-      b = 1 - b;
-    }
-    const std::uint32_t* f = &mesh.triangles[3 * t];
-    const Vec3 p = P[f[0]] + a * (P[f[1]] - P[f[0]]) + b * (P[f[2]] - P[f[0]]);
-    r.mesh_to_union_max = std::max(r.mesh_to_union_max, std::fabs(mesh_point_distance(p, t)));
-  }
-  if (!progress.report("surface", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
-  std::vector<double> ball_cdf(balls.size());
-  double sphere_area = 0;
-  for (std::size_t i = 0; i < balls.size(); ++i) ball_cdf[i] = sphere_area += 4 * M_PI * balls[i].r * balls[i].r;
-  std::uint64_t attempts = 0, exposed = 0;
-  for (std::uint64_t k = 0; k < 50ull * o.surface_samples && exposed < o.surface_samples; ++k) {
-    const std::size_t i = std::min<std::size_t>(balls.size() - 1, std::size_t(std::lower_bound(ball_cdf.begin(), ball_cdf.end(), u01(rng) * sphere_area) - ball_cdf.begin()));
-    const Vec3 q = balls[i].c + balls[i].r * random_direction(rng);
-    ++attempts;
-    if (grid.covered_except(q, std::uint32_t(i), std::uint32_t(i))) continue;
-    ++exposed;
-    r.union_to_mesh_max = std::max(r.union_to_mesh_max, distance_to_mesh(dev.mesh, P, mesh.triangles, q));
-  }
-  if (attempts) {
-    const double f = double(exposed) / double(attempts);
-    r.union_area = sphere_area * f;
-    r.union_area_stderr = sphere_area * std::sqrt(f * (1 - f) / double(attempts));
-  }
-
-  // 4. Volumes.
-  r.mesh_volume = mesh_signed_volume(mesh);
-  {
-    std::uint64_t inside = 0;
-    for (std::uint32_t k = 0; k < o.volume_samples; ++k) inside += grid.inside(in_box());
-    const double box = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
-    const double f = o.volume_samples ? double(inside) / double(o.volume_samples) : 0;
-    r.union_volume = box * f;
-    r.union_volume_stderr = o.volume_samples ? box * std::sqrt(f * (1 - f) / double(o.volume_samples)) : 0;
-  }
-
-  // 5. Topology: the mesh's, and the union's under build_mesh's contact rule.
-  const MeshTopologyReport topo = analyze_mesh_topology(mesh);
-  r.closed_manifold = topo.closed_manifold();
-  r.mesh_shells = topo.shells;
-  r.mesh_genus = topo.total_genus;
-  {
+  // The union's topology (a dual complex of the balls) is independent of the sampling: it
+  // runs beside it.
+  Status topology_status;
+  auto topology = [&] {
+    const MeshTopologyReport topo = analyze_mesh_topology(mesh);
+    r.closed_manifold = topo.closed_manifold();
+    r.mesh_shells = topo.shells;
+    r.mesh_genus = topo.total_genus;
     std::vector<Ball> shrunk = balls;
     for (Ball& b : shrunk) b.r *= 1 - kContactShrink;
     detail::DualComplex complex;
-    if (Status s = detail::compute_dual_complex(shrunk, progress, complex); !s.ok()) return s;
+    topology_status = detail::compute_dual_complex(shrunk, progress, complex);
     r.union_topology = complex.topology;
-  }
+  };
+
+  Status sampling_status;
+  auto sampling = [&] {
+    // Samples come in blocks, each drawn from its own generator seeded by (seed, stage,
+    // block), and are combined in block order: the report does not depend on threads.
+    auto sampler = [&](std::uint64_t stage, std::size_t block) {
+      return Sampler(o.seed, stage, block, lo, hi);
+    };
+    auto blocks = [](std::uint64_t n) { return std::size_t((n + kBlock - 1) / kBlock); };
+
+    // 1. Ray agreement.
+    struct RayResult {
+      std::uint8_t kind;  // 0 missed both, 1 hit both, 2 grazing, 3 mesh only, 4 union only
+      double deviation;
+      Vec3 at;
+    };
+    std::vector<RayResult> rays(o.rays);
+    detail::parallel_for(hooks, blocks(o.rays), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        if (!progress.report("rays", b * kBlock, o.rays)) return;
+        Sampler g = sampler(1, b);
+        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.rays, (b + 1) * kBlock); ++k) {
+          const Vec3 from = radius * g.direction();
+          const Vec3 d = glm::normalize(g.in_box() - from);
+          const Hit m = first_hit(dev.mesh, from, d), u = first_hit(dev.spheres, from, d);
+          RayResult& out = rays[k];
+          out = RayResult{0, 0, Vec3(0)};
+          if (m.hit && u.hit) {
+            out.kind = 1;
+            out.deviation = std::min(std::fabs(m.t - u.t), mesh_point_distance(from + m.t * d, m.prim));
+          } else if (m.hit || u.hit) {
+            const Vec3 p = from + (m.hit ? m.t : u.t) * d;
+            const double gap = m.hit ? grid.signed_distance(p) : distance_to_mesh(dev.mesh, P, mesh.triangles, p);
+            out.kind = gap <= thr ? 2 : m.hit ? 3 : 4;
+            out.at = p;
+          }
+        }
+      }
+    });
+    if (progress.cancelled()) return;
+    std::vector<double> deviations;
+    for (const RayResult& x : rays) {
+      ++r.rays;
+      switch (x.kind) {
+        case 0: ++r.rays_missed_both; break;
+        case 1: ++r.rays_hit_both; deviations.push_back(x.deviation); break;
+        case 2: ++r.rays_grazing; break;
+        default:
+          (x.kind == 3 ? r.rays_mesh_only : r.rays_union_only) += 1;
+          if (r.one_sided_points.size() < 32) {
+            const Vec3 w = x.at + origin;
+            r.one_sided_points.push_back({w.x, w.y, w.z});
+          }
+      }
+    }
+    if (!deviations.empty()) {
+      double sum = 0, sum2 = 0;
+      for (const double x : deviations) {
+        sum += x;
+        sum2 += x * x;
+      }
+      r.deviation_mean = sum / double(deviations.size());
+      r.deviation_rms = std::sqrt(sum2 / double(deviations.size()));
+      std::sort(deviations.begin(), deviations.end());
+      r.deviation_max = deviations.back();
+      r.deviation_p99 = deviations[std::min(deviations.size() - 1, std::size_t(0.99 * double(deviations.size())))];
+    }
+
+    // 2. Watertightness: crossing parity along lines, and inside/outside agreement.
+    // Float ray tracing can slip through a shared edge or count it twice: a line or a point
+    // counts as a defect only when two of three nearby tries agree on it.
+    std::vector<std::uint8_t> odd_line(o.parity_lines, 0);
+    detail::parallel_for(hooks, blocks(o.parity_lines), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        if (!progress.report("parity", b * kBlock, o.parity_lines)) return;
+        Sampler g = sampler(2, b);
+        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.parity_lines, (b + 1) * kBlock); ++k) {
+          const Vec3 from = radius * g.direction();
+          const Vec3 d = glm::normalize(g.in_box() - from);
+          if (crossings(dev.mesh, from, d, eps) % 2 == 0) continue;
+          int odd = 1;
+          for (int again = 0; again < 2; ++again) {
+            const Vec3 side = glm::normalize(glm::cross(d, g.direction()));
+            odd += crossings(dev.mesh, from + 1e-5 * diag * side, d, eps) % 2;
+          }
+          odd_line[k] = odd >= 2;
+        }
+      }
+    });
+    if (progress.cancelled()) return;
+    r.parity_lines = o.parity_lines;
+    for (const std::uint8_t x : odd_line) r.parity_odd += x;
+
+    // 0: too near the surface to tell within the tolerance, 1: agrees, 2: disagrees.
+    std::vector<std::uint8_t> inside(o.inside_points, 0);
+    detail::parallel_for(hooks, blocks(o.inside_points), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        if (!progress.report("inside", b * kBlock, o.inside_points)) return;
+        Sampler g = sampler(3, b);
+        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.inside_points, (b + 1) * kBlock); ++k) {
+          const Vec3 q = g.in_box();
+          const double sd = grid.signed_distance(q);
+          if (std::fabs(sd) <= thr) continue;
+          int votes = 0;
+          for (int vote = 0; vote < 3; ++vote) votes += crossings(dev.mesh, q, g.direction(), eps) % 2;
+          inside[k] = (votes >= 2) != (sd < 0) ? 2 : 1;
+        }
+      }
+    });
+    if (progress.cancelled()) return;
+    for (const std::uint8_t x : inside) {
+      r.inside_points += x != 0;
+      r.inside_disagree += x == 2;
+    }
+
+    // 3. Two-sided distance, and the mesh's area.
+    std::vector<double> cdf(nt);
+    double area = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t* f = &mesh.triangles[3 * t];
+      area += 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
+      cdf[t] = area;
+    }
+    r.mesh_area = area;
+    const std::uint32_t mesh_samples = area > 0 ? o.surface_samples : 0;
+    std::vector<double> block_max(blocks(mesh_samples), 0.0);
+    detail::parallel_for(hooks, block_max.size(), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        if (!progress.report("surface", b * kBlock, mesh_samples)) return;
+        Sampler g = sampler(4, b);
+        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(mesh_samples, (b + 1) * kBlock); ++k) {
+          const std::size_t t = std::min<std::size_t>(nt - 1, std::size_t(std::lower_bound(cdf.begin(), cdf.end(), g.uniform() * area) - cdf.begin()));
+          double a = g.uniform(), c = g.uniform();
+          if (a + c > 1) {
+            a = 1 - a;
+            c = 1 - c;
+          }
+          const std::uint32_t* f = &mesh.triangles[3 * t];
+          const Vec3 p = P[f[0]] + a * (P[f[1]] - P[f[0]]) + c * (P[f[2]] - P[f[0]]);
+          block_max[b] = std::max(block_max[b], std::fabs(mesh_point_distance(p, t)));
+        }
+      }
+    });
+    if (progress.cancelled()) return;
+    for (const double x : block_max) r.mesh_to_union_max = std::max(r.mesh_to_union_max, x);
+
+    // Exposed sphere points to the mesh: blocks of attempts until `surface_samples` points
+    // were exposed (or 50 times as many attempts), a wave of blocks at a time.
+    std::vector<double> ball_cdf(balls.size());
+    double sphere_area = 0;
+    for (std::size_t i = 0; i < balls.size(); ++i) ball_cdf[i] = sphere_area += 4 * M_PI * balls[i].r * balls[i].r;
+    struct Attempts {
+      std::uint64_t exposed = 0;
+      double max = 0;
+    };
+    const std::uint64_t attempt_blocks = blocks(50ull * o.surface_samples);
+    constexpr std::size_t kWave = 64;
+    std::vector<Attempts> wave(kWave);
+    std::uint64_t attempts = 0, exposed = 0;
+    for (std::uint64_t first = 0; first < attempt_blocks && exposed < o.surface_samples; first += kWave) {
+      const std::size_t count = std::size_t(std::min<std::uint64_t>(kWave, attempt_blocks - first));
+      detail::parallel_for(hooks, count, 1, [&](std::size_t b0, std::size_t b1) {
+        for (std::size_t w = b0; w < b1; ++w) {
+          Sampler g = sampler(5, first + w);
+          Attempts& a = wave[w];
+          a = Attempts{};
+          for (std::size_t k = 0; k < kBlock; ++k) {
+            const std::size_t i = std::min<std::size_t>(balls.size() - 1, std::size_t(std::lower_bound(ball_cdf.begin(), ball_cdf.end(), g.uniform() * sphere_area) - ball_cdf.begin()));
+            const Vec3 q = balls[i].c + balls[i].r * g.direction();
+            if (grid.covered_except(q, std::uint32_t(i), std::uint32_t(i))) continue;
+            ++a.exposed;
+            a.max = std::max(a.max, distance_to_mesh(dev.mesh, P, mesh.triangles, q));
+          }
+        }
+      });
+      for (std::size_t w = 0; w < count && exposed < o.surface_samples; ++w) {
+        attempts += kBlock;
+        exposed += wave[w].exposed;
+        r.union_to_mesh_max = std::max(r.union_to_mesh_max, wave[w].max);
+      }
+      if (!progress.report("surface", std::size_t(exposed), o.surface_samples)) return;
+    }
+    if (attempts) {
+      const double f = double(exposed) / double(attempts);
+      r.union_area = sphere_area * f;
+      r.union_area_stderr = sphere_area * std::sqrt(f * (1 - f) / double(attempts));
+    }
+
+    // 4. Volumes.
+    r.mesh_volume = mesh_signed_volume(mesh);
+    std::vector<std::uint64_t> block_inside(blocks(o.volume_samples), 0);
+    detail::parallel_for(hooks, block_inside.size(), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        Sampler g = sampler(6, b);
+        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.volume_samples, (b + 1) * kBlock); ++k)
+          block_inside[b] += grid.inside(g.in_box());
+      }
+    });
+    std::uint64_t in_union = 0;
+    for (const std::uint64_t x : block_inside) in_union += x;
+    const double box = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
+    const double f = o.volume_samples ? double(in_union) / double(o.volume_samples) : 0;
+    r.union_volume = box * f;
+    r.union_volume_stderr = o.volume_samples ? box * std::sqrt(f * (1 - f) / double(o.volume_samples)) : 0;
+  };
+
+  detail::parallel_for(hooks, 2, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t job = b0; job < b1; ++job) {
+      if (job == 0) topology();
+      else sampling();
+    }
+  });
+  if (progress.cancelled()) return {StatusCode::Cancelled, "cancelled"};
+  if (!topology_status.ok()) return topology_status;
 
   // Verdict.
   std::string f;
