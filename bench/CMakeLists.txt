@@ -14,3 +14,31 @@ add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE ballmesh::runtime)
 target_include_directories(bench_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 ballmesh_set_warnings(bench_validate)
+
+# ballmesh against its peers (bench_peers.cpp says what and how). OpenVDB is optional: without
+# it that peer is reported as skipped. CGAL's parallel insertion needs TBB and tbbmalloc.
+include(CGAL_TBB_support)
+# Debian ships FindOpenVDB.cmake in its own folder; it needs Boost.Iostreams as well
+# (scripts/install-bench-deps.sh installs both).
+set(openvdb_module_dir /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(boost_iostreams QUIET CONFIG)
+if(EXISTS ${openvdb_module_dir}/FindOpenVDB.cmake AND boost_iostreams_FOUND)
+  list(APPEND CMAKE_MODULE_PATH ${openvdb_module_dir})
+  find_package(OpenVDB QUIET)
+endif()
+set(peer_sources peers/cgal_floor.cpp peers/cgal_union_of_balls.cpp)
+if(OpenVDB_FOUND)
+  list(APPEND peer_sources peers/openvdb_particles.cpp)
+else()
+  message(STATUS "OpenVDB not found: bench_peers will skip it (install libopenvdb-dev)")
+  list(APPEND peer_sources peers/openvdb_missing.cpp)
+endif()
+add_executable(bench_peers bench_peers.cpp ${peer_sources})
+target_link_libraries(bench_peers PRIVATE ballmesh::runtime ballmesh::importers CGAL::CGAL CGAL::TBB_support
+                      TBB::tbb TBB::tbbmalloc)
+if(OpenVDB_FOUND)
+  target_link_libraries(bench_peers PRIVATE OpenVDB::openvdb)
+endif()
+target_include_directories(bench_peers PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bench_peers PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+ballmesh_set_warnings(bench_peers)

@@ -2,12 +2,15 @@
 // The validator's speed: rays per second, and the time to validate a mesh of about a
 // million triangles against 100,000 balls.
 //
-//   bench_validate [BALLS [RELATIVE_TOLERANCE]]     (defaults: 100000, 3e-4)
+//   bench_validate [BALLS [RELATIVE_TOLERANCE [THREADS]]]   (defaults: 100000, 3e-4, 0)
+//
+// THREADS 0 uses every core through ballmesh::tbb_parallel_for, 1 none.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
 #include <ballmesh/build.h>
+#include <ballmesh/parallel.h>
 #include <ballmesh/validate.h>
 
 #include "random_blob.h"
@@ -22,9 +25,15 @@ int main(int argc, char** argv) {
   using namespace ballmesh;
   const std::size_t n = argc > 1 ? std::size_t(std::strtoull(argv[1], nullptr, 10)) : 100000;
   const double rel = argc > 2 ? std::atof(argv[2]) : 3e-4;
+  TbbParallel parallel{argc > 3 ? std::atoi(argv[3]) : 0};
   const std::vector<double> xyzr = test::random_blob(n, n);
   const BallsView balls = BallsView::from_doubles(xyzr.data(), n);
-  Context context;
+  ContextHooks hooks;
+  if (parallel.threads != 1) {
+    hooks.parallel_for = tbb_parallel_for;
+    hooks.parallel_user = &parallel;
+  }
+  Context context(hooks);
   BuildOptions build;
   build.relative_tolerance = rel;
   Mesh mesh;

@@ -119,8 +119,12 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   // 2. Facets: in K iff a side cell is, or (both out) the facet is unattached and its own
   // orthosphere weight is <= 0. A side whose cell is out carries one boundary vertex.
   std::size_t done = 0;
-  const std::size_t facet_total = rt.number_of_finite_facets();
-  const std::size_t work_total = facet_total + rt.number_of_finite_edges();
+  // Progress totals from counts CGAL keeps (counting finite facets and edges walks the whole
+  // triangulation): 2 facets per cell, and edges from Euler's relation V - E + F - C = 0 on
+  // the triangulated 3-sphere, infinite simplices included.
+  const std::size_t cells = rt.number_of_cells();
+  const std::size_t facet_total = 2 * cells;
+  const std::size_t work_total = facet_total + (rt.number_of_vertices() + 1 + cells);
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f, ++done) {
     if ((done & 4095) == 0 && !progress.report("classification", done, work_total))
       return {StatusCode::Cancelled, "cancelled"};
