@@ -26,12 +26,33 @@ std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>&
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::uint32_t merged = 0;
-  for (const CircleArc& a : complex.arcs) {
-    if (a.start < 0 || a.wraps) continue;
+  auto is_short = [&](const CircleArc& a) {
     const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
     const double min_distance = relative_distance * std::min(balls[a.i].r, balls[a.j].r);
-    if (glm::dot(d, d) >= min_distance * min_distance) continue;
+    return glm::dot(d, d) < min_distance * min_distance;
+  };
+  // A piece of the boundary whose arcs are all short (a void or a bubble smaller than the
+  // merge distance) would collapse to a point and vanish, and the union's topology with it:
+  // keep such pieces whole. `web` joins the boundary vertices along every arc.
+  std::vector<std::uint32_t> web(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) web[v] = v;
+  auto find_web = [&](std::uint32_t x) {
+    while (web[x] != x) x = web[x] = web[web[x]];
+    return x;
+  };
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0) continue;
+    const std::uint32_t x = find_web(std::uint32_t(a.start)), y = find_web(std::uint32_t(a.end));
+    if (x != y) web[std::max(x, y)] = std::min(x, y);
+  }
+  std::vector<std::uint8_t> has_long_arc(nv, 0);
+  for (const CircleArc& a : complex.arcs)
+    if (a.start >= 0 && (a.wraps || !is_short(a))) has_long_arc[find_web(std::uint32_t(a.start))] = 1;
+
+  std::uint32_t merged = 0;
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0 || a.wraps || !is_short(a)) continue;
+    if (!has_long_arc[find_web(std::uint32_t(a.start))]) continue;
     std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
     if (x == y) continue;
     if (y < x) std::swap(x, y);

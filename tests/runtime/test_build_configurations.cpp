@@ -178,3 +178,25 @@ TEST_CASE("the volume of two overlapping balls is within the tolerance bound", "
     CHECK(exact - v <= area_bound * tau);
   }
 }
+
+TEST_CASE("a void smaller than the merge distance is kept, not collapsed away", "[runtime][build][degenerate]") {
+  // Four balls on a regular tetrahedron, radius just below the circumradius: they close a
+  // void around the centre about 1e-7 across, whose every arc is far below the 1e-5·r at
+  // which short arcs are merged. Merging them all would drop the void (a 1M-ball blob had
+  // one such void).
+  const double R = 1.0;
+  const double r = R * (1.0 - 1e-7);
+  const double a = R / std::sqrt(3.0);
+  const std::vector<double> xyzr = {a, a, a, r, a, -a, -a, r, -a, a, -a, r, -a, -a, a, r};
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    const Built b = build(xyzr, mode);
+    INFO(b.status.message);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.topology.components == 1);
+    CHECK(b.stats.topology.voids == 1);
+    const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
+    CHECK(topo.closed_manifold());
+    CHECK(topo.shells == 2);
+    CHECK(topo.total_genus == 0);
+  }
+}

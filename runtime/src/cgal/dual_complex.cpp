@@ -95,6 +95,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   Rt rt;
   rt.insert(points.begin(), points.end());
+  std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
   if (!progress.report("triangulation", 1, 1)) return {StatusCode::Cancelled, "cancelled"};
   if (rt.dimension() != 3)
     return {StatusCode::Internal, "regular triangulation is not three-dimensional"};

@@ -29,10 +29,19 @@ struct CellInfo {
   std::array<std::int32_t, 4> bv{{-1, -1, -1, -1}};
 };
 
+// With Discard_hidden_points a cell only ever asks its hidden-point container for end():
+// an empty one saves the std::list every cell would otherwise carry (24 bytes of 120, about
+// 160 bytes per ball).
+struct NoHiddenPoints {
+  using iterator = const K::Weighted_point_3*;
+  using const_iterator = const K::Weighted_point_3*;
+  iterator end() const { return nullptr; }
+};
+
 using Vb0 = CGAL::Regular_triangulation_vertex_base_3<K>;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K, Vb0>;
 using Cb0 = CGAL::Regular_triangulation_cell_base_3<K, CGAL::Triangulation_cell_base_3<K>,
-                                                    CGAL::Discard_hidden_points>;
+                                                    CGAL::Discard_hidden_points, NoHiddenPoints>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, K, Cb0>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Rt = CGAL::Regular_triangulation_3<K, Tds>;

@@ -14,7 +14,9 @@ namespace ballmesh::detail {
 // Before tessellation: an arc whose ends are closer than `relative_distance` times the
 // smaller radius of its two balls (four or more
 // spheres through one point, as in grids of equal balls and unions of polar balls) is
-// collapsed: its two boundary vertices become one and the arc is dropped. Returns the
+// collapsed: its two boundary vertices become one and the arc is dropped, unless every arc
+// of its connected piece of the boundary is that short (a tiny void or bubble, which would
+// vanish: it is kept as it is). Returns the
 // number of vertices merged away; they stay in `complex.vertices` but no arc uses them.
 std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
                                   double relative_distance);
