@@ -3,10 +3,12 @@
 // found by walking around the edges of the dual complex. The arc that leaves a boundary
 // vertex runs through the cells out of K to the first K facet, where it ends on the side it
 // came from: the seed paper's "finding the correct neighbour", done combinatorially.
-#include <iterator>
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "cgal/regular_triangulation.h"
+#include "detail/parallel.h"
 
 namespace ballmesh::detail::cgal {
 namespace {
@@ -22,9 +24,10 @@ bool facet_marked(const Step& s) { return (s.cell->info().facet_in_complex >> s.
 // circle, when it is in K. Arcs run through the maximal runs of cells that are out of K,
 // from the vertex one K facet has on the run's side to the next one's. An edge with no K
 // facet around it is in K as a whole circle iff it is unattached and the two spheres meet.
+// Sets `in_complex` when the edge is in K, appending its arcs to `arcs`.
 Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& ring,
-                  DualComplex& out, std::vector<std::uint8_t>& ball_in_complex,
-                  UnionFind& components) {
+                  std::vector<CircleArc>& arcs, bool& in_complex) {
+  in_complex = false;
   const Vertex_handle vi = c->vertex(i), vj = c->vertex(j);
   // Spheres that do not meet span no simplex of K (a coface's orthogonal sphere is
   // orthogonal to both, so no smaller than the edge's): no walk needed.
@@ -57,7 +60,7 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
     CircleArc arc;
     arc.i = bi;
     arc.j = bj;
-    out.arcs.push_back(arc);
+    arcs.push_back(arc);
   } else {
     // The circulation turns a -> b about the axis vi -> vj, where the first cell is
     // (vi, vj, a, b) and b is on the facet shared with the second cell.
@@ -96,13 +99,73 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
         arc.end = end;
       }
       arc.wraps = (u == t);
-      out.arcs.push_back(arc);
+      arcs.push_back(arc);
     }
   }
-  ++out.complex_edges;
-  ball_in_complex[bi] = ball_in_complex[bj] = 1;
-  components.unite(bi, bj);
+  in_complex = true;
   return Status::success();
+}
+
+// The cells around vertex v, by a walk across the facets that contain it (CGAL's
+// incident_cells marks cells as visited in the triangulation: not safe on two threads).
+void cells_around(Vertex_handle v, std::vector<Cell_handle>& cells) {
+  cells.clear();
+  cells.push_back(v->cell());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Cell_handle c = cells[k];
+    const int iv = c->index(v);
+    for (int f = 0; f < 4; ++f) {
+      if (f == iv) continue;
+      const Cell_handle nb = c->neighbor(f);
+      if (std::find(cells.begin(), cells.end(), nb) == cells.end()) cells.push_back(nb);
+    }
+  }
+}
+
+// What one block of vertices found.
+struct EdgeBlock {
+  Status status;
+  std::vector<CircleArc> arcs;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> complex_edges;  // (i, j), i < j
+};
+
+struct EdgeCandidate {
+  std::uint32_t other;
+  Cell_handle cell;
+  int i, j;
+};
+
+void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::size_t first,
+                 std::size_t last, EdgeBlock& block) {
+  block = EdgeBlock{};
+  std::vector<Cell_handle> cells;
+  std::vector<EdgeCandidate> candidates;
+  std::vector<Step> ring;
+  for (std::size_t x = first; x < last; ++x) {
+    const Vertex_handle v = vertices[x];
+    const std::uint32_t bi = v->info();
+    cells_around(v, cells);
+    // Each edge once, from its lower-numbered ball.
+    candidates.clear();
+    for (const Cell_handle c : cells) {
+      const int i = c->index(v);
+      for (int j = 0; j < 4; ++j) {
+        if (j == i) continue;
+        const Vertex_handle w = c->vertex(j);
+        if (is_real(rt, w) && w->info() > bi) candidates.push_back({w->info(), c, i, j});
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const EdgeCandidate& a, const EdgeCandidate& b) { return a.other < b.other; });
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      if (k > 0 && candidates[k].other == candidates[k - 1].other) continue;
+      bool in_complex = false;
+      block.status = trace_edge(rt, candidates[k].cell, candidates[k].i, candidates[k].j, ring,
+                                block.arcs, in_complex);
+      if (!block.status.ok()) return;
+      if (in_complex) block.complex_edges.emplace_back(bi, candidates[k].other);
+    }
+  }
 }
 
 }  // namespace
@@ -110,33 +173,37 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
 Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base,
                            std::size_t progress_total, DualComplex& out,
                            std::vector<std::uint8_t>& ball_in_complex, UnionFind& components) {
-  // Each edge once, from its lower-numbered ball, found among that ball's incident cells:
-  // CGAL's edge iterator walks around every edge of every cell to find its canonical cell,
-  // which costs more than the classification itself. stamp[j] == i + 1 marks the balls j
-  // whose edge with ball i is done.
-  const std::size_t n = ball_in_complex.size();
-  std::vector<std::uint32_t> stamp(n, 0);
-  std::vector<Cell_handle> cells;
-  std::vector<Step> ring;
-  const std::size_t per_vertex = (progress_total - progress_base) / (n + 1);
-  std::size_t done = 0;
-  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v, ++done) {
-    if ((done & 1023) == 0 &&
-        !progress.report("classification", progress_base + done * per_vertex, progress_total))
+  // Each edge once, from its lower-numbered ball, found among that ball's cells (CGAL's edge
+  // iterator walks around every edge of every cell to find its canonical cell, which costs
+  // more than the classification). Blocks of balls run through the context's parallel_for
+  // and are merged in order; canonicalize() fixes the final order anyway.
+  std::vector<Vertex_handle> vertices;
+  vertices.reserve(ball_in_complex.size());
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
+    if (is_real(rt, v)) vertices.push_back(v);
+  constexpr std::size_t kBlock = 2048, kWave = 64;
+  const std::size_t blocks = (vertices.size() + kBlock - 1) / kBlock;
+  std::vector<EdgeBlock> wave(std::min(kWave, blocks));
+  for (std::size_t first = 0; first < blocks; first += kWave) {
+    if (!progress.report("classification",
+                         progress_base + (progress_total - progress_base) * first / (blocks + 1),
+                         progress_total))
       return {StatusCode::Cancelled, "cancelled"};
-    if (!is_real(rt, v)) continue;
-    const std::uint32_t bi = v->info();
-    cells.clear();
-    rt.incident_cells(v, std::back_inserter(cells));
-    for (const Cell_handle c : cells) {
-      const int i = c->index(v);
-      for (int j = 0; j < 4; ++j) {
-        if (j == i) continue;
-        const Vertex_handle w = c->vertex(j);
-        if (!is_real(rt, w) || w->info() < bi || stamp[w->info()] == bi + 1) continue;
-        stamp[w->info()] = bi + 1;
-        if (Status st = trace_edge(rt, c, i, j, ring, out, ball_in_complex, components); !st.ok())
-          return st;
+    const std::size_t count = std::min(kWave, blocks - first);
+    parallel_for(progress.hooks(), count, 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        const std::size_t lo = (first + b) * kBlock;
+        trace_block(rt, vertices, lo, std::min(vertices.size(), lo + kBlock), wave[b]);
+      }
+    });
+    for (std::size_t b = 0; b < count; ++b) {
+      EdgeBlock& block = wave[b];
+      if (!block.status.ok()) return block.status;
+      out.arcs.insert(out.arcs.end(), block.arcs.begin(), block.arcs.end());
+      for (const auto& [bi, bj] : block.complex_edges) {
+        ++out.complex_edges;
+        ball_in_complex[bi] = ball_in_complex[bj] = 1;
+        components.unite(bi, bj);
       }
     }
   }
