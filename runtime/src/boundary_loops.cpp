@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/boundary_loops.h"
 
+#include "detail/parallel.h"
+
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -70,7 +72,7 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
 }
 
 Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
-                            std::vector<BallLoops>& out) {
+                            const ContextHooks& hooks, std::vector<BallLoops>& out) {
   out.clear();
   // Each arc once on each of its balls, grouped by ball (a counting sort keeps the arcs of
   // one ball ascending).
@@ -95,9 +97,15 @@ Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
     BallLoops ball;
     ball.ball = b;
     ball.arcs.assign(arcs_by_ball.begin() + start[b], arcs_by_ball.begin() + start[b + 1]);
-    if (Status st = link_ball_loops(complex, points, ball); !st.ok()) return st;
     out.push_back(std::move(ball));
   }
+  // Each ball's loops apart; the first failure in ball order is the one reported.
+  std::vector<Status> failures(out.size());
+  parallel_for(hooks, out.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) failures[k] = link_ball_loops(complex, points, out[k]);
+  });
+  for (const Status& st : failures)
+    if (!st.ok()) return st;
   return Status::success();
 }
 

@@ -76,6 +76,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   detail::DualComplex& complex = s.complex;
   if (Status st = detail::compute_dual_complex(s.balls, progress, complex); !st.ok()) return st;
   stats.seconds_complex = seconds_since(t_complex);
+  stats.seconds_triangulation = complex.seconds_triangulation;
   stats.hidden_balls = complex.hidden_balls;
   stats.topology = complex.topology;
   const std::uint32_t merged_boundary =

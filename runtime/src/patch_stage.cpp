@@ -169,10 +169,12 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   const std::size_t arcs = complex.arcs.size();
   std::vector<ArcGeometry> geometry(arcs);
   std::vector<std::uint32_t> segments(arcs);
-  for (std::size_t a = 0; a < arcs; ++a) {
-    geometry[a] = arc_geometry(s.balls, complex, complex.arcs[a]);
-    segments[a] = arc_segments(geometry[a], options.mode, tolerance);
-  }
+  parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
+      geometry[a] = arc_geometry(s.balls, complex, complex.arcs[a]);
+      segments[a] = arc_segments(geometry[a], options.mode, tolerance);
+    }
+  });
   const std::uint64_t max_points = options.max_triangles / 2 + 16;
   auto too_many = []() {
     return Status{StatusCode::InvalidArgument,
@@ -192,7 +194,8 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   }
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.
-  if (Status st = build_boundary_loops(complex, s.arc_points, s.loops); !st.ok()) return st;
+  if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())
+    return st;
   index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
   std::vector<std::uint32_t> pending(s.loops.size());
   for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;

@@ -59,6 +59,7 @@ struct BuildStats {
   double tolerance_used = 0.0;       // absolute tolerance applied (0 in paper mode)
   double diagonal = 0.0;             // bounding-box diagonal of the union
   double seconds_complex = 0.0;     // regular triangulation and its classification
+  double seconds_triangulation = 0.0;  // of which building the regular triangulation
   double seconds_patches = 0.0;
   double seconds_total = 0.0;
 };

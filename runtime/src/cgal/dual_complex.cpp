@@ -12,6 +12,7 @@
 #include "detail/dual_complex.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -19,6 +20,7 @@
 #include <utility>
 
 #include "cgal/regular_triangulation.h"
+#include "detail/parallel.h"
 
 namespace ballmesh::detail {
 namespace {
@@ -93,8 +95,11 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
                         kPhantom + k);
 
   if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+  const auto t_insert = std::chrono::steady_clock::now();
   Rt rt;
   rt.insert(points.begin(), points.end());
+  out.seconds_triangulation =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_insert).count();
   std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
   if (!progress.report("triangulation", 1, 1)) return {StatusCode::Cancelled, "cancelled"};
   if (rt.dimension() != 3)
@@ -105,56 +110,79 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     return CGAL::compare_weighted_squared_radius(p, q, r, t, 0.0) != CGAL::LARGER;
   };
 
-  // 1. Cells: in K iff the orthosphere's weight is <= 0 (its power vertex lies in U).
-  std::uint32_t cell_count = 0;
+  // Cells in the triangulation's storage order, numbered: blocks of them are classified
+  // through the context's parallel_for, each writing only its own cells' data.
+  std::vector<Cell_handle> cells;
+  cells.reserve(rt.number_of_cells());
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) {
-    CellInfo& info = c->info();
-    info = CellInfo{};
-    info.id = cell_count++;
-    if (rt.is_infinite(c) || !cell_is_real(rt, c)) continue;
-    info.in_complex = power_sign_le_zero(c->vertex(0)->point(), c->vertex(1)->point(),
-                                         c->vertex(2)->point(), c->vertex(3)->point());
-    if (info.in_complex) ++out.complex_cells;
+    c->info() = CellInfo{};
+    c->info().id = std::uint32_t(cells.size());
+    cells.push_back(c);
   }
+  const std::uint32_t cell_count = std::uint32_t(cells.size());
+  constexpr std::size_t kGrain = 8192;
+
+  // 1. Cells: in K iff the orthosphere's weight is <= 0 (its power vertex lies in U).
+  parallel_for(progress.hooks(), cells.size(), kGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t x = b; x < e; ++x) {
+      const Cell_handle c = cells[x];
+      if (rt.is_infinite(c) || !cell_is_real(rt, c)) continue;
+      c->info().in_complex = power_sign_le_zero(c->vertex(0)->point(), c->vertex(1)->point(),
+                                                c->vertex(2)->point(), c->vertex(3)->point());
+    }
+  });
+  for (const Cell_handle c : cells) out.complex_cells += c->info().in_complex;
+  if (!progress.report("classification", 1, 4)) return {StatusCode::Cancelled, "cancelled"};
 
   // 2. Facets: in K iff a side cell is, or (both out) the facet is unattached and its own
-  // orthosphere weight is <= 0. A side whose cell is out carries one boundary vertex.
-  std::size_t done = 0;
-  // Progress totals from counts CGAL keeps (counting finite facets and edges walks the whole
-  // triangulation): 2 facets per cell, and edges from Euler's relation V - E + F - C = 0 on
-  // the triangulated 3-sphere, infinite simplices included.
-  const std::size_t cells = rt.number_of_cells();
-  const std::size_t facet_total = 2 * cells;
-  const std::size_t work_total = facet_total + (rt.number_of_vertices() + 1 + cells);
-  for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f, ++done) {
-    if ((done & 4095) == 0 && !progress.report("classification", done, work_total))
-      return {StatusCode::Cancelled, "cancelled"};
-    const Cell_handle c = f->first;
-    const int k = f->second;
-    const auto mirror = rt.mirror_facet(*f);
-    const Cell_handle c2 = mirror.first;
-    const int k2 = mirror.second;
-    const Vertex_handle v0 = c->vertex((k + 1) & 3), v1 = c->vertex((k + 2) & 3),
-                        v2 = c->vertex((k + 3) & 3);
-    if (!is_real(rt, v0) || !is_real(rt, v1) || !is_real(rt, v2)) continue;
-    bool in = c->info().in_complex || c2->info().in_complex;
-    if (!in) {
-      const WPoint &p0 = v0->point(), &p1 = v1->point(), &p2 = v2->point();
-      const bool attached =
-          (!rt.is_infinite(c->vertex(k)) &&
-           CGAL::power_side_of_bounded_power_sphere(p0, p1, p2, c->vertex(k)->point()) ==
-               CGAL::ON_BOUNDED_SIDE) ||
-          (!rt.is_infinite(c2->vertex(k2)) &&
-           CGAL::power_side_of_bounded_power_sphere(p0, p1, p2, c2->vertex(k2)->point()) ==
-               CGAL::ON_BOUNDED_SIDE);
-      in = !attached && CGAL::compare_weighted_squared_radius(p0, p1, p2, 0.0) != CGAL::LARGER;
+  // orthosphere weight is <= 0. Each facet is decided by its lower-numbered cell, which
+  // writes the answer for both sides into facet_in[4 * cell + index].
+  std::vector<std::uint8_t> facet_in(4 * std::size_t(cell_count), 0);
+  parallel_for(progress.hooks(), cells.size(), kGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t x = b; x < e; ++x) {
+      const Cell_handle c = cells[x];
+      for (int k = 0; k < 4; ++k) {
+        const Cell_handle c2 = c->neighbor(k);
+        if (c2->info().id < c->info().id) continue;
+        const Vertex_handle v0 = c->vertex((k + 1) & 3), v1 = c->vertex((k + 2) & 3),
+                            v2 = c->vertex((k + 3) & 3);
+        if (!is_real(rt, v0) || !is_real(rt, v1) || !is_real(rt, v2)) continue;
+        const int k2 = c2->index(c);
+        bool in = c->info().in_complex || c2->info().in_complex;
+        if (!in) {
+          const WPoint &p0 = v0->point(), &p1 = v1->point(), &p2 = v2->point();
+          const bool attached =
+              (!rt.is_infinite(c->vertex(k)) &&
+               CGAL::power_side_of_bounded_power_sphere(p0, p1, p2, c->vertex(k)->point()) ==
+                   CGAL::ON_BOUNDED_SIDE) ||
+              (!rt.is_infinite(c2->vertex(k2)) &&
+               CGAL::power_side_of_bounded_power_sphere(p0, p1, p2, c2->vertex(k2)->point()) ==
+                   CGAL::ON_BOUNDED_SIDE);
+          in = !attached && CGAL::compare_weighted_squared_radius(p0, p1, p2, 0.0) != CGAL::LARGER;
+        }
+        if (!in) continue;
+        facet_in[4 * std::size_t(c->info().id) + std::size_t(k)] = 2;  // 2: decided here
+        facet_in[4 * std::size_t(c2->info().id) + std::size_t(k2)] = 1;
+      }
     }
-    if (!in) continue;
-    ++out.complex_triangles;
-    c->info().facet_in_complex |= std::uint8_t(1u << k);
-    c2->info().facet_in_complex |= std::uint8_t(1u << k2);
-    add_boundary_vertices(balls, rt, c, k, out);
+  });
+  // The triangles of K and their boundary vertices, in cell order.
+  for (const Cell_handle c : cells) {
+    const std::size_t base = 4 * std::size_t(c->info().id);
+    for (int k = 0; k < 4; ++k) {
+      if (!facet_in[base + std::size_t(k)]) continue;
+      c->info().facet_in_complex |= std::uint8_t(1u << k);
+      if (facet_in[base + std::size_t(k)] != 2) continue;
+      ++out.complex_triangles;
+      add_boundary_vertices(balls, rt, c, k, out);
+    }
   }
+  std::vector<std::uint8_t>().swap(facet_in);
+  std::vector<Cell_handle>().swap(cells);
+  const std::size_t facet_total = 2 * std::size_t(cell_count);
+  const std::size_t work_total = facet_total + (rt.number_of_vertices() + 1 + cell_count);
+  if (!progress.report("classification", facet_total, work_total))
+    return {StatusCode::Cancelled, "cancelled"};
 
   // 3. Edges: arcs and full circles.
   std::vector<std::uint8_t> ball_in_complex(n, 0);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <ballmesh/context.h>
 #include <ballmesh/status.h>
 
 #include "detail/dual_complex.h"
@@ -22,10 +23,11 @@ struct BallLoops {
   std::vector<std::uint32_t> arcs;                // arcs on this ball (indices into complex.arcs)
 };
 
-// Groups the arcs by ball and chains them. Fails with Internal when the arcs do not close
-// up into loops (a boundary vertex reached by other than one incoming and one outgoing arc).
+// Groups the arcs by ball and chains them, balls in parallel through `hooks`. Fails with
+// Internal when the arcs do not close up into loops (a boundary vertex reached by other
+// than one incoming and one outgoing arc).
 Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
-                            std::vector<BallLoops>& out);
+                            const ContextHooks& hooks, std::vector<BallLoops>& out);
 
 // Chains the loops of one ball again from its arcs (`ball.ball`, `ball.arcs`), after some of
 // those arcs were sampled anew.

@@ -43,6 +43,7 @@ struct DualComplex {
   // Simplex counts of the dual complex, for reports.
   std::uint64_t complex_vertices = 0, complex_edges = 0, complex_triangles = 0,
                 complex_cells = 0;
+  double seconds_triangulation = 0;  // building the regular triangulation alone
 };
 
 // Computes the dual complex of `balls` (at least one ball, all radii > 0). The output is in
