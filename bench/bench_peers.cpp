@@ -17,6 +17,8 @@
 //   openvdb      ParticlesToLevelSet + volumeToMesh at the coarsest voxel (tolerance times
 //                2^(k/2)) whose mesh->union error is at most the tolerance, and at twice that
 //                voxel. (Its union->mesh error stays large: small voids and tunnels are lost.)
+//                Inputs up to --vdb-max-balls, default 100000: at 1M balls the matched
+//                voxel asks for tens of millions of triangles.
 //   validate     validate_mesh of a ~1M-triangle mesh against the 100k blob (T threads)
 // Every mesh is measured by ballmesh's validator (two-sided sampled distance, topology
 // against the union's). Times are medians of N runs (one run when a run takes over 20 s).
@@ -56,7 +58,7 @@ struct Settings {
   bool files = true;
   std::string only;
   std::size_t skin_max_balls = 20000;
-  std::size_t vdb_max_balls = 1000000;
+  std::size_t vdb_max_balls = 100000;
   std::string json;
 };
 

@@ -11,7 +11,7 @@ packages=(
   libgmp-dev        # CGAL's exact number types
   libmpfr-dev
   libboost-dev      # CGAL is built on Boost headers
-  libtbb-dev        # threading building blocks (CGAL parallel support, later Embree)
+  libtbb-dev        # oneTBB: ballmesh::tbb_parallel_for (patches, classification, validation)
   libglm-dev        # vector math outside the CGAL code
   catch2            # unit tests (Catch2 v2)
   libcli11-dev      # command line parsing for the ballmesh tool

@@ -46,6 +46,8 @@ set_tests_properties("minimal sample writes a GLB" PROPERTIES
 add_test(NAME "cli convert writes the same bytes twice"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-a.ply && $<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-b.ply && cmp ${out}/det-a.ply ${out}/det-b.ply")
 
+add_test(NAME "cli convert writes the same bytes with one thread and with all cores"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q --threads 1 ${sample} ${out}/thr-1.glb && $<TARGET_FILE:ballmesh> convert -q --threads 0 ${sample} ${out}/thr-all.glb && $<TARGET_FILE:ballmesh> convert -q --threads 3 --paper ${sample} ${out}/thr-3p.ply && $<TARGET_FILE:ballmesh> convert -q --threads 1 --paper ${sample} ${out}/thr-1p.ply && cmp ${out}/thr-1.glb ${out}/thr-all.glb && cmp ${out}/thr-1p.ply ${out}/thr-3p.ply")
 add_test(NAME "cli convert leaves no output when the input is bad"
   COMMAND sh -c "rm -f ${out}/never.ply; ! $<TARGET_FILE:ballmesh> convert ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/never.ply && test ! -e ${out}/never.ply")
 
