@@ -157,8 +157,16 @@ void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const EdgeCandidate& a, const EdgeCandidate& b) { return a.other < b.other; });
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (k > 0 && candidates[k].other == candidates[k - 1].other) continue;
+    for (std::size_t k = 0, next = 0; k < candidates.size(); k = next) {
+      // candidates[k, next): every cell around the edge (v, other), all of them in v's star.
+      bool interior = true;
+      for (next = k; next < candidates.size() && candidates[next].other == candidates[k].other; ++next)
+        interior = interior && candidates[next].cell->info().in_complex;
+      // An edge whose cells are all in K is in K and bounds no arc: no walk needed.
+      if (interior) {
+        block.complex_edges.emplace_back(bi, candidates[k].other);
+        continue;
+      }
       bool in_complex = false;
       block.status = trace_edge(rt, candidates[k].cell, candidates[k].i, candidates[k].j, ring,
                                 block.arcs, in_complex);

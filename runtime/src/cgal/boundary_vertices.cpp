@@ -45,8 +45,12 @@ FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
 
 }  // namespace
 
+int boundary_vertex_count(Cell_handle c, int k) {
+  return int(!c->info().in_complex) + int(!c->neighbor(k)->info().in_complex);
+}
+
 void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k,
-                           DualComplex& out) {
+                           std::int32_t first, DualComplex& out) {
   const auto mirror = rt.mirror_facet({c, k});
   const Cell_handle c2 = mirror.first;
   const int k2 = mirror.second;
@@ -57,12 +61,14 @@ void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_ha
                        c->vertex((k + 3) & 3)->info()},
                       kNone, Vec3(0)};
   std::sort(base.ball, base.ball + 3);
+  std::int32_t at = first;
   auto add = [&](Cell_handle side, int index, const Vec3& p) {
-    side->info().bv[index] = std::int32_t(out.vertices.size());
-    out.vertices.push_back(base);
+    side->info().bv[index] = at;
+    BoundaryVertex& v = out.vertices[std::size_t(at++)];
+    v = base;
     const Vertex_handle apex = side->vertex(index);
-    out.vertices.back().apex = rt.is_infinite(apex) ? kNone : apex->info();
-    out.vertices.back().p = p;
+    v.apex = rt.is_infinite(apex) ? kNone : apex->info();
+    v.p = p;
   };
   if (c_out) add(c, k, pts.toward_c);
   if (c2_out) add(c2, k2, pts.away_from_c);

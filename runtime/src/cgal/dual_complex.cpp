@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -166,17 +167,42 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
       }
     }
   });
-  // The triangles of K and their boundary vertices, in cell order.
-  for (const Cell_handle c : cells) {
-    const std::size_t base = 4 * std::size_t(c->info().id);
-    for (int k = 0; k < 4; ++k) {
-      if (!facet_in[base + std::size_t(k)]) continue;
-      c->info().facet_in_complex |= std::uint8_t(1u << k);
-      if (facet_in[base + std::size_t(k)] != 2) continue;
-      ++out.complex_triangles;
-      add_boundary_vertices(balls, rt, c, k, out);
-    }
+  // The triangles of K and their boundary vertices: blocks of cells count theirs, then
+  // write them at their block's offset, so the numbering does not depend on threads.
+  const std::size_t blocks = (cells.size() + kGrain - 1) / kGrain;
+  std::vector<std::size_t> block_first(blocks + 1, 0), block_triangles(blocks, 0);
+  parallel_for(progress.hooks(), blocks, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b)
+      for (std::size_t x = b * kGrain; x < std::min(cells.size(), (b + 1) * kGrain); ++x) {
+        const Cell_handle c = cells[x];
+        for (int k = 0; k < 4; ++k) {
+          const std::uint8_t state = facet_in[4 * x + std::size_t(k)];
+          if (!state) continue;
+          c->info().facet_in_complex |= std::uint8_t(1u << k);
+          if (state != 2) continue;
+          ++block_triangles[b];
+          block_first[b + 1] += std::size_t(boundary_vertex_count(c, k));
+        }
+      }
+  });
+  for (std::size_t b = 0; b < blocks; ++b) {
+    block_first[b + 1] += block_first[b];
+    out.complex_triangles += block_triangles[b];
   }
+  if (block_first[blocks] > std::size_t(INT32_MAX))
+    return {StatusCode::InvalidArgument, "the union has more boundary vertices than ballmesh can index"};
+  out.vertices.resize(block_first[blocks]);
+  parallel_for(progress.hooks(), blocks, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      std::size_t at = block_first[b];
+      for (std::size_t x = b * kGrain; x < std::min(cells.size(), (b + 1) * kGrain); ++x)
+        for (int k = 0; k < 4; ++k) {
+          if (facet_in[4 * x + std::size_t(k)] != 2) continue;
+          add_boundary_vertices(balls, rt, cells[x], k, std::int32_t(at), out);
+          at += std::size_t(boundary_vertex_count(cells[x], k));
+        }
+    }
+  });
   std::vector<std::uint8_t>().swap(facet_in);
   std::vector<Cell_handle>().swap(cells);
   const std::size_t facet_total = 2 * std::size_t(cell_count);

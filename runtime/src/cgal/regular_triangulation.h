@@ -66,10 +66,14 @@ inline bool cell_is_real(const Rt& rt, Cell_handle c) {
 
 inline bool facet_in_complex(Cell_handle c, int k) { return (c->info().facet_in_complex >> k) & 1u; }
 
-// For facet (c, k) of K: adds the boundary vertex of each side whose cell is out of K to
-// `out.vertices` and records its index in that cell's CellInfo::bv (DESIGN.md §2).
+// How many boundary vertices facet (c, k) of K has: one per side whose cell is out of K.
+int boundary_vertex_count(Cell_handle c, int k);
+
+// For facet (c, k) of K: writes the boundary vertex of each side whose cell is out of K to
+// out.vertices[first], [first + 1] (already sized) and records its index in that cell's
+// CellInfo::bv (DESIGN.md §2). Touches only this facet's data: safe on several threads.
 void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k,
-                           DualComplex& out);
+                           std::int32_t first, DualComplex& out);
 
 // Walks around every edge of R between real balls: edges of K become arcs between boundary
 // vertices, or full circles (DESIGN.md §3). Marks the balls of K's edges in
