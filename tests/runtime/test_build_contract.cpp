@@ -90,6 +90,35 @@ TEST_CASE("the mesh does not depend on the thread count", "[runtime][build][dete
   }
 }
 
+namespace {
+struct ThreadCheck {
+  std::thread::id caller = std::this_thread::get_id();
+  int calls = 0, foreign = 0;
+};
+bool on_progress_thread(void* user, const char*, double) {
+  auto* check = static_cast<ThreadCheck*>(user);
+  ++check->calls;
+  if (std::this_thread::get_id() != check->caller) ++check->foreign;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("progress is reported from the calling thread only when threads run", "[runtime][build][threads][progress]") {
+  const auto xyzr = test::random_blob(20000, 2);
+  ThreadCheck check;
+  TbbParallel tbb{2};
+  ContextHooks hooks;
+  hooks.progress = on_progress_thread;
+  hooks.progress_user = &check;
+  hooks.parallel_for = tbb_parallel_for;
+  hooks.parallel_user = &tbb;
+  Context context(hooks);
+  Mesh mesh;
+  REQUIRE(build_mesh(context, BallsView::from_doubles(xyzr.data(), 20000), {}, mesh).ok());
+  CHECK(check.calls > 10);
+  CHECK(check.foreign == 0);
+}
+
 TEST_CASE("strided float input gives the same mesh as packed doubles", "[runtime][build][input]") {
   // Balls stored as {x, y, z, r, id} floats: stride 20 bytes.
   const std::vector<double> packed = {0, 0, 0, 1, 1.25, 0.5, 0, 0.75, 0.5, 1, 0.25, 0.5};

@@ -20,6 +20,8 @@ struct TbbParallel {
 
 // `user` is a TbbParallel* or nullptr. Runs in a task arena of that many threads (the
 // calling thread among them) with TBB's work stealing; nested calls share the arena.
+// Thread safety: may be called from any number of threads at once (contexts building
+// concurrently share TBB's workers).
 void tbb_parallel_for(void* user, std::size_t count, std::size_t grain, ParallelTaskFn task,
                       void* task_data) noexcept;
 
