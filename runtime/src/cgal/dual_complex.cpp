@@ -172,7 +172,8 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   const std::size_t blocks = (cells.size() + kGrain - 1) / kGrain;
   std::vector<std::size_t> block_first(blocks + 1, 0), block_triangles(blocks, 0);
   parallel_for(progress.hooks(), blocks, 1, [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t b = b0; b < b1; ++b)
+    for (std::size_t b = b0; b < b1; ++b) {
+      block_triangles[b] = block_first[b + 1] = 0;
       for (std::size_t x = b * kGrain; x < std::min(cells.size(), (b + 1) * kGrain); ++x) {
         const Cell_handle c = cells[x];
         for (int k = 0; k < 4; ++k) {
@@ -184,6 +185,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
           block_first[b + 1] += std::size_t(boundary_vertex_count(c, k));
         }
       }
+    }
   });
   for (std::size_t b = 0; b < blocks; ++b) {
     block_first[b + 1] += block_first[b];

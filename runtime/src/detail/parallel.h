@@ -11,9 +11,10 @@
 namespace ballmesh::detail {
 
 // Calls body(begin, end) over [0, count). Without a hook, or for a single grain, in one call
-// on this thread. An exception thrown by body (bad_alloc) is carried back and rethrown here;
-// the bodies must otherwise only write outputs of their own indices, so that the result is
-// the same however the range is split.
+// on this thread. An exception thrown by body (bad_alloc) is carried back and rethrown here.
+// Bodies write only outputs of their own indices, and set them rather than add to them, so
+// that the result is the same however the range is split, and the same if a range is run
+// again (tbb_parallel_for's fallback).
 template <class Body>
 void parallel_for(const ContextHooks& hooks, std::size_t count, std::size_t grain, Body&& body) {
   if (count == 0) return;

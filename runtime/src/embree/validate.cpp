@@ -348,6 +348,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
       for (std::size_t b = b0; b < b1; ++b) {
         if (!progress.report("surface", b * kBlock, mesh_samples)) return;
         Sampler g = sampler(4, b);
+        block_max[b] = 0;
         for (std::size_t k = b * kBlock; k < std::min<std::size_t>(mesh_samples, (b + 1) * kBlock); ++k) {
           const std::size_t t = std::min<std::size_t>(nt - 1, std::size_t(std::lower_bound(cdf.begin(), cdf.end(), g.uniform() * area) - cdf.begin()));
           double a = g.uniform(), c = g.uniform();
@@ -412,6 +413,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     detail::parallel_for(hooks, block_inside.size(), 1, [&](std::size_t b0, std::size_t b1) {
       for (std::size_t b = b0; b < b1; ++b) {
         Sampler g = sampler(6, b);
+        block_inside[b] = 0;
         for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.volume_samples, (b + 1) * kBlock); ++k)
           block_inside[b] += grid.inside(g.in_box());
       }
