@@ -219,7 +219,6 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     r.union_topology = complex.topology;
   };
 
-  Status sampling_status;
   auto sampling = [&] {
     // Samples come in blocks, each drawn from its own generator seeded by (seed, stage,
     // block), and are combined in block order: the report does not depend on threads.
