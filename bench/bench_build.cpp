@@ -39,10 +39,7 @@ int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int threads, int f
   const std::vector<double> balls = blob(n);
   ballmesh::TbbParallel parallel{threads};
   ballmesh::ContextHooks hooks;
-  if (threads != 1) {
-    hooks.parallel_for = ballmesh::tbb_parallel_for;
-    hooks.parallel_user = &parallel;
-  }
+  ballmesh::use_tbb(hooks, parallel);
   ballmesh::Context context(hooks);
   ballmesh::BuildOptions options;
   options.mode = mode;

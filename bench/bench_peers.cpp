@@ -90,10 +90,7 @@ struct Row {
 
 ContextHooks threaded_hooks(TbbParallel& parallel) {
   ContextHooks hooks;
-  if (parallel.threads != 1) {
-    hooks.parallel_for = tbb_parallel_for;
-    hooks.parallel_user = &parallel;
-  }
+  use_tbb(hooks, parallel);
   return hooks;
 }
 

@@ -29,10 +29,7 @@ int main(int argc, char** argv) {
   const std::vector<double> xyzr = test::random_blob(n, n);
   const BallsView balls = BallsView::from_doubles(xyzr.data(), n);
   ContextHooks hooks;
-  if (parallel.threads != 1) {
-    hooks.parallel_for = tbb_parallel_for;
-    hooks.parallel_user = &parallel;
-  }
+  use_tbb(hooks, parallel);
   Context context(hooks);
   BuildOptions build;
   build.relative_tolerance = rel;

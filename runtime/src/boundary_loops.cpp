@@ -99,13 +99,14 @@ Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
     ball.arcs.assign(arcs_by_ball.begin() + start[b], arcs_by_ball.begin() + start[b + 1]);
     out.push_back(std::move(ball));
   }
-  // Each ball's loops apart; the first failure in ball order is the one reported.
-  std::vector<Status> failures(out.size());
+  // Each ball's loops apart; the first failure in ball order is the one reported (linked
+  // again here for its message: failures are bugs, not a path worth a Status per ball).
+  std::vector<std::uint8_t> failed(out.size(), 0);
   parallel_for(hooks, out.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) failures[k] = link_ball_loops(complex, points, out[k]);
+    for (std::size_t k = begin; k < end; ++k) failed[k] = !link_ball_loops(complex, points, out[k]).ok();
   });
-  for (const Status& st : failures)
-    if (!st.ok()) return st;
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (failed[k]) return link_ball_loops(complex, points, out[k]);
   return Status::success();
 }
 

@@ -29,14 +29,6 @@
 namespace ballmesh::cli {
 namespace {
 
-// Builds and validations run on TBB unless told to keep to one thread; the output is the
-// same either way.
-void use_threads(ContextHooks& hooks, TbbParallel& parallel) {
-  if (parallel.threads == 1) return;
-  hooks.parallel_for = tbb_parallel_for;
-  hooks.parallel_user = &parallel;
-}
-
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
@@ -114,7 +106,7 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   ContextHooks hooks;
   if (s.progress) hooks.progress = progress_bar;
   TbbParallel parallel{s.threads};
-  use_threads(hooks, parallel);
+  use_tbb(hooks, parallel);
   Context context(hooks);
   Mesh mesh;
   if (Status st = build_mesh(context, balls.view(), s.build, mesh, &r.stats); !st.ok()) {
@@ -365,7 +357,7 @@ int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
   }
   ContextHooks hooks;
   TbbParallel parallel{s.threads};
-  use_threads(hooks, parallel);
+  use_tbb(hooks, parallel);
   Context context(hooks);
   ValidationReport r;
   if (Status st = validate_mesh(context, balls.view(), mesh, o, r); !st.ok()) {

@@ -10,6 +10,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/parallel.h>
+#include <ballmesh/validate.h>
 
 #include "configurations.h"
 
@@ -114,7 +115,12 @@ TEST_CASE("progress is reported from the calling thread only when threads run", 
   hooks.parallel_user = &tbb;
   Context context(hooks);
   Mesh mesh;
-  REQUIRE(build_mesh(context, BallsView::from_doubles(xyzr.data(), 20000), {}, mesh).ok());
+  const BallsView view = BallsView::from_doubles(xyzr.data(), 20000);
+  REQUIRE(build_mesh(context, view, {}, mesh).ok());
+  // The validator reports from inside its parallel sampling blocks: those reports made on
+  // TBB's workers must not reach the callback.
+  ValidationReport report;
+  REQUIRE(validate_mesh(context, view, mesh, {}, report).ok());
   CHECK(check.calls > 10);
   CHECK(check.foreign == 0);
 }

@@ -3,8 +3,7 @@
 //
 //   ballmesh::TbbParallel threads{2};          // 0: as many as TBB's default arena has
 //   ballmesh::ContextHooks hooks;
-//   hooks.parallel_for = ballmesh::tbb_parallel_for;
-//   hooks.parallel_user = &threads;            // or nullptr for the default
+//   ballmesh::use_tbb(hooks, threads);         // `threads` must outlive the context
 //   ballmesh::Context context(hooks);
 #pragma once
 
@@ -24,5 +23,13 @@ struct TbbParallel {
 // concurrently share TBB's workers).
 void tbb_parallel_for(void* user, std::size_t count, std::size_t grain, ParallelTaskFn task,
                       void* task_data) noexcept;
+
+// Points hooks.parallel_for at tbb_parallel_for with `parallel` as its user data, or, when
+// parallel.threads is 1, leaves the hooks without one (the library then starts no threads).
+inline void use_tbb(ContextHooks& hooks, TbbParallel& parallel) noexcept {
+  if (parallel.threads == 1) return;
+  hooks.parallel_for = tbb_parallel_for;
+  hooks.parallel_user = &parallel;
+}
 
 }  // namespace ballmesh

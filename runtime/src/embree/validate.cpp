@@ -226,6 +226,19 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
       return Sampler(o.seed, stage, block, lo, hi);
     };
     auto blocks = [](std::uint64_t n) { return std::size_t((n + kBlock - 1) / kBlock); };
+    // Calls sample(g, k) for the n samples k of a stage, a block at a time through the
+    // parallel_for, g drawing that block's numbers; `name`, when given, is the progress stage.
+    // Each sample writes only its own output. Returns false when cancelled.
+    auto in_blocks = [&](std::uint64_t stage, const char* name, std::size_t n, auto&& sample) {
+      detail::parallel_for(hooks, blocks(n), 1, [&](std::size_t b0, std::size_t b1) {
+        for (std::size_t b = b0; b < b1; ++b) {
+          if (name && !progress.report(name, b * kBlock, n)) return;
+          Sampler g = sampler(stage, b);
+          for (std::size_t k = b * kBlock; k < std::min(n, (b + 1) * kBlock); ++k) sample(g, k);
+        }
+      });
+      return !progress.cancelled();
+    };
 
     // 1. Ray agreement.
     struct RayResult {
@@ -234,29 +247,23 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
       Vec3 at;
     };
     std::vector<RayResult> rays(o.rays);
-    detail::parallel_for(hooks, blocks(o.rays), 1, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t b = b0; b < b1; ++b) {
-        if (!progress.report("rays", b * kBlock, o.rays)) return;
-        Sampler g = sampler(1, b);
-        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.rays, (b + 1) * kBlock); ++k) {
-          const Vec3 from = radius * g.direction();
-          const Vec3 d = glm::normalize(g.in_box() - from);
-          const Hit m = first_hit(dev.mesh, from, d), u = first_hit(dev.spheres, from, d);
-          RayResult& out = rays[k];
-          out = RayResult{0, 0, Vec3(0)};
-          if (m.hit && u.hit) {
-            out.kind = 1;
-            out.deviation = std::min(std::fabs(m.t - u.t), mesh_point_distance(from + m.t * d, m.prim));
-          } else if (m.hit || u.hit) {
-            const Vec3 p = from + (m.hit ? m.t : u.t) * d;
-            const double gap = m.hit ? grid.signed_distance(p) : distance_to_mesh(dev.mesh, P, mesh.triangles, p);
-            out.kind = gap <= thr ? 2 : m.hit ? 3 : 4;
-            out.at = p;
-          }
-        }
+    const bool rays_done = in_blocks(1, "rays", o.rays, [&](Sampler& g, std::size_t k) {
+      const Vec3 from = radius * g.direction();
+      const Vec3 d = glm::normalize(g.in_box() - from);
+      const Hit m = first_hit(dev.mesh, from, d), u = first_hit(dev.spheres, from, d);
+      RayResult& out = rays[k];
+      out = RayResult{0, 0, Vec3(0)};
+      if (m.hit && u.hit) {
+        out.kind = 1;
+        out.deviation = std::min(std::fabs(m.t - u.t), mesh_point_distance(from + m.t * d, m.prim));
+      } else if (m.hit || u.hit) {
+        const Vec3 p = from + (m.hit ? m.t : u.t) * d;
+        const double gap = m.hit ? grid.signed_distance(p) : distance_to_mesh(dev.mesh, P, mesh.triangles, p);
+        out.kind = gap <= thr ? 2 : m.hit ? 3 : 4;
+        out.at = p;
       }
     });
-    if (progress.cancelled()) return;
+    if (!rays_done) return;
     std::vector<double> deviations;
     for (const RayResult& x : rays) {
       ++r.rays;
@@ -289,44 +296,32 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     // Float ray tracing can slip through a shared edge or count it twice: a line or a point
     // counts as a defect only when two of three nearby tries agree on it.
     std::vector<std::uint8_t> odd_line(o.parity_lines, 0);
-    detail::parallel_for(hooks, blocks(o.parity_lines), 1, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t b = b0; b < b1; ++b) {
-        if (!progress.report("parity", b * kBlock, o.parity_lines)) return;
-        Sampler g = sampler(2, b);
-        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.parity_lines, (b + 1) * kBlock); ++k) {
-          const Vec3 from = radius * g.direction();
-          const Vec3 d = glm::normalize(g.in_box() - from);
-          if (crossings(dev.mesh, from, d, eps) % 2 == 0) continue;
-          int odd = 1;
-          for (int again = 0; again < 2; ++again) {
-            const Vec3 side = glm::normalize(glm::cross(d, g.direction()));
-            odd += crossings(dev.mesh, from + 1e-5 * diag * side, d, eps) % 2;
-          }
-          odd_line[k] = odd >= 2;
-        }
+    const bool parity_done = in_blocks(2, "parity", o.parity_lines, [&](Sampler& g, std::size_t k) {
+      const Vec3 from = radius * g.direction();
+      const Vec3 d = glm::normalize(g.in_box() - from);
+      if (crossings(dev.mesh, from, d, eps) % 2 == 0) return;
+      int odd = 1;
+      for (int again = 0; again < 2; ++again) {
+        const Vec3 side = glm::normalize(glm::cross(d, g.direction()));
+        odd += crossings(dev.mesh, from + 1e-5 * diag * side, d, eps) % 2;
       }
+      odd_line[k] = odd >= 2;
     });
-    if (progress.cancelled()) return;
+    if (!parity_done) return;
     r.parity_lines = o.parity_lines;
     for (const std::uint8_t x : odd_line) r.parity_odd += x;
 
     // 0: too near the surface to tell within the tolerance, 1: agrees, 2: disagrees.
     std::vector<std::uint8_t> inside(o.inside_points, 0);
-    detail::parallel_for(hooks, blocks(o.inside_points), 1, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t b = b0; b < b1; ++b) {
-        if (!progress.report("inside", b * kBlock, o.inside_points)) return;
-        Sampler g = sampler(3, b);
-        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.inside_points, (b + 1) * kBlock); ++k) {
-          const Vec3 q = g.in_box();
-          const double sd = grid.signed_distance(q);
-          if (std::fabs(sd) <= thr) continue;
-          int votes = 0;
-          for (int vote = 0; vote < 3; ++vote) votes += crossings(dev.mesh, q, g.direction(), eps) % 2;
-          inside[k] = (votes >= 2) != (sd < 0) ? 2 : 1;
-        }
-      }
+    const bool inside_done = in_blocks(3, "inside", o.inside_points, [&](Sampler& g, std::size_t k) {
+      const Vec3 q = g.in_box();
+      const double sd = grid.signed_distance(q);
+      if (std::fabs(sd) <= thr) return;
+      int votes = 0;
+      for (int vote = 0; vote < 3; ++vote) votes += crossings(dev.mesh, q, g.direction(), eps) % 2;
+      inside[k] = (votes >= 2) != (sd < 0) ? 2 : 1;
     });
-    if (progress.cancelled()) return;
+    if (!inside_done) return;
     for (const std::uint8_t x : inside) {
       r.inside_points += x != 0;
       r.inside_disagree += x == 2;
@@ -342,27 +337,20 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     }
     r.mesh_area = area;
     const std::uint32_t mesh_samples = area > 0 ? o.surface_samples : 0;
-    std::vector<double> block_max(blocks(mesh_samples), 0.0);
-    detail::parallel_for(hooks, block_max.size(), 1, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t b = b0; b < b1; ++b) {
-        if (!progress.report("surface", b * kBlock, mesh_samples)) return;
-        Sampler g = sampler(4, b);
-        block_max[b] = 0;
-        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(mesh_samples, (b + 1) * kBlock); ++k) {
-          const std::size_t t = std::min<std::size_t>(nt - 1, std::size_t(std::lower_bound(cdf.begin(), cdf.end(), g.uniform() * area) - cdf.begin()));
-          double a = g.uniform(), c = g.uniform();
-          if (a + c > 1) {
-            a = 1 - a;
-            c = 1 - c;
-          }
-          const std::uint32_t* f = &mesh.triangles[3 * t];
-          const Vec3 p = P[f[0]] + a * (P[f[1]] - P[f[0]]) + c * (P[f[2]] - P[f[0]]);
-          block_max[b] = std::max(block_max[b], std::fabs(mesh_point_distance(p, t)));
-        }
+    std::vector<double> mesh_distance(mesh_samples, 0.0);
+    const bool surface_done = in_blocks(4, "surface", mesh_samples, [&](Sampler& g, std::size_t k) {
+      const std::size_t t = std::min<std::size_t>(nt - 1, std::size_t(std::lower_bound(cdf.begin(), cdf.end(), g.uniform() * area) - cdf.begin()));
+      double a = g.uniform(), c = g.uniform();
+      if (a + c > 1) {
+        a = 1 - a;
+        c = 1 - c;
       }
+      const std::uint32_t* f = &mesh.triangles[3 * t];
+      const Vec3 p = P[f[0]] + a * (P[f[1]] - P[f[0]]) + c * (P[f[2]] - P[f[0]]);
+      mesh_distance[k] = std::fabs(mesh_point_distance(p, t));
     });
-    if (progress.cancelled()) return;
-    for (const double x : block_max) r.mesh_to_union_max = std::max(r.mesh_to_union_max, x);
+    if (!surface_done) return;
+    for (const double x : mesh_distance) r.mesh_to_union_max = std::max(r.mesh_to_union_max, x);
 
     // Exposed sphere points to the mesh: blocks of attempts until `surface_samples` points
     // were exposed (or 50 times as many attempts), a wave of blocks at a time.
@@ -408,17 +396,11 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
 
     // 4. Volumes.
     r.mesh_volume = mesh_signed_volume(mesh);
-    std::vector<std::uint64_t> block_inside(blocks(o.volume_samples), 0);
-    detail::parallel_for(hooks, block_inside.size(), 1, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t b = b0; b < b1; ++b) {
-        Sampler g = sampler(6, b);
-        block_inside[b] = 0;
-        for (std::size_t k = b * kBlock; k < std::min<std::size_t>(o.volume_samples, (b + 1) * kBlock); ++k)
-          block_inside[b] += grid.inside(g.in_box());
-      }
-    });
+    std::vector<std::uint8_t> in_union_sample(o.volume_samples, 0);
+    in_blocks(6, nullptr, o.volume_samples,
+              [&](Sampler& g, std::size_t k) { in_union_sample[k] = grid.inside(g.in_box()); });
     std::uint64_t in_union = 0;
-    for (const std::uint64_t x : block_inside) in_union += x;
+    for (const std::uint8_t x : in_union_sample) in_union += x;
     const double box = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
     const double f = o.volume_samples ? double(in_union) / double(o.volume_samples) : 0;
     r.union_volume = box * f;
