@@ -30,8 +30,8 @@ struct CellInfo {
 };
 
 // With Discard_hidden_points a cell only ever asks its hidden-point container for end():
-// an empty one saves the std::list every cell would otherwise carry (24 bytes of 120, about
-// 160 bytes per ball).
+// an empty one saves the std::list every cell would otherwise carry (24 bytes of 120; about
+// 100 bytes per ball, at 4.3 cells per ball in the benchmark's blobs).
 struct NoHiddenPoints {
   using iterator = const K::Weighted_point_3*;
   using const_iterator = const K::Weighted_point_3*;
