@@ -8,48 +8,92 @@ namespace ballmesh::detail {
 
 BallGrid::BallGrid(const std::vector<Ball>& balls) : balls_(balls) {
   Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  double rmax = 0;
   for (const Ball& b : balls) {
     lo = glm::min(lo, b.c);
     hi = glm::max(hi, b.c);
-    rmax_ = std::max(rmax_, b.r);
+    rmax = std::max(rmax, b.r);
   }
-  lo_ = lo;
-  // Cells of the largest diameter, at most 128 a side.
+  if (balls.empty()) return;
   const Vec3 ext = hi - lo;
-  size_ = std::max({2 * rmax_, ext.x / 128, ext.y / 128, ext.z / 128, 1e-300});
-  for (int k = 0; k < 3; ++k) dims_[k] = std::max<long>(1, long(std::ceil(ext[k] / size_)) + 1);
+  span_ = glm::length(ext);
+  // Level k holds radii in (rmax / 2^(k+1), rmax / 2^k]; the last level everything smaller.
+  constexpr int kLevels = 12;
+  std::vector<std::vector<std::uint32_t>> members(kLevels);
   for (std::uint32_t i = 0; i < balls.size(); ++i) {
-    long c[3];
-    cell(balls[i].c, c);
-    cells_[key(c[0], c[1], c[2])].push_back(i);
+    const double ratio = rmax / std::max(balls[i].r, 1e-300);
+    const int k = std::clamp(int(std::floor(std::log2(ratio))), 0, kLevels - 1);
+    members[std::size_t(k)].push_back(i);
+  }
+  for (const auto& ids : members) {
+    if (ids.empty()) continue;
+    Level level;
+    for (const std::uint32_t i : ids) level.rmax = std::max(level.rmax, balls[i].r);
+    level.lo = lo;
+    // Cells of the level's largest diameter, at most 128 a side.
+    level.size = std::max({2 * level.rmax, ext.x / 128, ext.y / 128, ext.z / 128, 1e-300});
+    for (int k = 0; k < 3; ++k) level.dims[k] = std::max<long>(1, long(std::ceil(ext[k] / level.size)) + 1);
+    level.box_lo = Vec3(HUGE_VAL);
+    level.box_hi = Vec3(-HUGE_VAL);
+    std::vector<std::pair<long, std::uint32_t>> keyed;  // (cell, ball): sorted, balls ascend per cell
+    keyed.reserve(ids.size());
+    for (const std::uint32_t i : ids) {
+      long c[3];
+      level.cell(balls[i].c, c);
+      keyed.emplace_back(level.key(c[0], c[1], c[2]), i);
+      level.box_lo = glm::min(level.box_lo, balls[i].c);
+      level.box_hi = glm::max(level.box_hi, balls[i].c);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (const auto& [k, i] : keyed) {
+      if (level.keys.empty() || level.keys.back() != k) {
+        level.slot.emplace(k, std::uint32_t(level.keys.size()));
+        level.keys.push_back(k);
+        level.start.push_back(std::uint32_t(level.ids.size()));
+      }
+      level.ids.push_back(i);
+    }
+    level.start.push_back(std::uint32_t(level.ids.size()));
+    levels_.push_back(std::move(level));
   }
 }
 
-void BallGrid::cell(const Vec3& p, long out[3]) const {
+void BallGrid::Level::cell(const Vec3& p, long out[3]) const {
   for (int k = 0; k < 3; ++k)
-    out[k] = std::clamp<long>(long(std::floor((p[k] - lo_[k]) / size_)), 0, dims_[k] - 1);
+    out[k] = std::clamp<long>(long(std::floor((p[k] - lo[k]) / size)), 0, dims[k] - 1);
 }
 
 double BallGrid::signed_distance(const Vec3& p) const {
-  // Balls whose centres lie beyond `reach` are at least reach - rmax away: grow the search
-  // until the best found is closer than that.
-  const double span = glm::length(Vec3(double(dims_[0]), double(dims_[1]), double(dims_[2]))) * size_;
-  for (double reach = std::max(1.01 * rmax_, size_);; reach *= 2) {
-    double best = HUGE_VAL;
-    for_near(p, reach, [&](std::uint32_t i) {
-      best = std::min(best, glm::length(p - balls_[i].c) - balls_[i].r);
-    });
-    if (best <= reach - rmax_ || reach > 2 * span + glm::length(p - lo_)) {
-      if (best == HUGE_VAL)
-        for (const Ball& b : balls_) best = std::min(best, glm::length(p - b.c) - b.r);
-      return best;
+  double best = HUGE_VAL;
+  for (const Level& level : levels_) {
+    // No ball of this level is nearer than its centres' box less its largest radius.
+    const Vec3 outside = glm::max(glm::max(level.box_lo - p, p - level.box_hi), Vec3(0.0));
+    const double box_distance = glm::length(outside);
+    if (box_distance - level.rmax >= best) continue;
+    // A ball of this level whose centre lies beyond `reach` is at least reach - rmax away:
+    // grow the search until that cannot beat the best found, or the box holds every cell.
+    const double everything = 2 * span_ + glm::length(p - level.lo) + level.size;
+    for (double reach = std::max({1.01 * level.rmax, level.size, box_distance});; reach *= 2) {
+      auto nearest = [&](std::uint32_t i) { best = std::min(best, glm::length(p - balls_[i].c) - balls_[i].r); };
+      level.for_box(p, reach, nearest);
+      if (best <= reach - level.rmax || reach > everything) break;
     }
   }
+  return best;
+}
+
+bool BallGrid::inside(const Vec3& p) const {
+  bool found = false;
+  for_within(p, 0, [&](std::uint32_t i) {
+    found = glm::length(p - balls_[i].c) - balls_[i].r < 0;
+    return !found;
+  });
+  return found;
 }
 
 double BallGrid::exit_distance(const Vec3& p, const Vec3& d, double limit) const {
   std::vector<std::pair<double, double>> spans;
-  for_near(p, rmax_ + limit, [&](std::uint32_t i) {
+  for_within(p, limit, [&](std::uint32_t i) {
     const Vec3 oc = p - balls_[i].c;
     const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - balls_[i].r * balls_[i].r;
     const double disc = b * b - c;
@@ -68,9 +112,9 @@ double BallGrid::exit_distance(const Vec3& p, const Vec3& d, double limit) const
 
 bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b) const {
   bool covered = false;
-  for_near(q, 1.01 * rmax_, [&](std::uint32_t k) {
-    if (covered || k == a || k == b) return;
-    covered = glm::length(q - balls_[k].c) < balls_[k].r * (1 - 1e-12);
+  for_within(q, 0, [&](std::uint32_t k) {
+    covered = k != a && k != b && glm::length(q - balls_[k].c) < balls_[k].r * (1 - 1e-12);
+    return !covered;
   });
   return covered;
 }
@@ -78,13 +122,14 @@ bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b) c
 double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const {
   // Along the normal, looked at up to a few ball diameters: still inside there means no
   // bound from this direction.
-  const double reach = 4 * rmax_;
+  const double rmax = levels_.empty() ? 0 : levels_.front().rmax;
+  const double reach = 4 * rmax;
   double best = exit_distance(p, normal, reach);
   if (best >= reach) best = HUGE_VAL;
   if (ball >= balls_.size()) {
     // Unknown (a mesh from elsewhere): the ball whose sphere passes nearest.
     double nearest = HUGE_VAL;
-    for_near(p, 1.01 * rmax_, [&](std::uint32_t i) {
+    for_within(p, 0, [&](std::uint32_t i) {
       const double g = std::fabs(glm::length(p - balls_[i].c) - balls_[i].r);
       if (g < nearest) {
         nearest = g;
@@ -94,7 +139,7 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     if (ball >= balls_.size()) return best;
   }
   const Ball& bi = balls_[ball];
-  for_near(p, 1.01 * rmax_, [&](std::uint32_t j) {
+  for_within(p, 0, [&](std::uint32_t j) {
     if (j == ball) return;
     const Ball& bj = balls_[j];
     if (glm::length(p - bj.c) >= bj.r + best) return;
@@ -113,7 +158,7 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
   });
   if (best == HUGE_VAL) {
     // No bound near: look farther along the normal, then the other way.
-    const double far = 64 * rmax_;
+    const double far = 64 * rmax;
     best = std::min(exit_distance(p, normal, far), exit_distance(p, -normal, far));
   }
   return best;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Exact queries on a union of balls through a uniform grid of their centres: signed
+// Exact queries on a union of balls through uniform grids of their centres: signed
 // distance (exact outside), point in union, how far a ray stays inside.
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -18,7 +19,8 @@ class BallGrid {
   // min_i |p - c_i| - r_i: the distance to the union's boundary outside it; inside, minus the
   // depth in the deepest ball (a lower bound on the distance).
   double signed_distance(const Vec3& p) const;
-  bool inside(const Vec3& p) const { return signed_distance(p) < 0; }
+  // Whether p is strictly inside some ball (signed_distance(p) < 0), stopping at the first.
+  bool inside(const Vec3& p) const;
   // How far the ray p + t·d (unit d) stays inside the union, looked at up to `limit` (finite;
   // the result is at most `limit`).
   double exit_distance(const Vec3& p, const Vec3& d, double limit) const;
@@ -28,30 +30,69 @@ class BallGrid {
   // Whether q is strictly inside a ball other than `a` and `b`.
   bool covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b) const;
 
+  // Calls f(i) for every ball i that may come within `margin` of p: at least every ball with
+  // |p - c_i| <= r_i + margin, and some farther ones. f may return bool: false stops.
   template <typename F>
-  void for_near(const Vec3& p, double reach, F&& f) const {
-    long i0[3], i1[3];
-    cell(p - Vec3(reach), i0);
-    cell(p + Vec3(reach), i1);
-    for (long x = i0[0]; x <= i1[0]; ++x)
-      for (long y = i0[1]; y <= i1[1]; ++y)
-        for (long z = i0[2]; z <= i1[2]; ++z) {
-          const auto it = cells_.find(key(x, y, z));
-          if (it == cells_.end()) continue;
-          for (const std::uint32_t i : it->second) f(i);
-        }
+  void for_within(const Vec3& p, double margin, F&& f) const {
+    for (const Level& level : levels_)
+      if (!level.for_box(p, 1.01 * level.rmax + margin, f)) return;
   }
   const std::vector<Ball>& balls() const { return balls_; }
-  double max_radius() const { return rmax_; }
 
  private:
-  void cell(const Vec3& p, long out[3]) const;
-  long key(long x, long y, long z) const { return (x * dims_[1] + y) * dims_[2] + z; }
+  // Balls of similar radii share a grid with cells of their largest diameter: one huge ball
+  // (a polar ball at the core of a shape) then does not make every query scan every ball.
+  struct Level {
+    double rmax = 0, size = 1;
+    Vec3 lo{0.0};                   // the grid's origin (all centres' lower corner)
+    Vec3 box_lo{0.0}, box_hi{0.0};  // this level's centres
+    long dims[3] = {1, 1, 1};
+    // Non-empty cells in key order (x, then y, then z), their balls in `ids` from start[k].
+    std::vector<long> keys;
+    std::vector<std::uint32_t> start, ids;
+    std::unordered_map<long, std::uint32_t> slot;  // key -> index in `keys`
+
+    void cell(const Vec3& p, long out[3]) const;
+    long key(long x, long y, long z) const { return (x * dims[1] + y) * dims[2] + z; }
+    // f(i) for the balls in the cells that the box p ± reach touches, cell by cell in key
+    // order; false when f stopped. A box with more cells than the level has non-empty ones
+    // walks those instead: the same cells in the same order, without the empty lookups.
+    template <typename F>
+    bool for_box(const Vec3& p, double reach, F& f) const {
+      long i0[3], i1[3];
+      cell(p - Vec3(reach), i0);
+      cell(p + Vec3(reach), i1);
+      auto visit = [&](std::uint32_t k) {
+        for (std::uint32_t j = start[k]; j < start[k + 1]; ++j) {
+          if constexpr (std::is_same_v<decltype(f(ids[j])), bool>) {
+            if (!f(ids[j])) return false;
+          } else {
+            f(ids[j]);
+          }
+        }
+        return true;
+      };
+      const double box_cells = double(i1[0] - i0[0] + 1) * double(i1[1] - i0[1] + 1) * double(i1[2] - i0[2] + 1);
+      if (box_cells > double(keys.size())) {
+        for (std::uint32_t k = 0; k < keys.size(); ++k) {
+          const long x = keys[k] / (dims[1] * dims[2]), y = keys[k] / dims[2] % dims[1], z = keys[k] % dims[2];
+          if (x < i0[0] || x > i1[0] || y < i0[1] || y > i1[1] || z < i0[2] || z > i1[2]) continue;
+          if (!visit(k)) return false;
+        }
+        return true;
+      }
+      for (long x = i0[0]; x <= i1[0]; ++x)
+        for (long y = i0[1]; y <= i1[1]; ++y)
+          for (long z = i0[2]; z <= i1[2]; ++z) {
+            const auto it = slot.find(key(x, y, z));
+            if (it != slot.end() && !visit(it->second)) return false;
+          }
+      return true;
+    }
+  };
   const std::vector<Ball>& balls_;
-  Vec3 lo_;
-  double size_ = 1, rmax_ = 0;
-  long dims_[3] = {1, 1, 1};
-  std::unordered_map<long, std::vector<std::uint32_t>> cells_;
+  double span_ = 0;            // the centres' bounding-box diagonal
+  std::vector<Level> levels_;  // largest radii first
 };
 
 }  // namespace ballmesh::detail

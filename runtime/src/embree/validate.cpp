@@ -179,7 +179,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
       const std::uint32_t* f = &mesh.triangles[3 * t];
       const Vec3 centroid = (P[f[0]] + P[f[1]] + P[f[2]]) / 3.0;
       double best = HUGE_VAL;
-      grid.for_near(centroid, 1.01 * grid.max_radius(), [&](std::uint32_t i) {
+      grid.for_within(centroid, 0, [&](std::uint32_t i) {
         double worst = 0;
         for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(glm::length(P[f[k]] - balls[i].c) - balls[i].r));
         if (worst < best) {
