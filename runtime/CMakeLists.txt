@@ -16,6 +16,7 @@ add_library(ballmesh_runtime
   src/cgal/patch_tessellation.cpp
   src/ball_grid.cpp
   src/validation_json.cpp
+  src/contact_rule.cpp
   src/surface_sampling.cpp
   src/cgal/surface_distance.cpp
   src/embree/validate.cpp

@@ -34,7 +34,6 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-using detail::kContactShrink;
 // Boundary points closer than this fraction of their balls' radii are merged into one: the
 // clusters that many spheres through one point leave after the contact shrink.
 constexpr double kMergeDistance = 1e-5;
@@ -55,7 +54,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   const double diagonal = frame.diagonal;
   if (!std::isfinite(diagonal))
     return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
-  for (Ball& b : s.balls) b.r *= 1.0 - kContactShrink;
+  detail::apply_contact_rule(s.balls);
   stats.diagonal = diagonal;
 
   double tolerance = 0;
@@ -180,7 +179,7 @@ Status union_topology(Context& context, const BallsView& balls, Topology& out,
     // The same working frame as build_mesh, so degenerate inputs classify the same way.
     std::vector<Ball> working;
     detail::read_working_frame(balls, working);
-    for (Ball& b : working) b.r *= 1.0 - kContactShrink;
+    detail::apply_contact_rule(working);
     detail::Progress progress(context.hooks());
     detail::DualComplex complex;
     if (Status s = detail::compute_dual_complex(working, progress, complex); !s.ok()) return s;

@@ -35,6 +35,32 @@ std::vector<double> polar_balls(std::size_t samples, std::uint32_t seed) {
   return out;
 }
 
+std::vector<double> polar_balls_of_grid(int around, int rings) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Dt = CGAL::Delaunay_triangulation_3<K>;
+  const double a = 1.5, b = 1.0, c = 0.8;
+  std::vector<K::Point_3> pts{{0, 0, c}, {0, 0, -c}};
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double v = kPi * (j + 1) / (rings + 1), u = 2 * kPi * i / around;
+      pts.emplace_back(a * std::sin(v) * std::cos(u), b * std::sin(v) * std::sin(u), c * std::cos(v));
+    }
+  Dt dt(pts.begin(), pts.end());
+  std::vector<double> out;
+  for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
+    // Corners in storage order, as a naive importer would: cospherical cells then give
+    // circumballs that differ in the last bits.
+    const K::Point_3 o = CGAL::circumcenter(cell->vertex(0)->point(), cell->vertex(1)->point(),
+                                            cell->vertex(2)->point(), cell->vertex(3)->point());
+    if (!std::isfinite(o.x()) || !std::isfinite(o.y()) || !std::isfinite(o.z())) continue;
+    const double e = (o.x() / a) * (o.x() / a) + (o.y() / b) * (o.y() / b) + (o.z() / c) * (o.z() / c);
+    if (e >= 1.0) continue;
+    const double r = std::sqrt(CGAL::squared_distance(o, cell->vertex(0)->point()));
+    out.insert(out.end(), {o.x(), o.y(), o.z(), r});
+  }
+  return out;
+}
+
 std::vector<Configuration> core_configurations() {
   std::vector<Configuration> c;
   c.push_back({"single ball", {0, 0, 0, 1}, 1, 0, 0});
@@ -87,6 +113,26 @@ std::vector<Configuration> core_configurations() {
     c.push_back(caps);
   }
   c.push_back({"many spheres through one point", polar_balls(300, 5), 1, 0, 0});
+  c.push_back({"polar balls of a symmetric grid of samples", polar_balls_of_grid(24, 11), 1, 0, 0});
+  {
+    // Each ball of a ring twice, the copy one rounding step off in centre and radius.
+    Configuration twins{"balls equal up to rounding", {}, 1, 1, 0};
+    for (int i = 0; i < 16; ++i) {
+      const double t = 2 * kPi * i / 16, x = 5 * std::cos(t), y = 5 * std::sin(t), r = 1.4;
+      twins.xyzr.insert(twins.xyzr.end(), {x, y, 0, r, std::nextafter(x, 10.0), y, std::nextafter(0.0, 1.0), std::nextafter(r, 0.0)});
+    }
+    c.push_back(twins);
+  }
+  {
+    // Copies 1e-11 of the radius off: double precision cannot place the circles between
+    // them (the mesh came out 0.19 off before such balls were merged).
+    Configuration twins{"balls 1e-11 of their radius apart", {}, 1, 1, 0};
+    for (int i = 0; i < 16; ++i) {
+      const double t = 2 * kPi * i / 16, x = 5 * std::cos(t), y = 5 * std::sin(t), r = 1.4, e = 1e-11;
+      twins.xyzr.insert(twins.xyzr.end(), {x, y, 0, r, x + e * r, y, 0.5 * e * r, r * (1 - 0.3 * e)});
+    }
+    c.push_back(twins);
+  }
   return c;
 }
 

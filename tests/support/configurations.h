@@ -21,6 +21,10 @@ struct Configuration {
 // the seed paper's kind of input, with many spheres through each sample point.
 std::vector<double> polar_balls(std::size_t samples, std::uint32_t seed);
 
+// The same from a latitude-longitude grid of samples: symmetric, so many cells are
+// cospherical and their circumballs equal up to rounding.
+std::vector<double> polar_balls_of_grid(int around, int rings);
+
 // Every named configuration of the issue with its expected topology.
 std::vector<Configuration> core_configurations();
 

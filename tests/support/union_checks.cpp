@@ -276,8 +276,9 @@ double sampled_mesh_to_union(const std::vector<Sphere>& balls, const Mesh& mesh,
         const V3 q = z + (std::sqrt(rho2) / fl) * flat;
         bool covered = false;
         index.grid.query(q, index.rmax, [&](std::uint32_t k) {
-          if (k == i || k == j || covered) return;
           const Sphere& b = balls[k];
+          auto same = [](const Sphere& u, const Sphere& v) { return u.x == v.x && u.y == v.y && u.z == v.z && u.r == v.r; };
+          if (k == i || k == j || covered || same(b, ball) || same(b, o)) return;  // copies too
           covered = norm(q - V3{b.x, b.y, b.z}) < b.r * (1 - 1e-12);
         });
         if (!covered) dist = std::min(dist, norm(p - q));
@@ -362,11 +363,43 @@ bool self_intersects(const Mesh& mesh) {
   return CGAL::Polygon_mesh_processing::does_self_intersect(sm);
 }
 
+// The contact rule's second half, written again: a ball whose centre coordinates and radius
+// are within 1e-9 of an earlier ball's radius is that ball. Sorted by x, each ball looks back
+// over the window of centres that close. Copies are set to their ball, so indices stay.
+std::vector<Sphere> snap_near_duplicates(std::vector<Sphere> balls) {
+  std::vector<std::size_t> by_x(balls.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return balls[a].x < balls[b].x; });
+  std::vector<std::size_t> same(balls.size());
+  for (std::size_t i = 0; i < same.size(); ++i) same[i] = i;
+  double rmax = 0;
+  for (const Sphere& b : balls) rmax = std::max(rmax, b.r);
+  auto near = [&](const Sphere& o, const Sphere& b) {
+    const double reach = 1e-9 * o.r;
+    return std::fabs(o.x - b.x) <= reach && std::fabs(o.y - b.y) <= reach && std::fabs(o.z - b.z) <= reach &&
+           std::fabs(o.r - b.r) <= reach;
+  };
+  // In index order, each ball looks both ways along x for a lower-indexed ball it is near
+  // that is not a copy itself.
+  std::vector<std::size_t> at(balls.size());
+  for (std::size_t k = 0; k < by_x.size(); ++k) at[by_x[k]] = k;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    const Sphere& b = balls[i];
+    const double window = 2e-9 * rmax;
+    for (std::size_t m = at[i]; m-- > 0 && b.x - balls[by_x[m]].x <= window;)
+      if (by_x[m] < i && same[by_x[m]] == by_x[m] && near(balls[by_x[m]], b)) same[i] = std::min(same[i], by_x[m]);
+    for (std::size_t m = at[i] + 1; m < by_x.size() && balls[by_x[m]].x - b.x <= window; ++m)
+      if (by_x[m] < i && same[by_x[m]] == by_x[m] && near(balls[by_x[m]], b)) same[i] = std::min(same[i], by_x[m]);
+  }
+  for (std::size_t i = 0; i < balls.size(); ++i) balls[i] = balls[same[i]];
+  return balls;
+}
+
 std::string check_union_mesh(const std::vector<double>& xyzr, const Mesh& mesh,
                              const BuildStats& stats, double tolerance,
                              bool check_self_intersection, std::size_t samples) {
   std::ostringstream fail;
-  const std::vector<Sphere> balls = spheres_of(xyzr);
+  const std::vector<Sphere> balls = snap_near_duplicates(spheres_of(xyzr));
   const double diag = bounding_diagonal(balls);
   if (mesh.triangle_count() == 0) return "mesh is empty";
   const MeshTopologyReport topo = analyze_mesh_topology(mesh);

@@ -28,7 +28,6 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-using detail::kContactShrink;
 
 using detail::embree::first_hit;
 using detail::embree::Hit;
@@ -154,6 +153,9 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   // Working frame: the balls' bounding-box centre.
   std::vector<Ball> balls;
   const detail::WorkingFrame frame = detail::read_working_frame(view, balls);
+  // The union is judged as the mesher sees it: near-duplicate balls as one. (Two spheres
+  // 1e-11 apart would otherwise cover each other's every crease point.)
+  detail::snap_near_duplicates(balls);
   const Vec3 origin = frame.origin, lo = frame.lo, hi = frame.hi;
   const double diag = frame.diagonal;
   r.diagonal = diag;
@@ -213,7 +215,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     r.mesh_shells = topo.shells;
     r.mesh_genus = topo.total_genus;
     std::vector<Ball> shrunk = balls;
-    for (Ball& b : shrunk) b.r *= 1 - kContactShrink;
+    detail::apply_contact_rule(shrunk);  // snapped already: only the shrink acts
     detail::DualComplex complex;
     topology_status = detail::compute_dual_complex(shrunk, progress, complex);
     r.union_topology = complex.topology;
