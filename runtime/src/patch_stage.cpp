@@ -15,7 +15,10 @@ namespace {
 // Rounds of finer arc sampling before a patch is given up on. Rounds touch only the arcs
 // whose chords crossed (near-tangent arcs need many), so they are cheap.
 constexpr int kMaxResampling = 24;
-constexpr std::uint32_t kMaxArcSegments = 1u << 20;
+// An arc of 65,536 segments has chords within about 1e-9 of its radius of the circle, the
+// contact rule's scale: arcs still crossing there will not come apart by sampling, and
+// giving up then bounds the time an unresolvable input takes.
+constexpr std::uint32_t kMaxArcSegments = 1u << 16;
 
 // The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
 // (that cap's centre is covered by the neighbour, and deepest inside it).

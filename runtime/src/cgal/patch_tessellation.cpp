@@ -114,7 +114,7 @@ double unit_sagitta(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // Chords of the loops that cross another chord or pass through another boundary point, by
-// brute force with exact predicates (only run when the triangulation refused the loops).
+// exact predicates (only run when the triangulation refused the loops).
 void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
                           const std::vector<Vec3>& positions, const Ball& ball, const Projection& proj,
                           PatchResult& result) {
@@ -130,9 +130,23 @@ void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
       chords.push_back({a, b, K::Segment_2(proj.project(glm::normalize(positions[a] - ball.c)),
                                            proj.project(glm::normalize(positions[b] - ball.c)))});
     }
+  // Sweep and prune: only chords whose bounding boxes overlap can meet (the boxes are of the
+  // very doubles the exact predicates see, so the filter loses nothing). Loops of ten
+  // thousand chords come from arcs refined many times.
+  std::vector<CGAL::Bbox_2> box(chords.size());
+  std::vector<std::uint32_t> by_x(chords.size());
+  for (std::size_t x = 0; x < chords.size(); ++x) {
+    box[x] = chords[x].s.bbox();
+    by_x[x] = std::uint32_t(x);
+  }
+  std::sort(by_x.begin(), by_x.end(), [&](std::uint32_t u, std::uint32_t v) {
+    return box[u].xmin() < box[v].xmin() || (box[u].xmin() == box[v].xmin() && u < v);
+  });
   std::vector<std::uint8_t> bad(chords.size(), 0);
-  for (std::size_t x = 0; x < chords.size(); ++x)
-    for (std::size_t y = x + 1; y < chords.size(); ++y) {
+  for (std::size_t xi = 0; xi < by_x.size(); ++xi)
+    for (std::size_t yi = xi + 1; yi < by_x.size() && box[by_x[yi]].xmin() <= box[by_x[xi]].xmax(); ++yi) {
+      const std::size_t x = by_x[xi], y = by_x[yi];
+      if (box[y].ymin() > box[x].ymax() || box[x].ymin() > box[y].ymax()) continue;
       const Chord &p = chords[x], &q = chords[y];
       const bool share = p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b;
       bool meet;
