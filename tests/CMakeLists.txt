@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 include(Catch)
 
-add_library(ballmesh_test_support STATIC support/union_checks.cpp support/configurations.cpp)
+add_library(ballmesh_test_support STATIC support/union_checks.cpp support/configurations.cpp support/surfaces.cpp)
 target_include_directories(ballmesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ballmesh_test_support PUBLIC ballmesh::runtime CGAL::CGAL)
 
@@ -24,6 +24,12 @@ catch_discover_tests(test_io)
 add_executable(test_validate main.cpp validate/test_validate.cpp render/test_render.cpp)
 target_link_libraries(test_validate PRIVATE ballmesh_test_support ballmesh::exporters Catch2::Catch2)
 catch_discover_tests(test_validate PROPERTIES TIMEOUT 900)
+
+# Unions of polar balls from surfaces (issue 8).
+add_executable(test_polar main.cpp polar/test_polar_balls.cpp)
+target_link_libraries(test_polar PRIVATE ballmesh_test_support ballmesh::importers Catch2::Catch2)
+target_compile_definitions(test_polar PRIVATE BALLMESH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(test_polar PROPERTIES TIMEOUT 600)
 
 # Real data: ../shared/data beside the checkout.
 add_executable(test_data main.cpp importers/test_real_data.cpp)

@@ -22,6 +22,8 @@ enable_testing()
 
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
 file(GLOB_RECURSE importer_sources CONFIGURE_DEPENDS ${root}/importers/src/*.cpp)
+# The polar-ball importer is geometry over CGAL and the runtime, not a parser of bytes.
+list(FILTER importer_sources EXCLUDE REGEX "/polar/")
 add_library(importers_checked STATIC ${importer_sources})
 target_include_directories(importers_checked PUBLIC ${root}/importers/include ${root}/runtime/include
   PRIVATE ${root}/importers/src)

@@ -21,9 +21,11 @@
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/png.h>
+#include <ballmesh/exporters/xyzr.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/render.h>
+#include <ballmesh/surface.h>
 #include <ballmesh/validate.h>
 
 namespace ballmesh::cli {
@@ -67,21 +69,53 @@ bool progress_bar(void*, const char* stage, double fraction) {
   return true;
 }
 
-// Reads the balls and applies --up and --scale.
+// --up and --scale, on points (stride 3) or balls (stride 4, the radius scaled too).
+void place(double* v, const ConvertSettings& s) {
+  if (s.up == "z") {  // Z-up to glTF's Y-up: (x, y, z) -> (x, z, -y)
+    const double y = v[1];
+    v[1] = v[2];
+    v[2] = -y;
+  }
+  for (int k = 0; k < 3; ++k) v[k] *= s.scale;
+}
+
+// What a surface input was, and how close the mesh came back to it.
+struct SurfaceResult {
+  std::size_t points = 0, triangles = 0;
+  importers::PolarBallReport polar;
+  Mesh mesh;  // the input surface placed like the balls, when it has triangles
+  bool measured = false;
+  SurfaceDistanceReport distance;
+};
+
+// Reads the balls (or makes them from a surface) and applies --up and --scale.
 int load(const std::string& input, const ConvertSettings& s, Balls& balls, importers::ImportReport& report,
-         std::ostream& err) {
-  if (Status st = importers::import_balls_file(input, s.import, balls, &report); !st.ok()) {
+         SurfaceResult& surface, std::ostream& err) {
+  if (s.from_surface) {
+    importers::SurfaceInput in;
+    if (Status st = importers::import_surface_file(input, in); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    surface.points = in.positions.size() / 3;
+    surface.triangles = in.triangles.size() / 3;
+    if (Status st = importers::polar_balls(in, s.polar, balls, &surface.polar); !st.ok()) {
+      err << "ballmesh: error: " << input << ": polar balls: " << st.message << "\n";
+      return kExitInput;
+    }
+    report.balls = balls.size();
+    if (!in.triangles.empty()) {
+      surface.mesh.positions = std::move(in.positions);
+      surface.mesh.triangles = std::move(in.triangles);
+      for (std::size_t i = 0; i < surface.mesh.vertex_count(); ++i) place(&surface.mesh.positions[3 * i], s);
+    }
+  } else if (Status st = importers::import_balls_file(input, s.import, balls, &report); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";
     return kExitInput;
   }
   for (std::size_t i = 0; i < balls.size(); ++i) {
-    double* b = &balls.xyzr[4 * i];
-    if (s.up == "z") {  // Z-up to glTF's Y-up: (x, y, z) -> (x, z, -y)
-      const double y = b[1];
-      b[1] = b[2];
-      b[2] = -y;
-    }
-    for (int k = 0; k < 4; ++k) b[k] *= s.scale;
+    place(&balls.xyzr[4 * i], s);
+    balls.xyzr[4 * i + 3] *= s.scale;
   }
   return kExitOk;
 }
@@ -94,6 +128,7 @@ struct Result {
   exporters::GltfReport gltf;
   bool validated = false;
   ValidationReport validation;
+  SurfaceResult surface;
 };
 
 // One conversion; messages go to `err`.
@@ -102,7 +137,14 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   Result r;
   const std::string out_ext = lower_extension(output);
   Balls balls;
-  if ((r.code = load(input, s, balls, r.report, err))) return r;
+  if ((r.code = load(input, s, balls, r.report, r.surface, err))) return r;
+  if (!s.balls_out.empty()) {
+    if (Status st = exporters::write_xyzr(s.balls_out, balls.view()); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      r.code = kExitOutput;
+      return r;
+    }
+  }
   ContextHooks hooks;
   if (s.progress) hooks.progress = progress_bar;
   TbbParallel parallel{s.threads};
@@ -128,6 +170,14 @@ Result convert_one(const std::string& input, const std::string& output, const Co
       return r;
     }
     r.validated = true;
+    if (r.surface.mesh.triangle_count()) {
+      if (Status st = surface_distance(context, mesh, r.surface.mesh, SurfaceDistanceOptions{}, r.surface.distance); !st.ok()) {
+        err << "ballmesh: error: " << input << ": distance to the surface: " << st.message << "\n";
+        r.code = kExitBuild;
+        return r;
+      }
+      r.surface.measured = true;
+    }
   }
   if (s.progress) std::fprintf(stderr, "\n");
   Status saved;
@@ -163,7 +213,19 @@ Result convert_one(const std::string& input, const std::string& output, const Co
 std::string result_json(const std::string& input, const std::string& output, const Result& r) {
   std::string o = "{\"input\": " + json_string(input) + ", \"output\": " + json_string(output);
   o += ", \"exit_code\": " + std::to_string(r.code);
-  o += ", \"format\": " + json_string(importers::format_name(r.report.format));
+  if (r.surface.points) {
+    o += ", \"format\": \"surface\", \"surface_points\": " + std::to_string(r.surface.points) +
+         ", \"surface_triangles\": " + std::to_string(r.surface.triangles) + ", \"samples\": " +
+         std::to_string(r.surface.polar.samples) + ", \"inside_test\": " +
+         json_string(importers::inside_test_name(r.surface.polar.inside)) + ", \"dropped_small_balls\": " +
+         std::to_string(r.surface.polar.dropped_small);
+    if (r.surface.measured)
+      o += ", \"surface_distance\": {\"mesh_to_surface_max\": " + num(r.surface.distance.a_to_b_max) +
+           ", \"mesh_to_surface_mean\": " + num(r.surface.distance.a_to_b_mean) + ", \"surface_to_mesh_max\": " +
+           num(r.surface.distance.b_to_a_max) + ", \"surface_to_mesh_mean\": " + num(r.surface.distance.b_to_a_mean) + "}";
+  } else {
+    o += ", \"format\": " + json_string(importers::format_name(r.report.format));
+  }
   o += ", \"balls\": " + std::to_string(r.report.balls) + ", \"skipped\": " + std::to_string(r.report.skipped);
   o += ", \"hidden_balls\": " + std::to_string(r.stats.hidden_balls);
   o += ", \"components\": " + std::to_string(r.stats.topology.components) + ", \"tunnels\": " +
@@ -177,14 +239,24 @@ std::string result_json(const std::string& input, const std::string& output, con
 }
 
 void print_human(const Result& r, const std::string& output, const ConvertSettings& s, std::ostream& out) {
-  out << "input:      " << importers::format_name(r.report.format) << ", " << r.report.balls << " balls";
-  if (r.report.skipped) {
-    out << ", " << r.report.skipped << " records skipped (";
-    for (std::size_t k = 0; k < r.report.skip_reasons.size(); ++k)
-      out << (k ? ", " : "") << r.report.skip_reasons[k].second << " " << r.report.skip_reasons[k].first;
-    out << ")";
+  if (r.surface.points) {
+    const importers::PolarBallReport& p = r.surface.polar;
+    out << "input:      surface, " << r.surface.points << " points"
+        << (r.surface.triangles ? ", " + std::to_string(r.surface.triangles) + " triangles" : std::string()) << "\n"
+        << "polar balls:" << p.samples << " samples, " << p.balls << " inner polar balls (inside test: "
+        << importers::inside_test_name(p.inside) << (p.dropped_small ? ", " + std::to_string(p.dropped_small) + " small dropped" : std::string())
+        << ")\n";
+    for (const std::string& note : p.notes) out << "            " << note << "\n";
+  } else {
+    out << "input:      " << importers::format_name(r.report.format) << ", " << r.report.balls << " balls";
+    if (r.report.skipped) {
+      out << ", " << r.report.skipped << " records skipped (";
+      for (std::size_t k = 0; k < r.report.skip_reasons.size(); ++k)
+        out << (k ? ", " : "") << r.report.skip_reasons[k].second << " " << r.report.skip_reasons[k].first;
+      out << ")";
+    }
+    out << "\n";
   }
-  out << "\n";
   for (const std::string& note : r.report.notes) out << "            " << note << "\n";
   out << "balls:      " << r.stats.balls << " (" << r.stats.hidden_balls << " hidden)\n"
       << "mode:       "
@@ -203,6 +275,10 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
     out << "validation: " << (r.validation.passed ? "passed" : "FAILED") << " (deviation max "
         << r.validation.deviation_max << ", p99 " << r.validation.deviation_p99 << ", threshold "
         << r.validation.threshold << ")\n";
+  if (r.surface.measured)
+    out << "surface:    distance to the input surface: mesh to surface max " << r.surface.distance.a_to_b_max << " (mean "
+        << r.surface.distance.a_to_b_mean << "), surface to mesh max " << r.surface.distance.b_to_a_max << " (mean "
+        << r.surface.distance.b_to_a_mean << ")\n";
   out << "wrote:      " << output << "\n";
 }
 
@@ -219,7 +295,13 @@ int convert_folder(const ConvertSettings& s, std::ostream& out, std::ostream& er
       std::string head(4096, '\0');
       in.read(head.data(), std::streamsize(head.size()));
       head.resize(std::size_t(in.gcount()));
-      if (importers::detect_format(path, head) != importers::Format::Auto) files.push_back(name);
+      if (s.from_surface) {
+        const std::string ext = lower_extension(name);
+        if (ext == "ply" || ext == "obj" || ext == "off" || ext == "xyz" || ext == "pts" || ext == "gltf" || ext == "glb")
+          files.push_back(name);
+      } else if (importers::detect_format(path, head) != importers::Format::Auto) {
+        files.push_back(name);
+      }
     }
     closedir(d);
   } else {
@@ -276,7 +358,13 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
     err << "ballmesh: error: --scale must be a finite value > 0\n";
     return kExitUsage;
   }
-  if (is_directory(s.input)) return convert_folder(s, out, err);
+  if (is_directory(s.input)) {
+    if (!s.balls_out.empty()) {
+      err << "ballmesh: error: --balls-out takes one file: convert the folder's files one by one to keep their balls\n";
+      return kExitUsage;
+    }
+    return convert_folder(s, out, err);
+  }
   const std::string out_ext = lower_extension(s.output);
   if (out_ext != "glb" && out_ext != "gltf" && out_ext != "ply" && out_ext != "obj") {
     err << "ballmesh: error: " << s.output << ": unknown output format (use .glb, .gltf, .ply or .obj)\n";

@@ -8,6 +8,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/polar_balls.h>
 
 namespace ballmesh::cli {
 
@@ -26,6 +27,11 @@ enum ExitCode : int {
 struct ConvertSettings {
   std::string input;   // any format importers::import_balls_file reads
   importers::ImportOptions import;
+  // INPUT is a surface (a mesh or a point set, importers::import_surface_file): the balls are
+  // its inner polar balls (importers/polar_balls.h).
+  bool from_surface = false;
+  importers::PolarBallOptions polar;
+  std::string balls_out;  // also write the balls meshed (as .xyzr) here
   std::string output;  // .glb, .gltf (+ .bin), .ply or .obj
   BuildOptions build;
   exporters::GltfOptions gltf;  // for .glb / .gltf; `binary` follows the extension

@@ -62,11 +62,32 @@ int main(int argc, char** argv) {
                   "  ballmesh convert balls.xyzr small.glb --draco --ball-attribute\n"
                   "  ballmesh convert balls.xyzr collision.glb --normals none --quantize --up z --scale 0.01\n"
                   "  ballmesh convert proxies/ meshes/ -j 2\n"
-                  "  ballmesh convert balls.xyzr coarse.ply --paper\n\n" +
+                  "  ballmesh convert balls.xyzr coarse.ply --paper\n"
+                  "  ballmesh convert bunny.obj bunny.glb --from-surface --samples 5000 --balls-out bunny.xyzr\n\n"
+                  "--from-surface: INPUT is a mesh or point set (.ply, .obj, .off, .xyz, .pts, .gltf, .glb); the\n"
+                  "balls are the inner polar balls of surface samples (Amenta and Kolluri). --validate then also\n"
+                  "measures the distance between the mesh and the input surface.\n\n" +
                   kExitCodes);
   convert->add_option("input", settings.input, "balls file, or a folder of them")->required();
   convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj), or a folder")->required();
   add_import_options(convert, settings.import, format, keep_waters);
+  auto* from_surface = convert->add_flag("--from-surface", settings.from_surface,
+                    "INPUT is a surface (mesh or point set): mesh the union of its inner polar balls");
+  std::string inside = "auto";
+  convert->add_option("--samples", settings.polar.samples,
+                      "--from-surface: points sampled by area on a mesh (default 4000; 0: the mesh's vertices)")
+      ->needs(from_surface);
+  convert->add_option("--seed", settings.polar.seed, "--from-surface: the sampling's seed (default 1)")
+      ->needs(from_surface);
+  convert->add_option("--inside", inside,
+                      "--from-surface: how poles are told inside: auto (default), mesh, normals, powercrust")
+      ->check(CLI::IsMember({"auto", "mesh", "normals", "powercrust"}))
+      ->needs(from_surface);
+  convert->add_option("--min-ball", settings.polar.min_radius,
+                      "--from-surface: drop balls smaller than this fraction of the diagonal (default 0)")
+      ->check(CLI::Range(0.0, 0.999999))
+      ->needs(from_surface);
+  convert->add_option("--balls-out", settings.balls_out, "also write the balls meshed to this .xyzr file");
   auto* tol = convert->add_option("--tolerance", tolerance, "largest distance between mesh and union, in input units")
                   ->check(CLI::PositiveNumber);
   auto* rel = convert->add_option("--relative-tolerance", relative,
@@ -179,6 +200,7 @@ int main(int argc, char** argv) {
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
   finish_import_options(settings.import, format, keep_waters);
+  ballmesh::importers::parse_inside_test_name(inside, settings.polar.inside);
   settings.progress = true;  // shown only when stderr is a terminal
   settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
                           : normals == "none" ? exporters::NormalMode::None

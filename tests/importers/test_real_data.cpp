@@ -7,6 +7,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/polar_balls.h>
 #include <ballmesh/mesh_topology.h>
 
 using namespace ballmesh;
@@ -86,5 +87,47 @@ TEST_CASE("medial axes with interpolated cones and slabs mesh closed", "[importe
     CHECK(topo.closed_manifold());
     CHECK(topo.shells == stats.topology.components + stats.topology.voids);
     CHECK(topo.total_genus == stats.topology.tunnels);
+  }
+}
+
+TEST_CASE("the polar balls of every surface in the shared data mesh closed, from area and from vertex samples", "[importers][data][polar]") {
+  struct Surface {
+    const char* file;
+    bool closed;  // the bunny is an open scan: its triangles' normals say where inside is
+  };
+  const Surface surfaces[] = {{"meshes/spot.obj", true},         {"meshes/fandisk.obj", true},
+                              {"meshes/rocker-arm.obj", true},   {"meshes/stanford-bunny.obj", false},
+                              {"ma/camilaceles-hand.off", true}, {"ma/chuyiyao-dolphin.off", true}};
+  for (const Surface& surface : surfaces) {
+    const std::string path = std::string(BALLMESH_SHARED_DATA) + "/" + surface.file;
+    importers::SurfaceInput input;
+    REQUIRE(importers::import_surface_file(path, input).ok());
+    // Vertex samples are the degenerate case: cospherical quads, mirror-symmetric meshes.
+    for (const std::uint32_t samples : {4000u, 0u}) {
+      importers::PolarBallOptions po;
+      po.samples = samples;
+      Balls balls;
+      importers::PolarBallReport report;
+      const Status p = importers::polar_balls(input, po, balls, &report);
+      INFO(surface.file << ", " << samples << " samples: " << p.message);
+      REQUIRE(p.ok());
+      CHECK(report.inside == (surface.closed ? importers::InsideTest::Mesh : importers::InsideTest::Normals));
+      for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+        Context context;
+        BuildOptions o;
+        o.mode = mode;
+        Mesh mesh;
+        BuildStats stats;
+        const Status b = build_mesh(context, balls.view(), o, mesh, &stats);
+        INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.message);
+        REQUIRE(b.ok());
+        const MeshTopologyReport topo = analyze_mesh_topology(mesh);
+        CHECK(topo.closed_manifold());
+        CHECK(topo.degenerate_triangles == 0);
+        CHECK(topo.shells == stats.topology.components + stats.topology.voids);
+        CHECK(topo.total_genus == stats.topology.tunnels);
+        CHECK(stats.topology.components == 1);
+      }
+    }
   }
 }

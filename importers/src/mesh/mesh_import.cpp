@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <array>
@@ -44,14 +45,21 @@ void check_indices(const Mesh& m, const std::string& name) {
     if (v >= m.vertex_count()) throw ParseFailure{name + ": a face refers to vertex " + std::to_string(v) + " of " + std::to_string(m.vertex_count())};
 }
 
-void parse_obj(std::string_view text, const std::string& name, Mesh& out) {
+// `normals`, when given, receives the "vn" records in file order (paired with vertices by the
+// caller, for point sets).
+void parse_obj(std::string_view text, const std::string& name, Mesh& out, std::vector<double>* normals = nullptr) {
   Lines lines(text, name, kMaxLine);
   std::string_view line;
   std::vector<std::uint32_t> poly;
   while (lines.next(line)) {
     const auto f = split(line);
     if (f.empty() || f[0][0] == '#') continue;
-    if (f[0] == "v") {
+    if (f[0] == "vn" && normals) {
+      double n[3];
+      if (f.size() < 4 || !to_double(f[1], n[0]) || !to_double(f[2], n[1]) || !to_double(f[3], n[2]))
+        lines.fail("expected 'vn x y z'");
+      normals->insert(normals->end(), n, n + 3);
+    } else if (f[0] == "v") {
       double p[3];
       if (f.size() < 4 || !to_double(f[1], p[0]) || !to_double(f[2], p[1]) || !to_double(f[3], p[2]))
         lines.fail("expected 'v x y z'");
@@ -74,7 +82,8 @@ void parse_obj(std::string_view text, const std::string& name, Mesh& out) {
   }
 }
 
-void parse_off(std::string_view text, const std::string& name, Mesh& out) {
+// NOFF files carry a normal after each vertex: `normals`, when given, receives them.
+void parse_off(std::string_view text, const std::string& name, Mesh& out, std::vector<double>* normals = nullptr) {
   Lines lines(text, name, kMaxLine);
   std::string_view line;
   auto next = [&]() {
@@ -85,7 +94,9 @@ void parse_off(std::string_view text, const std::string& name, Mesh& out) {
     lines.fail("unexpected end of file");
   };
   auto f = next();
+  bool with_normals = false;
   if (!f.empty() && (f[0] == "OFF" || f[0] == "COFF" || f[0] == "NOFF")) {
+    with_normals = f[0] == "NOFF";
     f.erase(f.begin());
     if (f.empty()) f = next();
   }
@@ -97,6 +108,12 @@ void parse_off(std::string_view text, const std::string& name, Mesh& out) {
     double p[3];
     if (v.size() < 3 || !to_double(v[0], p[0]) || !to_double(v[1], p[1]) || !to_double(v[2], p[2])) lines.fail("expected 'x y z'");
     out.positions.insert(out.positions.end(), p, p + 3);
+    if (with_normals && normals) {
+      double n[3];
+      if (v.size() < 6 || !to_double(v[3], n[0]) || !to_double(v[4], n[1]) || !to_double(v[5], n[2]))
+        lines.fail("expected 'x y z nx ny nz' (NOFF)");
+      normals->insert(normals->end(), n, n + 3);
+    }
   }
   std::vector<std::uint32_t> poly;
   for (std::size_t i = 0; i < nf; ++i) {
@@ -113,7 +130,8 @@ void parse_off(std::string_view text, const std::string& name, Mesh& out) {
   }
 }
 
-void parse_ply(std::string_view bytes, const std::string& name, Mesh& out) {
+// `normals`, when given, receives the vertices' nx, ny, nz (when the file has all three).
+void parse_ply(std::string_view bytes, const std::string& name, Mesh& out, std::vector<double>* normals = nullptr) {
   // Header.
   const auto end = bytes.find("end_header");
   if (bytes.substr(0, 3) != "ply" || end == std::string_view::npos) throw ParseFailure{name + ": not a PLY file (no 'ply' ... 'end_header')"};
@@ -164,6 +182,13 @@ void parse_ply(std::string_view bytes, const std::string& name, Mesh& out) {
       elements.back().props.push_back(p);
     }
   }
+  bool has_normals = false;
+  for (const Element& e : elements)
+    if (e.name == "vertex") {
+      int found = 0;
+      for (const Prop& p : e.props) found += !p.list && (p.name == "nx" || p.name == "ny" || p.name == "nz");
+      has_normals = found == 3;
+    }
   auto size_of = [&](const std::string& t) -> std::size_t {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
@@ -205,7 +230,7 @@ void parse_ply(std::string_view bytes, const std::string& name, Mesh& out) {
   std::vector<std::uint32_t> poly;
   for (const Element& e : elements) {
     for (std::size_t i = 0; i < e.count; ++i) {
-      double xyz[3] = {0, 0, 0};
+      double xyz[3] = {0, 0, 0}, nxyz[3] = {0, 0, 0};
       for (const Prop& p : e.props) {
         if (p.list) {
           const double n = read(p.count_type);
@@ -228,11 +253,39 @@ void parse_ply(std::string_view bytes, const std::string& name, Mesh& out) {
             if (p.name == "x") xyz[0] = v;
             if (p.name == "y") xyz[1] = v;
             if (p.name == "z") xyz[2] = v;
+            if (p.name == "nx") nxyz[0] = v;
+            if (p.name == "ny") nxyz[1] = v;
+            if (p.name == "nz") nxyz[2] = v;
           }
         }
       }
-      if (e.name == "vertex") out.positions.insert(out.positions.end(), xyz, xyz + 3);
+      if (e.name == "vertex") {
+        out.positions.insert(out.positions.end(), xyz, xyz + 3);
+        if (normals && has_normals) normals->insert(normals->end(), nxyz, nxyz + 3);
+      }
     }
+  }
+}
+
+// A point set as text: "x y z" or "x y z nx ny nz" per line (blanks or commas between), '#'
+// comments. Every line has the same number of values.
+void parse_xyz(std::string_view text, const std::string& name, Mesh& out, std::vector<double>& normals) {
+  Lines lines(text, name, kMaxLine);
+  std::string_view line;
+  std::size_t columns = 0;
+  while (lines.next(line)) {
+    const std::string_view t = detail::trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    auto f = split(t, t.find(',') != std::string_view::npos ? ',' : ' ');
+    for (auto& v : f) v = detail::trim(v);
+    if (f.size() != 3 && f.size() != 6) lines.fail("expected 'x y z' or 'x y z nx ny nz'");
+    if (columns == 0) columns = f.size();
+    if (f.size() != columns) lines.fail("expected " + std::to_string(columns) + " values, as on the first line");
+    double v[6];
+    for (std::size_t k = 0; k < f.size(); ++k)
+      if (!to_double(f[k], v[k]) || !std::isfinite(v[k])) lines.fail("expected a finite number, got '" + std::string(f[k]) + "'");
+    out.positions.insert(out.positions.end(), v, v + 3);
+    if (columns == 6) normals.insert(normals.end(), v + 3, v + 6);
   }
 }
 
@@ -458,16 +511,60 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
 }
 
 
+std::string read_whole_file(const std::string& path, bool& ok) {
+  std::ifstream in(path, std::ios::binary);
+  ok = bool(in);
+  std::ostringstream s;
+  if (ok) s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace
+
+Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept {
+  out = {};
+  try {
+    bool opened = false;
+    const std::string bytes = read_whole_file(path, opened);
+    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
+    const std::string ext = detail::lower_extension(path);
+    Mesh mesh;
+    std::vector<double> normals;
+    if (ext == "obj") parse_obj(bytes, path, mesh, &normals);
+    else if (ext == "off") parse_off(bytes, path, mesh, &normals);
+    else if (ext == "ply") parse_ply(bytes, path, mesh, &normals);
+    else if (ext == "gltf" || ext == "glb") parse_gltf(bytes, path, mesh);
+    else if (ext == "xyz" || ext == "pts" || ext == "txt") parse_xyz(bytes, path, mesh, normals);
+    else return {StatusCode::Unsupported, path + ": unknown surface format (use .ply, .obj, .off, .xyz, .pts, .gltf or .glb)"};
+    check_indices(mesh, path);
+    for (const double v : mesh.positions)
+      if (!std::isfinite(v)) throw ParseFailure{path + ": a vertex has a non-finite coordinate"};
+    if (mesh.vertex_count() == 0) throw ParseFailure{path + ": no points in the file"};
+    // OBJ normals pair with vertices only in a point set with one normal per point; a mesh's
+    // own faces say where outside is.
+    if (normals.size() != mesh.positions.size() || !mesh.triangles.empty()) normals.clear();
+    out.positions = std::move(mesh.positions);
+    out.triangles = std::move(mesh.triangles);
+    out.normals = std::move(normals);
+    return Status::success();
+  } catch (const ParseFailure& f) {
+    out = {};
+    return {StatusCode::ParseError, f.message};
+  } catch (const std::bad_alloc&) {
+    out = {};
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    out = {};
+    return {StatusCode::ParseError, path + ": " + e.what()};
+  }
+}
 
 Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
   out.clear();
   try {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {StatusCode::IoError, path + ": cannot open for reading"};
-    std::ostringstream s;
-    s << in.rdbuf();
-    const std::string bytes = s.str();
+    bool opened = false;
+    const std::string bytes = read_whole_file(path, opened);
+    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
     const std::string ext = detail::lower_extension(path);
     if (ext == "obj") parse_obj(bytes, path, out);
     else if (ext == "off") parse_off(bytes, path, out);
