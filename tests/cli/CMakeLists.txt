@@ -120,3 +120,18 @@ add_test(NAME "cli validate reads a Draco GLB"
   COMMAND sh -c "${bm} convert -q ${sample} ${out}/draco.glb --draco && ${bm} validate ${sample} ${out}/draco.glb; echo code=$?")
 set_tests_properties("cli validate reads a Draco GLB" PROPERTIES
   PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, [0-9]+ triangles.*rays: +20000.*code=[05]")
+
+# --from-surface: a mesh from ../shared/data to its polar balls and their mesh.
+set(spot ${PROJECT_SOURCE_DIR}/../shared/data/meshes/spot.obj)
+add_test(NAME "cli convert --from-surface meshes the polar balls and measures the distance to the surface"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${spot} ${out}/spot.glb --from-surface --validate --balls-out ${out}/spot.xyzr && $<TARGET_FILE:ballmesh> info ${out}/spot.xyzr")
+set_tests_properties("cli convert --from-surface meshes the polar balls and measures the distance to the surface" PROPERTIES
+  PASS_REGULAR_EXPRESSION "4000 samples, [0-9]+ inner polar balls \\(inside test: mesh\\).*validation: passed.*distance to the input surface: mesh to surface max [0-9.e-]+.*balls: +[0-9]+ ")
+add_test(NAME "cli convert --from-surface writes the same bytes twice"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-a.ply --from-surface --inside powercrust --samples 3000 && $<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-b.ply --from-surface --inside powercrust --samples 3000 && cmp ${out}/spot-a.ply ${out}/spot-b.ply")
+add_test(NAME "cli surface options without --from-surface are a usage error"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${sample} ${out}/x.ply --samples 100; test $? -eq 1")
+add_test(NAME "cli convert --from-surface names a bad point line"
+  COMMAND sh -c "rm -f ${out}/never.ply; printf '0 0 0\\n1 0 zero\\n' > ${out}/bad.xyz; $<TARGET_FILE:ballmesh> convert ${out}/bad.xyz ${out}/never.ply --from-surface 2>&1; test $? -eq 2 && test ! -e ${out}/never.ply && echo exit-2-no-output")
+set_tests_properties("cli convert --from-surface names a bad point line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad.xyz:2: expected a finite number, got 'zero'.*exit-2-no-output")
