@@ -42,3 +42,10 @@ endif()
 target_include_directories(bench_peers PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_peers PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 ballmesh_set_warnings(bench_peers)
+
+# The seed's Table 1 redone on unions of polar balls (bench_polar.cpp says what).
+add_executable(bench_polar bench_polar.cpp ${PROJECT_SOURCE_DIR}/tests/support/surfaces.cpp)
+target_link_libraries(bench_polar PRIVATE ballmesh::runtime ballmesh::importers ballmesh::exporters TBB::tbb)
+target_include_directories(bench_polar PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(bench_polar PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+ballmesh_set_warnings(bench_polar)

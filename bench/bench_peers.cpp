@@ -40,6 +40,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/polar_balls.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/validate.h>
 
@@ -275,7 +276,20 @@ std::vector<Input> load_inputs(const Settings& s) {
       inputs.push_back({std::string(folder) + "/" + name, balls.xyzr});
     }
   }
-  std::printf("# polar-ball unions of ../shared/data/meshes: not yet (issue 8's importer)\n");
+  // Unions of inner polar balls of the shared surfaces (importers/polar_balls.h, 4,000 area
+  // samples): the degenerate inputs, many spheres through each sample.
+  for (const char* file : {"meshes/spot.obj", "meshes/fandisk.obj", "meshes/rocker-arm.obj", "meshes/stanford-bunny.obj",
+                           "ma/camilaceles-hand.off", "ma/chuyiyao-dolphin.off"}) {
+    importers::SurfaceInput surface;
+    Balls balls;
+    Status st = importers::import_surface_file(s.data + "/" + file, surface);
+    if (st.ok()) st = importers::polar_balls(surface, {}, balls);
+    if (!st.ok()) {
+      std::printf("# %s: %s, skipped\n", file, st.message.c_str());
+      continue;
+    }
+    inputs.push_back({std::string("polar ") + file, balls.xyzr});
+  }
   return inputs;
 }
 
