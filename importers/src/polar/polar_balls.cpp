@@ -101,9 +101,12 @@ std::size_t remove_duplicates(Samples& s) {
   return removed;
 }
 
-InsideTest choose_test(const SurfaceInput& surface, const Samples& samples, InsideTest asked, bool closed) {
+// `oriented`: no edge is used twice the same way, so the triangles' normals agree.
+InsideTest choose_test(const SurfaceInput& surface, const Samples& samples, InsideTest asked, bool closed,
+                       bool oriented) {
   if (asked == InsideTest::Auto) {
     if (closed) return InsideTest::Mesh;
+    if (!surface.triangles.empty() && !oriented) return InsideTest::PowerCrust;
     return samples.normals.empty() ? InsideTest::PowerCrust : InsideTest::Normals;
   }
   if (asked == InsideTest::Mesh && surface.triangles.empty())
@@ -157,13 +160,14 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
       if (surface.triangles[t] >= nv)
         return {StatusCode::InvalidArgument, "triangle " + std::to_string(t / 3) + " refers to a point out of range"};
 
-    bool closed = false;
+    bool closed = false, oriented = true;
     if (!surface.triangles.empty()) {
       Mesh m;
       m.positions = surface.positions;
       m.triangles = surface.triangles;
       const MeshTopologyReport topo = analyze_mesh_topology(m);
       closed = topo.closed_manifold();
+      oriented = topo.misoriented_edges == 0;
       if (!closed)
         report.notes.push_back("the mesh is not closed and consistently oriented (" + std::to_string(topo.boundary_edges) +
                                " boundary, " + std::to_string(topo.nonmanifold_edges) + " non-manifold, " +
@@ -171,7 +175,7 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
     }
     Samples samples = samples_of(surface, options);
     report.duplicate_samples = remove_duplicates(samples);
-    report.inside = choose_test(surface, samples, options.inside, closed);
+    report.inside = choose_test(surface, samples, options.inside, closed, oriented);
     const std::size_t n = samples.points.size() / 3;
     report.samples = n;
 

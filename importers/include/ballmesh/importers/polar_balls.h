@@ -21,8 +21,9 @@ namespace ballmesh::importers {
 
 // How a pole is told to be inside.
 enum class InsideTest : std::uint8_t {
-  Auto,        // Mesh for a closed, consistently oriented mesh; else Normals when there are
-               // any (a mesh's own triangles give them); else PowerCrust
+  Auto,        // Mesh for a closed, consistently oriented mesh; Normals for an open but
+               // consistently oriented one (its triangles' normals) or a point set with
+               // normals; else PowerCrust
   Mesh,        // the pole lies inside the closed mesh (CGAL Side_of_triangle_mesh)
   Normals,     // the pole lies behind its sample's outward normal
   PowerCrust,  // Amenta, Choi and Kolluri's labelling: poles at infinity are outside, a
