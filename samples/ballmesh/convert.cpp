@@ -69,7 +69,7 @@ bool progress_bar(void*, const char* stage, double fraction) {
   return true;
 }
 
-// --up and --scale, on points (stride 3) or balls (stride 4, the radius scaled too).
+// --up and --scale on one point (x, y, z); a ball's radius is scaled by the caller.
 void place(double* v, const ConvertSettings& s) {
   if (s.up == "z") {  // Z-up to glTF's Y-up: (x, y, z) -> (x, z, -y)
     const double y = v[1];
@@ -243,7 +243,7 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
     const importers::PolarBallReport& p = r.surface.polar;
     out << "input:      surface, " << r.surface.points << " points"
         << (r.surface.triangles ? ", " + std::to_string(r.surface.triangles) + " triangles" : std::string()) << "\n"
-        << "polar balls:" << p.samples << " samples, " << p.balls << " inner polar balls (inside test: "
+        << "polar:      " << p.samples << " samples, " << p.balls << " inner polar balls (inside test: "
         << importers::inside_test_name(p.inside) << (p.dropped_small ? ", " + std::to_string(p.dropped_small) + " small dropped" : std::string())
         << ")\n";
     for (const std::string& note : p.notes) out << "            " << note << "\n";
