@@ -22,6 +22,12 @@ packages=(
   libstb-dev        # PNG writing (stb_image_write) and the renderer's labels (stb_easy_font)
   clang-14          # the importers' sanitizer and libFuzzer builds
   libclang-rt-14-dev
+  libglfw3-dev      # the sample viewer: window and input
+  libimgui-dev      # the sample viewer: Dear ImGui with its GLFW and OpenGL 3 backends
+  libgl-dev         # the sample viewer: OpenGL headers and libGL
+  xvfb              # the viewer's screenshot test: a virtual X server (xvfb-run)
+  xauth             # xvfb-run needs it
+  libgl1-mesa-dri   # Mesa's software OpenGL (llvmpipe) for that test
 )
 
 missing=()

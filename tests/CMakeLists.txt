@@ -58,3 +58,8 @@ add_test(NAME "installed ballmesh works with find_package and ballmesh_add_asset
           ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
 set_tests_properties("installed ballmesh works with find_package and ballmesh_add_asset" PROPERTIES
   PASS_REGULAR_EXPRESSION "install, find_package and ballmesh_add_asset: ok" TIMEOUT 600)
+
+# The sample viewer, when its dependencies let it be built.
+if(BALLMESH_VIEWER)
+  add_subdirectory(viewer)
+endif()

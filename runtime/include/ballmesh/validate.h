@@ -26,6 +26,9 @@ struct ValidationOptions {
   // Deviation above which the mesh fails, in input units; 0: 1e-3 of the bounding-box
   // diagonal. [Limit: >= 0]
   double max_error = 0;
+  // Also give every triangle's deviation (ValidationReport::triangle_deviation), e.g. to
+  // colour the mesh by it.
+  bool per_triangle = false;
 };
 
 struct ValidationReport {
@@ -60,6 +63,10 @@ struct ValidationReport {
 
   bool passed = false;
   std::string failures;  // why not, one clause per failed check; empty when passed
+
+  // With ValidationOptions::per_triangle: per triangle, the distance from its centroid to the
+  // union's boundary (exact outside, an upper bound inside, as for the mesh samples above).
+  std::vector<float> triangle_deviation;
 };
 
 // Validates `mesh` (any closed or open triangle mesh) against the union of `balls`.

@@ -205,6 +205,15 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     if (sd >= 0) return sd;
     return grid.inside_distance_bound(p, normal[t], triangle_ball[t]);
   };
+  if (o.per_triangle) {
+    r.triangle_deviation.resize(nt);
+    detail::parallel_for(progress.hooks(), nt, 1024, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t) {
+        const std::uint32_t* f = &mesh.triangles[3 * t];
+        r.triangle_deviation[t] = float(mesh_point_distance((P[f[0]] + P[f[1]] + P[f[2]]) / 3.0, t));
+      }
+    });
+  }
 
   // The union's topology (a dual complex of the balls) is independent of the sampling: it
   // runs beside it.

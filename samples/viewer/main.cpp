@@ -1,0 +1,332 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ballmesh_viewer: look at a union of balls and its mesh, remesh with other settings, export
+// the mesh as GLB. GLFW, OpenGL 3.3 core and Dear ImGui.
+//
+//   ballmesh_viewer [BALLS] [--screenshot OUT.png [--size WxH] [--no-ui] [--show balls|mesh|both]]
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <ballmesh/exporters/png.h>
+#include <ballmesh/render.h>
+
+#include "camera.h"
+#include "gl_renderer.h"
+#include "viewer_state.h"
+
+namespace {
+
+using namespace ballmesh;
+using namespace ballmesh::viewer;
+
+struct App {
+  ViewerState state;
+  OrbitCamera camera;
+  DrawSettings draw;
+  std::string open_path, export_path = "mesh.glb";
+  float log_tolerance = -3;  // relative tolerance 10^x of the diagonal
+  int normals = 0, encoding = 0;  // export: exact/smooth/none, float/quantize/draco
+  int uploaded = -1;
+};
+
+void frame_camera(App& app) {
+  const Balls& b = app.state.balls();
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const glm::dvec3 c(b.xyzr[4 * i], b.xyzr[4 * i + 1], b.xyzr[4 * i + 2]);
+    lo = glm::min(lo, c - b.xyzr[4 * i + 3]);
+    hi = glm::max(hi, c + b.xyzr[4 * i + 3]);
+  }
+  if (b.size() == 0) return;
+  // The smallest sphere about the box centre that holds every ball: tighter than the box's.
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  double radius = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    radius = std::max(radius, glm::length(glm::dvec3(b.xyzr[4 * i], b.xyzr[4 * i + 1], b.xyzr[4 * i + 2]) - centre) + b.xyzr[4 * i + 3]);
+  app.camera.frame(centre, radius);
+}
+
+void sync_scene(App& app, GlRenderer& renderer) {
+  if (app.uploaded == app.state.generation()) return;
+  renderer.upload(app.state.balls(), app.state.mesh(), app.state.report().triangle_deviation);
+  // The bar's top: the largest deviation, at least the tolerance (so a good mesh looks blue
+  // to green rather than stretched to red by its own maximum).
+  double top = app.state.stats().tolerance_used;
+  for (const float d : app.state.report().triangle_deviation) top = std::max(top, double(d));
+  app.draw.deviation_scale = top > 0 ? top : 1e-3 * app.state.stats().diagonal;
+  app.uploaded = app.state.generation();
+}
+
+void section(const char* title) {
+  ImGui::Separator();
+  ImGui::TextDisabled("%s", title);
+}
+
+void colour_bar(double top) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = 14;
+  const int steps = 32;
+  for (int k = 0; k < steps; ++k) {
+    float c[3];
+    deviation_colour((k + 0.5f) / steps, c);
+    dl->AddRectFilled(ImVec2(at.x + w * k / steps, at.y), ImVec2(at.x + w * (k + 1) / steps, at.y + h),
+                      ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1)));
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::Text("0");
+  ImGui::SameLine(std::max(0.0f, w - 90));
+  ImGui::Text("%.3g", top);
+}
+
+void panel(App& app) {
+  ViewerState& st = app.state;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(430, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("ballmesh");
+  ImGui::InputText("##file", &app.open_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Open") && st.open(app.open_path)) frame_camera(app);
+
+  section("Show");
+  ImGui::Checkbox("mesh", &app.draw.show_mesh);
+  ImGui::SameLine();
+  ImGui::Checkbox("balls", &app.draw.show_balls);
+  ImGui::SameLine();
+  ImGui::Checkbox("wireframe", &app.draw.wireframe);
+  int n = app.draw.smooth_normals ? 1 : 0;
+  ImGui::RadioButton("exact normals", &n, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("smooth normals", &n, 1);
+  app.draw.smooth_normals = n == 1;
+  ImGui::Checkbox("colour by deviation from the union", &app.draw.deviation_colours);
+  if (app.draw.deviation_colours && st.validated()) colour_bar(app.draw.deviation_scale);
+
+  section("Mesher");
+  int mode = st.build.mode == MeshMode::Paper ? 1 : 0;
+  bool changed = ImGui::RadioButton("tolerance", &mode, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("paper", &mode, 1);
+  st.build.mode = mode == 1 ? MeshMode::Paper : MeshMode::Tolerance;
+  ImGui::BeginDisabled(mode == 1);
+  ImGui::SliderFloat("log10 tolerance", &app.log_tolerance, -4.0f, -1.0f, "%.2f");
+  changed |= ImGui::IsItemDeactivatedAfterEdit();  // remesh once the slider is let go
+  ImGui::EndDisabled();
+  ImGui::Checkbox("validate", &st.validate);
+  st.build.relative_tolerance = std::pow(10.0, double(app.log_tolerance));
+  if (changed) st.rebuild();
+  const BuildStats& s = st.stats();
+  ImGui::Text("%u balls (%u hidden), %zu vertices, %zu triangles", s.balls, s.hidden_balls, st.mesh().vertex_count(),
+              st.mesh().triangle_count());
+  ImGui::Text("%u patches; topology %u/%u/%u (components/tunnels/voids)", s.patches, s.topology.components,
+              s.topology.tunnels, s.topology.voids);
+  ImGui::Text("build %.3f s, tolerance %.3g", s.seconds_total, s.tolerance_used);
+  if (st.validated()) {
+    const ValidationReport& r = st.report();
+    ImGui::TextColored(r.passed ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.4f, 0.3f, 1), "validation %s (%.2f s)",
+                       r.passed ? "passed" : "FAILED", st.seconds_validation());
+    ImGui::Text("deviation max %.3g, p99 %.3g", r.deviation_max, r.deviation_p99);
+    ImGui::Text("mesh to union %.3g, union to mesh %.3g", r.mesh_to_union_max, r.union_to_mesh_max);
+    if (!r.passed) ImGui::TextWrapped("%s", r.failures.c_str());
+  }
+
+  section("Export GLB");
+  ImGui::InputText("##export", &app.export_path);
+  ImGui::Combo("normals", &app.normals, "exact\0smooth\0none\0");
+  ImGui::Combo("encoding", &app.encoding, "float\0quantize (KHR_mesh_quantization)\0Draco\0");
+  st.gltf.normals = app.normals == 0 ? exporters::NormalMode::Exact : app.normals == 1 ? exporters::NormalMode::Smooth
+                                                                                      : exporters::NormalMode::None;
+  st.gltf.encoding = app.encoding == 0 ? exporters::Encoding::Float : app.encoding == 1 ? exporters::Encoding::Quantized
+                                                                                       : exporters::Encoding::Draco;
+  if (ImGui::Button("Export")) st.export_glb(app.export_path);
+  if (!st.message().empty())
+    ImGui::TextColored(st.message_is_error() ? ImVec4(1, 0.4f, 0.3f, 1) : ImVec4(0.8f, 0.8f, 0.8f, 1), "%s",
+                       st.message().c_str());
+  ImGui::End();
+}
+
+void handle_mouse(App& app, GLFWwindow* window, double& last_x, double& last_y) {
+  double x, y;
+  glfwGetCursorPos(window, &x, &y);
+  const double dx = x - last_x, dy = y - last_y;
+  last_x = x;
+  last_y = y;
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  int w, h;
+  glfwGetWindowSize(window, &w, &h);
+  if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) app.camera.orbit(dx, dy);
+  if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+      glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS)
+    app.camera.pan(dx, dy, h);
+}
+
+double scroll_steps = 0;
+void on_scroll(GLFWwindow*, double, double dy) { scroll_steps += dy; }
+
+// The scene, right of the control panel when there is one and room for both.
+void render_scene(App& app, GlRenderer& renderer, int width, int height, bool panel_shown) {
+  const int left = panel_shown && width > 900 ? 450 : 0;
+  glViewport(0, 0, width, height);
+  glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glViewport(left, 0, width - left, height);
+  const double aspect = double(width - left) / std::max(height, 1);
+  renderer.draw(glm::mat4(app.camera.view()), glm::mat4(app.camera.projection(aspect)), app.draw);
+  glViewport(0, 0, width, height);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ballmesh_viewer: balls, their mesh and its deviation; remesh and export GLB"};
+  std::string input, screenshot, size = "1280x800", show = "mesh";
+  bool no_ui = false;
+  cli.add_option("balls", input, "a ball file (any format ballmesh convert reads)");
+  cli.add_option("--screenshot", screenshot, "render one frame to this PNG and exit");
+  cli.add_option("--size", size, "screenshot size, WxH (default 1280x800)");
+  cli.add_flag("--no-ui", no_ui, "screenshot without the control panel");
+  cli.add_option("--show", show, "what to draw at start: mesh (default), balls or both")
+      ->check(CLI::IsMember({"mesh", "balls", "both"}));
+  CLI11_PARSE(cli, argc, argv);
+  int width = 1280, height = 800;
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64 || width > 8192 || height > 8192) {
+    std::fprintf(stderr, "ballmesh_viewer: error: --size must be WxH, 64 to 8192 each\n");
+    return 1;
+  }
+
+  glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "ballmesh_viewer: GLFW %d: %s\n", code, what); });
+  if (!glfwInit()) {
+    std::fprintf(stderr, "ballmesh_viewer: error: no display (GLFW could not start; set DISPLAY or use xvfb-run)\n");
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  if (!screenshot.empty()) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(width, height, "ballmesh viewer", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "ballmesh_viewer: error: no OpenGL 3.3 core context\n");
+    glfwTerminate();
+    return 2;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  glfwSetScrollCallback(window, on_scroll);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left behind
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int code = 0;
+  {
+    GlRenderer renderer;
+    App app;
+    app.draw.show_balls = show != "mesh";
+    app.draw.show_mesh = show != "balls";
+    app.open_path = input;
+    if (!input.empty()) {
+      if (app.state.open(input)) frame_camera(app);
+      else std::fprintf(stderr, "ballmesh_viewer: error: %s\n", app.state.message().c_str());
+      if (!screenshot.empty() && app.state.mesh().triangle_count() == 0) code = 2;
+    }
+    if (!screenshot.empty() && code == 0) {
+      // One frame into an offscreen framebuffer of the requested size, then a PNG.
+      GLuint fbo, colour, depth;
+      glGenFramebuffers(1, &fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glGenRenderbuffers(1, &colour);
+      glBindRenderbuffer(GL_RENDERBUFFER, colour);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+      glGenRenderbuffers(1, &depth);
+      glBindRenderbuffer(GL_RENDERBUFFER, depth);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        std::fprintf(stderr, "ballmesh_viewer: error: offscreen framebuffer incomplete\n");
+        code = 3;
+      } else {
+        sync_scene(app, renderer);
+        render_scene(app, renderer, width, height, !no_ui);
+        // ImGui lays an auto-sized window out in its first frame and draws it from the
+        // second: two frames, the second drawn.
+        for (int pass = 0; pass < 2 && !no_ui; ++pass) {
+          ImGui_ImplOpenGL3_NewFrame();
+          ImGui_ImplGlfw_NewFrame();
+          ImGui::GetIO().DisplaySize = ImVec2(float(width), float(height));
+          ImGui::GetIO().DisplayFramebufferScale = ImVec2(1, 1);
+          ImGui::NewFrame();
+          panel(app);
+          ImGui::Render();
+          if (pass == 1) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        }
+        glFinish();
+        Image image;
+        image.width = width;
+        image.height = height;
+        std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        image.rgb.resize(std::size_t(width) * std::size_t(height) * 3);
+        for (int y = 0; y < height; ++y)  // OpenGL's rows run bottom up
+          for (int x = 0; x < width; ++x)
+            for (int k = 0; k < 3; ++k)
+              image.rgb[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(k)] =
+                  rgba[(std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(k)];
+        if (Status st = exporters::write_png(screenshot, image); !st.ok()) {
+          std::fprintf(stderr, "ballmesh_viewer: error: %s\n", st.message.c_str());
+          code = 4;
+        } else {
+          std::printf("wrote %s (%dx%d)\n", screenshot.c_str(), width, height);
+        }
+      }
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glDeleteRenderbuffers(1, &colour);
+      glDeleteRenderbuffers(1, &depth);
+      glDeleteFramebuffers(1, &fbo);
+    } else if (screenshot.empty()) {
+      double last_x = 0, last_y = 0;
+      glfwGetCursorPos(window, &last_x, &last_y);
+      while (!glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        panel(app);
+        handle_mouse(app, window, last_x, last_y);
+        if (scroll_steps != 0 && !ImGui::GetIO().WantCaptureMouse) app.camera.zoom(scroll_steps);
+        scroll_steps = 0;
+        sync_scene(app, renderer);
+        ImGui::Render();
+        int fw, fh;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        render_scene(app, renderer, fw, fh, true);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window);
+      }
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return code;
+}

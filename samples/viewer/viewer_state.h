@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the viewer shows and does, without any graphics: the balls of a file, their mesh, its
+// validation and per-triangle deviation, and the GLB export.
+#pragma once
+
+#include <string>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/build.h>
+#include <ballmesh/exporters/gltf.h>
+#include <ballmesh/mesh.h>
+#include <ballmesh/parallel.h>
+#include <ballmesh/validate.h>
+
+namespace ballmesh::viewer {
+
+class ViewerState {
+ public:
+  ViewerState();
+
+  // Reads a ball file (any format importers::import_balls_file reads), then meshes it. On
+  // failure the previous scene stays and the message says why.
+  bool open(const std::string& path);
+  // Meshes the current balls with `build` and validates the result.
+  bool rebuild();
+  bool export_glb(const std::string& path);
+
+  BuildOptions build;
+  bool validate = true;
+  exporters::GltfOptions gltf;
+
+  const std::string& path() const { return path_; }
+  const Balls& balls() const { return balls_; }
+  const Mesh& mesh() const { return mesh_; }
+  const BuildStats& stats() const { return stats_; }
+  const ValidationReport& report() const { return report_; }  // empty when not validated
+  bool validated() const { return validated_; }
+  double seconds_validation() const { return seconds_validation_; }
+  // The last error, or what the last action did.
+  const std::string& message() const { return message_; }
+  bool message_is_error() const { return error_; }
+  // Increments whenever balls or mesh change, so the renderer knows to upload them again.
+  int generation() const { return generation_; }
+
+ private:
+  bool fail(const std::string& message);
+  TbbParallel parallel_{0};
+  ContextHooks hooks_;
+  std::string path_;
+  Balls balls_;
+  Mesh mesh_;
+  BuildStats stats_;
+  ValidationReport report_;
+  bool validated_ = false;
+  double seconds_validation_ = 0;
+  std::string message_;
+  bool error_ = false;
+  int generation_ = 0;
+};
+
+}  // namespace ballmesh::viewer

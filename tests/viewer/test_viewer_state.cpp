@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The viewer's state without graphics: open, remesh with other settings, validation with
+// per-triangle deviations, GLB export, and errors kept for the window to show.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "viewer_state.h"
+
+using namespace ballmesh;
+
+TEST_CASE("the viewer opens a ball file, meshes and validates it with per-triangle deviations", "[viewer]") {
+  viewer::ViewerState state;
+  REQUIRE(state.open(BALLMESH_VIEWER_SAMPLE));
+  CHECK_FALSE(state.message_is_error());
+  CHECK(state.balls().size() == 1231);
+  CHECK(state.mesh().triangle_count() > 1000);
+  REQUIRE(state.validated());
+  CHECK(state.report().passed);
+  CHECK(state.report().triangle_deviation.size() == state.mesh().triangle_count());
+  float worst = 0;
+  for (const float d : state.report().triangle_deviation) worst = std::max(worst, d);
+  CHECK(worst > 0);
+  CHECK(worst <= 1.5 * state.stats().tolerance_used);  // centroids: a sample of the deviation
+  const int before = state.generation();
+  const std::size_t fine = state.mesh().triangle_count();
+  state.build.mode = MeshMode::Paper;
+  REQUIRE(state.rebuild());
+  CHECK(state.generation() > before);
+  CHECK(state.mesh().triangle_count() < fine);
+}
+
+TEST_CASE("the viewer exports GLB with the exporter's options and reports failures", "[viewer]") {
+  viewer::ViewerState state;
+  CHECK_FALSE(state.export_glb(std::string(BALLMESH_TEST_OUTPUT) + "/empty.glb"));
+  CHECK(state.message_is_error());
+  CHECK(state.message().find("open a file") != std::string::npos);
+  REQUIRE(state.open(BALLMESH_VIEWER_SAMPLE));
+  state.gltf.encoding = exporters::Encoding::Draco;
+  const std::string path = std::string(BALLMESH_TEST_OUTPUT) + "/viewer.glb";
+  std::remove(path.c_str());
+  REQUIRE(state.export_glb(path));
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4, '\0');
+  in.read(head.data(), 4);
+  CHECK(head == "glTF");
+  std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(rest.find("KHR_draco_mesh_compression") != std::string::npos);
+  CHECK_FALSE(state.export_glb(std::string(BALLMESH_TEST_OUTPUT) + "/no-such-folder/x.glb"));
+  CHECK(state.message_is_error());
+  CHECK_FALSE(state.open(std::string(BALLMESH_TEST_OUTPUT) + "/missing.xyzr"));
+  CHECK(state.message_is_error());
+  CHECK(state.balls().size() == 1231);  // the scene stays
+}
