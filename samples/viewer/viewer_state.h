@@ -18,8 +18,9 @@ class ViewerState {
  public:
   ViewerState();
 
-  // Reads a ball file (any format importers::import_balls_file reads), then meshes it. On
-  // failure the previous scene stays and the message says why.
+  // Reads a ball file (any format importers::import_balls_file reads), then meshes it. A file
+  // that cannot be read leaves the previous scene; balls that cannot be meshed are kept
+  // without a mesh. The message says why.
   bool open(const std::string& path);
   // Meshes the current balls with `build` and validates the result.
   bool rebuild();
