@@ -129,7 +129,10 @@ void panel(App& app) {
   ImGui::EndDisabled();
   ImGui::Checkbox("validate", &st.validate);
   st.build.relative_tolerance = std::pow(10.0, double(app.log_tolerance));
-  if (changed) st.rebuild();
+  if (changed) st.start_rebuild();  // on a worker: the window stays live
+  if (st.busy()) {
+    ImGui::ProgressBar(float(st.progress()), ImVec2(-1, 0), "meshing");
+  }
   const BuildStats& s = st.stats();
   ImGui::Text("%u balls (%u hidden), %zu vertices, %zu triangles", s.balls, s.hidden_balls, st.mesh().vertex_count(),
               st.mesh().triangle_count());
@@ -313,6 +316,7 @@ int main(int argc, char** argv) {
         handle_mouse(app, window, last_x, last_y);
         if (scroll_steps != 0 && !ImGui::GetIO().WantCaptureMouse) app.camera.zoom(scroll_steps);
         scroll_steps = 0;
+        app.state.poll();
         sync_scene(app, renderer);
         ImGui::Render();
         int fw, fh;

@@ -9,6 +9,16 @@ namespace ballmesh::viewer {
 
 ViewerState::ViewerState() { use_tbb(hooks_, parallel_); }
 
+ViewerState::~ViewerState() { stop_worker(); }
+
+void ViewerState::stop_worker() {
+  if (!worker_.joinable()) return;
+  cancel_ = true;
+  worker_.join();
+  cancel_ = false;
+  done_ = false;
+}
+
 bool ViewerState::fail(const std::string& message) {
   message_ = message;
   error_ = true;
@@ -16,6 +26,7 @@ bool ViewerState::fail(const std::string& message) {
 }
 
 bool ViewerState::open(const std::string& path) {
+  stop_worker();
   Balls balls;
   importers::ImportReport report;
   if (Status st = importers::import_balls_file(path, {}, balls, &report); !st.ok()) return fail(st.message);
@@ -30,33 +41,85 @@ bool ViewerState::open(const std::string& path) {
   return true;
 }
 
-bool ViewerState::rebuild() {
-  if (balls_.size() == 0) return fail("no balls: open a file first");
-  Context context(hooks_);
-  Mesh mesh;
-  BuildStats stats;
-  if (Status st = build_mesh(context, balls_.view(), build, mesh, &stats); !st.ok()) return fail("build: " + st.message);
-  mesh_ = std::move(mesh);
-  stats_ = stats;
-  validated_ = false;
-  report_ = {};
-  seconds_validation_ = 0;
-  if (validate) {
-    ValidationOptions vo;
-    vo.max_error = stats.tolerance_used > 0 ? stats.tolerance_used : 1e-3 * stats.diagonal;
-    vo.per_triangle = true;
-    const auto t = std::chrono::steady_clock::now();
-    if (Status st = validate_mesh(context, balls_.view(), mesh_, vo, report_); !st.ok()) return fail("validate: " + st.message);
-    seconds_validation_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-    validated_ = true;
+void ViewerState::mesh_into(const ContextHooks& hooks, const BuildOptions& options, bool with_validation,
+                            Result& r) const {
+  Context context(hooks);
+  r.status = build_mesh(context, balls_.view(), options, r.mesh, &r.stats);
+  if (!r.status.ok()) {
+    r.status.message = "build: " + r.status.message;
+    return;
   }
+  if (!with_validation) return;
+  ValidationOptions vo;
+  vo.max_error = r.stats.tolerance_used > 0 ? r.stats.tolerance_used : 1e-3 * r.stats.diagonal;
+  vo.per_triangle = true;
+  const auto t = std::chrono::steady_clock::now();
+  r.status = validate_mesh(context, balls_.view(), r.mesh, vo, r.report);
+  if (!r.status.ok()) {
+    r.status.message = "validate: " + r.status.message;
+    return;
+  }
+  r.seconds_validation = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  r.validated = true;
+}
+
+void ViewerState::take(Result& r) {
+  mesh_ = std::move(r.mesh);
+  stats_ = r.stats;
+  report_ = std::move(r.report);
+  validated_ = r.validated;
+  seconds_validation_ = r.seconds_validation;
   ++generation_;
   message_ = "meshed in " + std::to_string(stats_.seconds_total) + " s";
   error_ = false;
+}
+
+bool ViewerState::rebuild() {
+  stop_worker();
+  if (balls_.size() == 0) return fail("no balls: open a file first");
+  Result r;
+  mesh_into(hooks_, build, validate, r);
+  if (!r.status.ok()) return fail(r.status.message);
+  take(r);
+  return true;
+}
+
+void ViewerState::start_rebuild() {
+  stop_worker();
+  if (balls_.size() == 0) {
+    fail("no balls: open a file first");
+    return;
+  }
+  progress_ = 0;
+  pending_ = Result{};
+  ContextHooks hooks = hooks_;
+  // Called on the worker, the thread that called the library: records the fraction and
+  // stops the build when a newer one is wanted.
+  hooks.progress = [](void* user, const char*, double fraction) {
+    auto* self = static_cast<ViewerState*>(user);
+    self->progress_ = fraction;
+    return !self->cancel_.load();
+  };
+  hooks.progress_user = this;
+  const BuildOptions options = build;
+  const bool with_validation = validate;
+  worker_ = std::thread([this, hooks, options, with_validation] {
+    mesh_into(hooks, options, with_validation, pending_);
+    done_ = true;
+  });
+}
+
+bool ViewerState::poll() {
+  if (!worker_.joinable() || !done_) return false;
+  worker_.join();
+  done_ = false;
+  if (!pending_.status.ok()) return fail(pending_.status.message);
+  take(pending_);
   return true;
 }
 
 bool ViewerState::export_glb(const std::string& path) {
+  if (busy()) return fail("still meshing: export when it is done");
   if (mesh_.triangle_count() == 0) return fail("nothing to export: open a file first");
   exporters::GltfOptions g = gltf;
   g.binary = true;

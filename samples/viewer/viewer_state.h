@@ -3,7 +3,9 @@
 // validation and per-triangle deviation, and the GLB export.
 #pragma once
 
+#include <atomic>
 #include <string>
+#include <thread>
 
 #include <ballmesh/balls.h>
 #include <ballmesh/build.h>
@@ -17,13 +19,22 @@ namespace ballmesh::viewer {
 class ViewerState {
  public:
   ViewerState();
+  ~ViewerState();
+  ViewerState(const ViewerState&) = delete;
+  ViewerState& operator=(const ViewerState&) = delete;
 
   // Reads a ball file (any format importers::import_balls_file reads), then meshes it. A file
   // that cannot be read leaves the previous scene; balls that cannot be meshed are kept
   // without a mesh. The message says why.
   bool open(const std::string& path);
-  // Meshes the current balls with `build` and validates the result.
+  // Meshes the current balls with `build` and validates the result, on this thread.
   bool rebuild();
+  // The same on a worker thread, so the window stays live: a build still running is
+  // cancelled (through its progress callback) and replaced. poll() takes the result in.
+  void start_rebuild();
+  bool poll();  // true when a finished rebuild was taken in
+  bool busy() const { return worker_.joinable(); }
+  double progress() const { return progress_.load(); }  // of the running rebuild, 0..1
   bool export_glb(const std::string& path);
 
   BuildOptions build;
@@ -45,6 +56,22 @@ class ViewerState {
 
  private:
   bool fail(const std::string& message);
+  struct Result {
+    Status status;
+    Mesh mesh;
+    BuildStats stats;
+    ValidationReport report;
+    bool validated = false;
+    double seconds_validation = 0;
+  };
+  // Builds and validates into `r`; `hooks` carry the progress and cancellation.
+  void mesh_into(const ContextHooks& hooks, const BuildOptions& build, bool validate, Result& r) const;
+  void take(Result& r);
+  void stop_worker();
+  std::thread worker_;
+  std::atomic<bool> cancel_{false}, done_{false};
+  std::atomic<double> progress_{0};
+  Result pending_;
   TbbParallel parallel_{0};
   ContextHooks hooks_;
   std::string path_;

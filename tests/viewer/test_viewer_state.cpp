@@ -3,9 +3,11 @@
 // per-triangle deviations, GLB export, and errors kept for the window to show.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "viewer_state.h"
 
@@ -53,4 +55,25 @@ TEST_CASE("the viewer exports GLB with the exporter's options and reports failur
   CHECK_FALSE(state.open(std::string(BALLMESH_TEST_OUTPUT) + "/missing.xyzr"));
   CHECK(state.message_is_error());
   CHECK(state.balls().size() == 1231);  // the scene stays
+}
+
+TEST_CASE("a rebuild on the worker thread replaces a running one and gives the newest settings' mesh", "[viewer][threads]") {
+  viewer::ViewerState state;
+  REQUIRE(state.open(BALLMESH_VIEWER_SAMPLE));
+  state.build.mode = MeshMode::Paper;
+  REQUIRE(state.rebuild());
+  const std::size_t paper = state.mesh().triangle_count();
+  state.build.mode = MeshMode::Tolerance;
+  state.build.relative_tolerance = 1e-4;  // slow: cancelled by the next request
+  state.start_rebuild();
+  state.build.mode = MeshMode::Paper;
+  state.start_rebuild();
+  CHECK(state.busy());
+  const int before = state.generation();
+  while (!state.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  CHECK_FALSE(state.busy());
+  CHECK_FALSE(state.message_is_error());
+  CHECK(state.generation() > before);
+  CHECK(state.mesh().triangle_count() == paper);
+  CHECK(state.validated());
 }
