@@ -36,6 +36,28 @@ const Expect kFiles[] = {
     {"molecules/pdb2pqr-1AFS.pdb", 5300}, {"molecules/pdb2pqr-1AFS_whitespace_AMBER.pqr", 10318},
     {"molecules/apbs-actin-dimer-complex.pqr", 11754}, {"molecules/apbs-achbp.pqr", 16090},
 };
+// Meshes `balls` in both modes: closed, no degenerate triangle, shells and genus equal to the
+// union's Betti numbers. Returns the union's topology.
+Topology check_meshes_in_both_modes(const Balls& balls) {
+  Topology topology;
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    Context context;
+    BuildOptions o;
+    o.mode = mode;
+    Mesh mesh;
+    BuildStats stats;
+    const Status b = build_mesh(context, balls.view(), o, mesh, &stats);
+    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.message);
+    REQUIRE(b.ok());
+    const MeshTopologyReport topo = analyze_mesh_topology(mesh);
+    CHECK(topo.closed_manifold());
+    CHECK(topo.degenerate_triangles == 0);
+    CHECK(topo.shells == stats.topology.components + stats.topology.voids);
+    CHECK(topo.total_genus == stats.topology.tunnels);
+    topology = stats.topology;
+  }
+  return topology;
+}
 }  // namespace
 
 TEST_CASE("every ball file in the shared data imports with its stated count and meshes closed", "[importers][data]") {
@@ -47,20 +69,7 @@ TEST_CASE("every ball file in the shared data imports with its stated count and 
     INFO(e.file << ": " << s.message);
     REQUIRE(s.ok());
     CHECK(balls.size() == e.balls);
-    for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
-      Context context;
-      BuildOptions o;
-      o.mode = mode;
-      Mesh mesh;
-      BuildStats stats;
-      const Status b = build_mesh(context, balls.view(), o, mesh, &stats);
-      INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.message);
-      REQUIRE(b.ok());
-      const MeshTopologyReport topo = analyze_mesh_topology(mesh);
-      CHECK(topo.closed_manifold());
-      CHECK(topo.shells == stats.topology.components + stats.topology.voids);
-      CHECK(topo.total_genus == stats.topology.tunnels);
-    }
+    check_meshes_in_both_modes(balls);
   }
 }
 
@@ -112,22 +121,8 @@ TEST_CASE("the polar balls of every surface in the shared data mesh closed, from
       INFO(surface.file << ", " << samples << " samples: " << p.message);
       REQUIRE(p.ok());
       CHECK(report.inside == (surface.closed ? importers::InsideTest::Mesh : importers::InsideTest::Normals));
-      for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
-        Context context;
-        BuildOptions o;
-        o.mode = mode;
-        Mesh mesh;
-        BuildStats stats;
-        const Status b = build_mesh(context, balls.view(), o, mesh, &stats);
-        INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.message);
-        REQUIRE(b.ok());
-        const MeshTopologyReport topo = analyze_mesh_topology(mesh);
-        CHECK(topo.closed_manifold());
-        CHECK(topo.degenerate_triangles == 0);
-        CHECK(topo.shells == stats.topology.components + stats.topology.voids);
-        CHECK(topo.total_genus == stats.topology.tunnels);
-        CHECK(stats.topology.components == 1);
-      }
+      const Topology t = check_meshes_in_both_modes(balls);
+      CHECK(t.components == 1);
     }
   }
 }
