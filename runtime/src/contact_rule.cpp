@@ -1,64 +1,103 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/contact_rule.h"
 
-#include <array>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <utility>
 
 namespace ballmesh::detail {
-namespace {
-
-struct CellHash {
-  std::size_t operator()(const std::array<std::int64_t, 3>& k) const noexcept {
-    std::uint64_t h = 1469598103934665603ull;
-    for (const std::int64_t v : k) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
-    return std::size_t(h);
-  }
-};
-
-}  // namespace
 
 std::uint32_t snap_near_duplicates(std::vector<Ball>& balls) {
-  if (balls.size() < 2) return 0;
+  const std::size_t n = balls.size();
+  if (n < 2) return 0;
   double rmax = 0;
   for (const Ball& b : balls) rmax = std::max(rmax, b.r);
-  // Cells of twice the largest reach, so a search box spans at most 3 cells a side.
-  const double cell = std::max(2 * kNearDuplicate * rmax, 1e-300);
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>, CellHash> grid;
-  grid.reserve(balls.size());
+  // Cells 32 times the widest search box: a box nearly always lies in its ball's own cell,
+  // and cells are still far smaller than any two distinct balls are apart, so a cell holds
+  // one ball unless it holds copies. Balls sorted by cell: a cell's balls are contiguous.
+  const double cell = std::max(64 * kNearDuplicate * rmax, 1e-300);
   auto index = [&](double v) { return std::int64_t(std::clamp(std::floor(v / cell), -4e18, 4e18)); };
-  std::uint32_t snapped = 0;
-  for (std::uint32_t i = 0; i < balls.size(); ++i) {
-    Ball& b = balls[i];
-    // A match is within kNearDuplicate of the earlier ball's radius, which is at most a hair
-    // larger than this one's: twice this reach finds them all.
-    const double delta = 2 * kNearDuplicate * b.r;
-    std::int64_t lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = index(b.c[k] - delta);
-      hi[k] = index(b.c[k] + delta);
+  // Sorted by a hash of the cell (cheaper to sort than the cell itself): a cell's balls are
+  // contiguous, mixed at worst with another cell's of the same hash, which the scan skips.
+  auto hash = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::int64_t v : {x, y, z}) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
+    return h ^ (h >> 29);
+  };
+  struct Key {
+    std::uint64_t cell;
+    std::uint32_t ball;
+    bool operator<(const Key& o) const { return cell != o.cell ? cell < o.cell : ball < o.ball; }
+  };
+  std::vector<Key> keys(n);
+  for (std::uint32_t i = 0; i < n; ++i)
+    keys[i] = {hash(index(balls[i].c.x), index(balls[i].c.y), index(balls[i].c.z)), i};
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> position(n);  // of each ball in `keys`
+  for (std::size_t k = 0; k < n; ++k) position[keys[k].ball] = std::uint32_t(k);
+
+  // Pairs (earlier, later) where the later ball is within the earlier's reach, found from
+  // the earlier ball's search box. A later ball near an earlier one has nearly its radius,
+  // so twice the earlier ball's reach covers every match.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  auto try_range = [&](std::size_t from, std::size_t to, std::uint32_t i) {
+    const Ball& b = balls[i];
+    const double reach = kNearDuplicate * b.r;
+    for (std::size_t k = from; k < to; ++k) {
+      const std::uint32_t j = keys[k].ball;
+      if (j <= i) continue;
+      const Ball& o = balls[j];
+      if (std::fabs(o.c.x - b.c.x) <= reach && std::fabs(o.c.y - b.c.y) <= reach && std::fabs(o.c.z - b.c.z) <= reach &&
+          std::fabs(o.r - b.r) <= reach)
+        pairs.emplace_back(j, i);  // (later, earlier): sorted, later balls come in index order
     }
-    std::uint32_t same = kNone;
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Ball& b = balls[i];
+    const double box = 2 * kNearDuplicate * b.r;
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = index(b.c[a] - box);
+      hi[a] = index(b.c[a] + box);
+    }
+    const std::uint64_t own = keys[position[i]].cell;
     for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
         for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
-          const auto it = grid.find({x, y, z});
-          if (it == grid.end()) continue;
-          for (const std::uint32_t j : it->second) {
-            const Ball& o = balls[j];
-            const double reach = kNearDuplicate * o.r;  // the earlier ball's scale decides
-            if (std::fabs(o.c.x - b.c.x) <= reach && std::fabs(o.c.y - b.c.y) <= reach &&
-                std::fabs(o.c.z - b.c.z) <= reach && std::fabs(o.r - b.r) <= reach && j < same)
-              same = j;
+          const std::uint64_t h = hash(x, y, z);
+          std::size_t from, to;
+          if (h == own) {  // its own cell (or one sharing its hash): its neighbours in `keys`
+            from = position[i];
+            while (from > 0 && keys[from - 1].cell == h) --from;
+            to = position[i] + 1;
+            while (to < n && keys[to].cell == h) ++to;
+          } else {
+            const auto range = std::equal_range(keys.begin(), keys.end(), Key{h, 0},
+                                                [](const Key& u, const Key& v) { return u.cell < v.cell; });
+            from = std::size_t(range.first - keys.begin());
+            to = std::size_t(range.second - keys.begin());
           }
+          try_range(from, to, i);  // the exact test rejects balls of other cells
         }
-    if (same != kNone) {
-      if (b.c != balls[same].c || b.r != balls[same].r) ++snapped;
-      b = balls[same];
-      continue;  // the first of a group stands for it
+  }
+  if (pairs.empty()) return 0;
+  // In index order, each later ball joins the lowest earlier ball it is near that has not
+  // itself joined another.
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::uint32_t> same(n);
+  for (std::uint32_t i = 0; i < n; ++i) same[i] = i;
+  std::uint32_t snapped = 0;
+  for (std::size_t k = 0; k < pairs.size();) {
+    const std::uint32_t later = pairs[k].first;
+    for (; k < pairs.size() && pairs[k].first == later; ++k) {
+      const std::uint32_t earlier = pairs[k].second;
+      if (same[earlier] == earlier && earlier < same[later]) same[later] = earlier;
     }
-    grid[{index(b.c.x), index(b.c.y), index(b.c.z)}].push_back(i);
+    if (same[later] != later) {
+      const Ball& to = balls[same[later]];
+      if (balls[later].c != to.c || balls[later].r != to.r) ++snapped;
+      balls[later] = to;
+    }
   }
   return snapped;
 }
