@@ -42,13 +42,11 @@ Balls polar(const importers::SurfaceInput& s, InsideTest test, std::uint32_t sam
   return balls;
 }
 
-// Meshes the balls in both modes and checks what issue 1 guarantees plus the genus; returns
-// the tolerance mode's mesh.
+// Meshes the balls in both modes and checks what issue 1 guarantees plus the genus.
 // `tolerance_distance` and `paper_distance` bound the sampled two-sided distance to the
 // surface in each mode (paper mode's flat faces cut deep into big balls).
-Mesh check_meshes(const Balls& balls, std::uint32_t genus, const Mesh& surface, double tolerance_distance,
+void check_meshes(const Balls& balls, std::uint32_t genus, const Mesh& surface, double tolerance_distance,
                   double paper_distance) {
-  Mesh kept;
   for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
     INFO((mode == MeshMode::Paper ? "paper" : "tolerance") << " mode, " << balls.size() << " balls");
     Context context;
@@ -71,9 +69,7 @@ Mesh check_meshes(const Balls& balls, std::uint32_t genus, const Mesh& surface, 
     SurfaceDistanceReport d;
     REQUIRE(surface_distance(context, mesh, surface, SurfaceDistanceOptions{}, d).ok());
     CHECK(d.max() < (mode == MeshMode::Paper ? paper_distance : tolerance_distance));
-    if (mode == MeshMode::Tolerance) kept = mesh;
   }
-  return kept;
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {

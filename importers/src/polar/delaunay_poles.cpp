@@ -27,8 +27,6 @@ std::array<std::uint32_t, 4> corners(Dt::Cell_handle c) {
   return k;
 }
 
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 std::array<double, 3> sub(const Point& a, const Point& b) { return {a.x() - b.x(), a.y() - b.y(), a.z() - b.z()}; }
 
 // The unit normal of cell c's facet opposite corner k, pointing away from that corner.

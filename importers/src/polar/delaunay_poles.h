@@ -8,6 +8,10 @@
 
 namespace ballmesh::importers::polar {
 
+inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
 constexpr std::int32_t kAtInfinity = -1;  // a pole of an unbounded Voronoi cell
 constexpr std::int32_t kNoPole = -2;
 

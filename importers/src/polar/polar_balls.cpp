@@ -40,16 +40,14 @@ struct Samples {
   std::vector<double> points, normals;  // normals empty when unknown
 };
 
-Samples samples_of(const SurfaceInput& surface, const PolarBallOptions& options) {
+// `mesh`: the surface's triangles, or none for a point set.
+Samples samples_of(const SurfaceInput& surface, const Mesh& mesh, const PolarBallOptions& options) {
   Samples s;
-  if (surface.triangles.empty()) {
+  if (mesh.triangles.empty()) {
     s.points = surface.positions;
     s.normals = surface.normals;
     return s;
   }
-  Mesh mesh;
-  mesh.positions = surface.positions;
-  mesh.triangles = surface.triangles;
   if (options.samples > 0) {
     SurfaceSamples drawn;
     if (Status st = sample_surface(mesh, options.samples, options.seed, drawn); !st.ok()) throw Failure{st};
@@ -160,12 +158,12 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
       if (surface.triangles[t] >= nv)
         return {StatusCode::InvalidArgument, "triangle " + std::to_string(t / 3) + " refers to a point out of range"};
 
+    Mesh mesh;  // the surface as a mesh, when it has triangles
     bool closed = false, oriented = true;
     if (!surface.triangles.empty()) {
-      Mesh m;
-      m.positions = surface.positions;
-      m.triangles = surface.triangles;
-      const MeshTopologyReport topo = analyze_mesh_topology(m);
+      mesh.positions = surface.positions;
+      mesh.triangles = surface.triangles;
+      const MeshTopologyReport topo = analyze_mesh_topology(mesh);
       closed = topo.closed_manifold();
       oriented = topo.misoriented_edges == 0;
       if (!closed)
@@ -173,7 +171,7 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
                                " boundary, " + std::to_string(topo.nonmanifold_edges) + " non-manifold, " +
                                std::to_string(topo.misoriented_edges) + " misoriented edges)");
     }
-    Samples samples = samples_of(surface, options);
+    Samples samples = samples_of(surface, mesh, options);
     report.duplicate_samples = remove_duplicates(samples);
     report.inside = choose_test(surface, samples, options.inside, closed, oriented);
     const std::size_t n = samples.points.size() / 3;
@@ -184,20 +182,24 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
       return {StatusCode::DegenerateInput, "the samples span no volume (" + std::to_string(n) +
                                                " distinct points, all on one plane or fewer than 4)"};
 
-    // Which candidate poles are inside.
+    // Which candidate poles are inside. The mesh and power-crust tests label cells; each
+    // sample's poles in inside cells are inner poles.
     std::vector<bool> inner(poles.cells.size(), false);
-    if (report.inside == InsideTest::PowerCrust) {
-      const std::vector<bool> labels = polar::power_crust_inside(samples.points, poles);
+    auto mark_labelled = [&](auto&& inside_cell) {
       for (std::size_t s = 0; s < n; ++s) {
         bool any = false;
         for (const std::int32_t p : {poles.samples[s].plus, poles.samples[s].minus})
-          if (p >= 0 && labels[std::size_t(p)]) {
+          if (p >= 0 && inside_cell(std::size_t(p))) {
             inner[std::size_t(p)] = true;
             ++report.inner_poles;
             any = true;
           }
         report.samples_without_inner_pole += !any;
       }
+    };
+    if (report.inside == InsideTest::PowerCrust) {
+      const std::vector<bool> labels = polar::power_crust_inside(samples.points, poles);
+      mark_labelled([&](std::size_t c) { return bool(labels[c]); });
     } else if (report.inside == InsideTest::Mesh) {
       SurfaceMesh sm;
       for (std::size_t v = 0; v < nv; ++v)
@@ -209,24 +211,14 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
           return {StatusCode::InvalidArgument, "triangle " + std::to_string(t / 3) + " does not fit a manifold surface"};
       }
       const CGAL::Side_of_triangle_mesh<SurfaceMesh, K> side(sm);
-      std::vector<signed char> is_inside(poles.cells.size(), -1);  // -1: not asked yet
-      for (std::size_t s = 0; s < n; ++s) {
-        bool any = false;
-        for (const std::int32_t p : {poles.samples[s].plus, poles.samples[s].minus}) {
-          if (p < 0) continue;
-          signed char& known = is_inside[std::size_t(p)];
-          if (known < 0) {
-            const auto& c = poles.cells[std::size_t(p)].center;
-            known = side(K::Point_3(c[0], c[1], c[2])) == CGAL::ON_BOUNDED_SIDE;
-          }
-          if (known) {
-            inner[std::size_t(p)] = true;
-            ++report.inner_poles;
-            any = true;
-          }
+      std::vector<signed char> known(poles.cells.size(), -1);  // -1: not asked yet
+      mark_labelled([&](std::size_t c) {
+        if (known[c] < 0) {
+          const auto& o = poles.cells[c].center;
+          known[c] = side(K::Point_3(o[0], o[1], o[2])) == CGAL::ON_BOUNDED_SIDE;
         }
-        report.samples_without_inner_pole += !any;
-      }
+        return known[c] == 1;
+      });
     } else {  // Normals: of the two poles, the one most nearly behind the sample.
       for (std::size_t s = 0; s < n; ++s) {
         const double* normal = &samples.normals[3 * s];

@@ -11,8 +11,6 @@
 namespace ballmesh::importers::polar {
 namespace {
 
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // The cosine of the angle between the two spheres' outward normals where they meet: 1 for
 // concentric balls, -1 for externally tangent ones. Deep intersections (near 1) mean the two
 // balls are on the same side of the surface.
