@@ -76,6 +76,11 @@ std::string validation_report_json(const ValidationReport& r) {
   num("inside_disagree", double(r.inside_disagree));
   num("mesh_to_union_max", r.mesh_to_union_max);
   num("union_to_mesh_max", r.union_to_mesh_max);
+  key("union_to_mesh_worst_ball");
+  if (r.union_to_mesh_worst_ball == 0xFFFFFFFFu) o += "null";
+  else number(o, double(r.union_to_mesh_worst_ball));
+  num("exposed_balls_probed", double(r.exposed_balls_probed));
+  num("boundary_points_checked", double(r.boundary_points_checked));
   num("mesh_volume", r.mesh_volume);
   num("mesh_area", r.mesh_area);
   num("union_volume", r.union_volume);
@@ -89,6 +94,7 @@ std::string validation_report_json(const ValidationReport& r) {
   num("union_components", r.union_topology.components);
   num("union_tunnels", r.union_topology.tunnels);
   num("union_voids", r.union_topology.voids);
+  num("fillable_voids", r.fillable_voids);
   o += "}";
   return o;
 }

@@ -21,6 +21,12 @@ struct ValidationOptions {
   std::uint32_t parity_lines = 2000;     // random lines through the object, all crossings counted
   std::uint32_t inside_points = 20000;   // random points in the box: mesh parity vs point-in-union
   std::uint32_t surface_samples = 20000; // per direction of the two-sided distance
+  // Union -> mesh, ball by ball: every ball gets this many probe points spread evenly over
+  // its sphere (a lattice turned by a rotation drawn from the seed), and `surface_samples`
+  // more points are shared out among the balls by the exposed area the probes found; every
+  // boundary point where three spheres meet is checked too. So no exposed ball is left to
+  // chance, however many balls there are. 0 turns the per-ball stage off. [Default: 32]
+  std::uint32_t probes_per_ball = 32;
   std::uint32_t volume_samples = 200000; // Monte Carlo points for the union's volume
   std::uint64_t seed = 1;                // every sample follows from it: same input, same report
   // Deviation above which the mesh fails, in input units; 0: 1e-3 of the bounding-box
@@ -51,6 +57,10 @@ struct ValidationReport {
   // Two-sided distance from samples: mesh points to the union's boundary, and exposed
   // sphere points (inside no other ball) to the mesh.
   double mesh_to_union_max = 0, union_to_mesh_max = 0;
+  // The ball whose exposed point is farthest from the mesh (UINT32_MAX when none was), and
+  // how many balls and boundary points the per-ball stage looked at.
+  std::uint32_t union_to_mesh_worst_ball = 0xFFFFFFFFu;
+  std::uint64_t exposed_balls_probed = 0, boundary_points_checked = 0;
 
   // Volume and area: the mesh's exact, the union's by Monte Carlo with standard errors.
   double mesh_volume = 0, mesh_area = 0;
@@ -60,6 +70,9 @@ struct ValidationReport {
   bool closed_manifold = false;
   std::uint32_t mesh_shells = 0, mesh_genus = 0;
   Topology union_topology;
+  // Voids so small that build_mesh fills them (less than 1e-3 of a radius and half the
+  // threshold across): the mesh may have up to this many fewer shells.
+  std::uint32_t fillable_voids = 0;
 
   bool passed = false;
   std::string failures;  // why not, one clause per failed check; empty when passed

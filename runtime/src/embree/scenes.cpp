@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "embree/scenes.h"
 
+#include <cmath>
 #include <algorithm>
 #include <limits>
 
@@ -87,5 +88,46 @@ Hit first_hit(RTCScene scene, const Vec3& o, const Vec3& d, double tnear) {
   h.normal = glm::normalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
   return h;
 }
+
+namespace {
+
+struct ClosestQuery {
+  const std::vector<Vec3>* positions;
+  const std::vector<std::uint32_t>* triangles;
+  Vec3 p;
+  double best2;
+};
+
+bool closest_callback(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<ClosestQuery*>(args->userPtr);
+  const std::uint32_t* f = &(*q->triangles)[3 * std::size_t(args->primID)];
+  const auto& P = *q->positions;
+  const Vec3 c = closest_on_triangle(q->p, P[f[0]], P[f[1]], P[f[2]]);
+  const double d2 = glm::dot(c - q->p, c - q->p);
+  if (d2 < q->best2) {
+    q->best2 = d2;
+    args->query->radius = float(std::sqrt(d2));
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,
+                        const std::vector<std::uint32_t>& triangles, const Vec3& p) {
+  RTCPointQuery query;
+  query.x = float(p.x);
+  query.y = float(p.y);
+  query.z = float(p.z);
+  query.time = 0;
+  query.radius = std::numeric_limits<float>::infinity();
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  ClosestQuery q{&positions, &triangles, p, HUGE_VAL};
+  rtcPointQuery(scene, &query, &ctx, closest_callback, &q);
+  return std::sqrt(q.best2);
+}
+
 
 }  // namespace ballmesh::detail::embree

@@ -37,4 +37,9 @@ struct Hit {
 
 Hit first_hit(RTCScene scene, const Vec3& origin, const Vec3& direction, double tnear = 0);
 
+// Distance from p to the nearest point of the mesh scene's triangles (Embree point query
+// with an exact closest-point test in double). Thread-safe.
+double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,
+                        const std::vector<std::uint32_t>& triangles, const Vec3& p);
+
 }  // namespace ballmesh::detail::embree

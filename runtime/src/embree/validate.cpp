@@ -17,9 +17,12 @@
 #include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
 #include "detail/geometry.h"
+#include "detail/mesh_cleanup.h"
 #include "detail/parallel.h"
 #include "detail/progress.h"
 #include "detail/working_frame.h"
+#include "embree/exposed_coverage.h"
+#include "embree/sampler.h"
 #include "embree/scenes.h"
 
 namespace ballmesh {
@@ -29,8 +32,10 @@ using detail::Ball;
 using detail::Vec3;
 
 
+using detail::embree::distance_to_mesh;
 using detail::embree::first_hit;
 using detail::embree::Hit;
+using detail::embree::Sampler;
 
 // Crossings of the line o + t·d, t > 0, with the mesh; hits at nearly the same t (a shared
 // edge reported by both triangles) count once.
@@ -46,98 +51,8 @@ std::uint64_t crossings(RTCScene scene, const Vec3& o, const Vec3& d, double eps
   return n;
 }
 
-struct ClosestQuery {
-  const std::vector<Vec3>* positions;
-  const std::vector<std::uint32_t>* triangles;
-  Vec3 p;
-  double best2;
-};
-
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  // Ericson, Real-Time Collision Detection, 5.1.5.
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
-  const Vec3 cp = p - c;
-  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + (vb * denom) * ab + (vc * denom) * ac;
-}
-
-bool closest_callback(RTCPointQueryFunctionArguments* args) {
-  auto* q = static_cast<ClosestQuery*>(args->userPtr);
-  const std::uint32_t* f = &(*q->triangles)[3 * std::size_t(args->primID)];
-  const auto& P = *q->positions;
-  const Vec3 c = closest_on_triangle(q->p, P[f[0]], P[f[1]], P[f[2]]);
-  const double d2 = glm::dot(c - q->p, c - q->p);
-  if (d2 < q->best2) {
-    q->best2 = d2;
-    args->query->radius = float(std::sqrt(d2));
-    return true;
-  }
-  return false;
-}
-
-double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,
-                        const std::vector<std::uint32_t>& triangles, const Vec3& p) {
-  RTCPointQuery query;
-  query.x = float(p.x);
-  query.y = float(p.y);
-  query.z = float(p.z);
-  query.time = 0;
-  query.radius = std::numeric_limits<float>::infinity();
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  ClosestQuery q{&positions, &triangles, p, HUGE_VAL};
-  rtcPointQuery(scene, &query, &ctx, closest_callback, &q);
-  return std::sqrt(q.best2);
-}
-
 // Samples per block of the sampling stages: each block draws from its own generator.
 constexpr std::size_t kBlock = 256;
-
-// The random numbers of one block of one stage, from (seed, stage, block) alone.
-class Sampler {
- public:
-  Sampler(std::uint64_t seed, std::uint64_t stage, std::uint64_t block, const Vec3& lo, const Vec3& hi)
-      : rng_(mix(mix(mix(seed) ^ stage) ^ block)), lo_(lo), hi_(hi) {}
-  double uniform() { return u01_(rng_); }
-  Vec3 in_box() {
-    const double x = uniform(), y = uniform(), z = uniform();
-    return Vec3(lo_.x + x * (hi_.x - lo_.x), lo_.y + y * (hi_.y - lo_.y), lo_.z + z * (hi_.z - lo_.z));
-  }
-  Vec3 direction() {
-    for (;;) {
-      const double x = gauss_(rng_), y = gauss_(rng_), z = gauss_(rng_);
-      const Vec3 d(x, y, z);
-      const double l = glm::length(d);
-      if (l > 1e-9) return d / l;
-    }
-  }
-
- private:
-  // SplitMix64's finaliser: neighbouring (stage, block) pairs get unrelated seeds.
-  static std::uint64_t mix(std::uint64_t z) {
-    z += 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::mt19937_64 rng_;
-  std::uniform_real_distribution<double> u01_{0, 1};
-  std::normal_distribution<double> gauss_{0, 1};
-  Vec3 lo_, hi_;
-};
 
 Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions& o,
                 ValidationReport& r, detail::Progress& progress) {
@@ -218,6 +133,8 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   // The union's topology (a dual complex of the balls) is independent of the sampling: it
   // runs beside it.
   Status topology_status;
+  detail::DualComplex complex;
+  std::vector<std::uint8_t> tiny_vertex;  // on a piece of boundary small enough to be filled
   auto topology = [&] {
     const MeshTopologyReport topo = analyze_mesh_topology(mesh);
     r.closed_manifold = topo.closed_manifold();
@@ -225,9 +142,13 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     r.mesh_genus = topo.total_genus;
     std::vector<Ball> shrunk = balls;
     detail::apply_contact_rule(shrunk);  // snapped already: only the shrink acts
-    detail::DualComplex complex;
     topology_status = detail::compute_dual_complex(shrunk, progress, complex);
     r.union_topology = complex.topology;
+    // build_mesh fills voids below 1e-3 of a radius across (at most half its tolerance): as
+    // many as there are pieces of the boundary that small may be missing from the mesh.
+    if (topology_status.ok()) {
+      r.fillable_voids = detail::count_tiny_pieces(complex, shrunk, detail::void_fill_scale(0.5 * thr), &tiny_vertex);
+    }
   };
 
   auto sampling = [&] {
@@ -371,6 +292,7 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     struct Attempts {
       std::uint64_t exposed = 0;
       double max = 0;
+      std::uint32_t ball = detail::kNone;  // where max was found
     };
     const std::uint64_t attempt_blocks = blocks(50ull * o.surface_samples);
     constexpr std::size_t kWave = 64;
@@ -388,14 +310,21 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
             const Vec3 q = balls[i].c + balls[i].r * g.direction();
             if (grid.covered_except(q, std::uint32_t(i), std::uint32_t(i))) continue;
             ++a.exposed;
-            a.max = std::max(a.max, distance_to_mesh(dev.mesh, P, mesh.triangles, q));
+            const double d = distance_to_mesh(dev.mesh, P, mesh.triangles, q);
+            if (d > a.max) {
+              a.max = d;
+              a.ball = std::uint32_t(i);
+            }
           }
         }
       });
       for (std::size_t w = 0; w < count && exposed < o.surface_samples; ++w) {
         attempts += kBlock;
         exposed += wave[w].exposed;
-        r.union_to_mesh_max = std::max(r.union_to_mesh_max, wave[w].max);
+        if (wave[w].max > r.union_to_mesh_max) {
+          r.union_to_mesh_max = wave[w].max;
+          r.union_to_mesh_worst_ball = wave[w].ball;
+        }
       }
       if (!progress.report("surface", std::size_t(exposed), o.surface_samples)) return;
     }
@@ -427,19 +356,60 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   if (progress.cancelled()) return {StatusCode::Cancelled, "cancelled"};
   if (!topology_status.ok()) return topology_status;
 
+  // 5. Union -> mesh ball by ball, and at every boundary point of the dual complex.
+  if (o.probes_per_ball > 0) {
+    // The boundary of a void build_mesh may have filled is not looked for, nor samples near it.
+    std::vector<Vec3> boundary_points, filled_points;
+    std::vector<std::uint32_t> boundary_ball;
+    for (std::size_t v = 0; v < complex.vertices.size(); ++v) {
+      if (!tiny_vertex.empty() && tiny_vertex[v]) {
+        filled_points.push_back(complex.vertices[v].p);
+        continue;
+      }
+      boundary_points.push_back(complex.vertices[v].p);
+      boundary_ball.push_back(complex.vertices[v].ball[0]);
+    }
+    detail::embree::CoverageRequest request;
+    request.balls = &balls;
+    request.boundary_points = &boundary_points;
+    request.boundary_ball = &boundary_ball;
+    request.mesh = dev.mesh;
+    request.positions = &P;
+    request.triangles = &mesh.triangles;
+    request.seed = o.seed;
+    request.probes_per_ball = o.probes_per_ball;
+    request.shared_samples = o.surface_samples;
+    request.excluded_points = &filled_points;
+    request.excluded_radius = 0.5 * thr;
+    detail::embree::CoverageResult coverage;
+    if (!detail::embree::measure_exposed_coverage(request, progress, coverage))
+      return {StatusCode::Cancelled, "cancelled"};
+    r.exposed_balls_probed = coverage.exposed_balls;
+    r.boundary_points_checked = coverage.boundary_points;
+    if (coverage.max_distance > r.union_to_mesh_max) {
+      r.union_to_mesh_max = coverage.max_distance;
+      r.union_to_mesh_worst_ball = coverage.worst_ball;
+    }
+  }
+
   // Verdict.
   std::string f;
   auto fail = [&](const std::string& what) { f += (f.empty() ? "" : "; ") + what; };
   if (r.deviation_max > thr) fail("ray deviation " + std::to_string(r.deviation_max) + " above " + std::to_string(thr));
   if (r.mesh_to_union_max > thr) fail("mesh point " + std::to_string(r.mesh_to_union_max) + " from the union");
-  if (r.union_to_mesh_max > thr) fail("union point " + std::to_string(r.union_to_mesh_max) + " from the mesh");
+  if (r.union_to_mesh_max > thr)
+    fail("union point " + std::to_string(r.union_to_mesh_max) + " from the mesh" +
+         (r.union_to_mesh_worst_ball != detail::kNone
+              ? " (on ball " + std::to_string(r.union_to_mesh_worst_ball) + ")"
+              : std::string()));
   if (r.rays_mesh_only) fail(std::to_string(r.rays_mesh_only) + " rays hit only the mesh");
   if (r.rays_union_only) fail(std::to_string(r.rays_union_only) + " rays hit only the union");
   if (r.parity_odd) fail(std::to_string(r.parity_odd) + " lines cross the mesh an odd number of times");
   if (r.inside_disagree) fail(std::to_string(r.inside_disagree) + " points inside one but not the other");
   if (!r.closed_manifold) fail("the mesh is not a closed oriented manifold");
   const Topology& b = r.union_topology;
-  if (r.mesh_shells != b.components + b.voids || r.mesh_genus != b.tunnels)
+  const std::uint32_t shells = b.components + b.voids;
+  if (r.mesh_shells > shells || r.mesh_shells + r.fillable_voids < shells || r.mesh_genus != b.tunnels)
     fail("mesh topology (" + std::to_string(r.mesh_shells) + " shells, genus " + std::to_string(r.mesh_genus) +
          ") differs from the union's (" + std::to_string(b.components) + " components, " +
          std::to_string(b.voids) + " voids, " + std::to_string(b.tunnels) + " tunnels)");
