@@ -24,6 +24,11 @@
 namespace ballmesh::detail {
 namespace {
 
+// In paper mode a triangle may stand for at most this much of the unit sphere beyond its
+// flat self (about 60 degrees of arc): the seed's coarse faces, never a lid over a
+// hemisphere.
+constexpr double kPaperLiftGap = 0.5;
+
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct FaceInfo {
   int nesting = -1;
@@ -111,6 +116,24 @@ double unit_sagitta(const Vec3& a, const Vec3& b, const Vec3& c) {
                         glm::length(0.5 * (c + a))});
   }
   return 1.0 - nearest;
+}
+
+// How far the part of the sphere that planar triangle (a, b, c) stands for lies from the
+// flat triangle through its lifted corners (qa, qb, qc), on the unit sphere: the largest
+// distance of the lifted centroid and edge midpoints. The sagitta above bounds the other
+// direction. A planar triangle of a patch that covers most of its sphere can have all three
+// corners by the pole, a flat lid close to the sphere near them while it stands for the whole
+// far side: the sagitta is small, this gap is not.
+double lift_gap(const Projection& proj, const Point2& a, const Point2& b, const Point2& c,
+                const Vec3& qa, const Vec3& qb, const Vec3& qc) {
+  const Point2 probes[4] = {CGAL::centroid(a, b, c), CGAL::midpoint(a, b), CGAL::midpoint(b, c),
+                            CGAL::midpoint(c, a)};
+  double gap = 0;
+  for (const Point2& p : probes) {
+    const Vec3 q = proj.lift(p.x(), p.y());
+    gap = std::max(gap, glm::length(q - closest_on_triangle(q, qa, qb, qc)));
+  }
+  return gap;
 }
 
 // Chords of the loops that cross another chord or pass through another boundary point, by
@@ -265,6 +288,16 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       if (*x != request.ball_id && std::binary_search(b0, b1, *x)) return true;
     return false;
   };
+  // All three on one circle (i, j): pairwise sharing is not enough, the corners of a small
+  // triangular patch share a different circle along each side.
+  auto share_one_circle = [&](Vertex_handle u, Vertex_handle v, Vertex_handle w) {
+    if (!on_boundary(u) || !on_boundary(v) || !on_boundary(w)) return false;
+    for (const std::uint32_t* x = members.begin(u->info()); x != members.end(u->info()); ++x)
+      if (*x != request.ball_id && std::binary_search(members.begin(v->info()), members.end(v->info()), *x) &&
+          std::binary_search(members.begin(w->info()), members.end(w->info()), *x))
+        return true;
+    return false;
+  };
   auto covered = [&](const Vec3& q) {
     const Vec3 x = ball.c + ball.r * q;
     for (const Ball& nb : *request.neighbours)
@@ -282,14 +315,12 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       if (!f->info().in_domain()) continue;
       const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
                    &c = f->vertex(2)->point();
-      const bool flat = share_circle(f->vertex(0), f->vertex(1)) &&
-                        share_circle(f->vertex(1), f->vertex(2)) &&
-                        share_circle(f->vertex(0), f->vertex(2));
+      const bool flat = share_one_circle(f->vertex(0), f->vertex(1), f->vertex(2));
       if (!flat) {
-        if (unit_tol == HUGE_VAL) continue;
         const Vec3 qa = proj.lift(a.x(), a.y()), qb = proj.lift(b.x(), b.y()),
                    qc = proj.lift(c.x(), c.y());
-        if (unit_sagitta(qa, qb, qc) <= unit_tol) continue;
+        const bool sagitta_ok = unit_tol == HUGE_VAL || unit_sagitta(qa, qb, qc) <= unit_tol;
+        if (sagitta_ok && lift_gap(proj, a, b, c, qa, qb, qc) <= std::min(unit_tol, kPaperLiftGap)) continue;
       }
       // The planar circumcentre when it falls inside the domain away from the
       // constraints, else the centroid (always inside this face).
