@@ -9,6 +9,7 @@ add_library(ballmesh_runtime
   src/boundary_loops.cpp
   src/arc_sampling.cpp
   src/mesh_cleanup.cpp
+  src/mesh_self_check.cpp
   src/icosphere.cpp
   src/cgal/dual_complex.cpp
   src/cgal/boundary_vertices.cpp
@@ -22,6 +23,7 @@ add_library(ballmesh_runtime
   src/embree/validate.cpp
   src/embree/render.cpp
   src/embree/scenes.cpp
+  src/embree/exposed_coverage.cpp
 )
 add_library(ballmesh::runtime ALIAS ballmesh_runtime)
 set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime POSITION_INDEPENDENT_CODE ON)

@@ -22,6 +22,7 @@
 #include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
 #include "detail/mesh_cleanup.h"
+#include "detail/mesh_self_check.h"
 #include "detail/patch_stage.h"
 #include "detail/patch_tessellation.h"
 #include "detail/progress.h"
@@ -34,9 +35,6 @@ namespace {
 using detail::Ball;
 using detail::Vec3;
 
-// Boundary points closer than this fraction of their balls' radii are merged into one: the
-// clusters that many spheres through one point leave after the contact shrink.
-constexpr double kMergeDistance = 1e-5;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -69,6 +67,10 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
     tolerance = std::max(tolerance, 1e-7 * diagonal);
   }
   stats.tolerance_used = tolerance;
+  // Boundary points closer than 1e-5 of their balls' radii are merged into one: the clusters
+  // that many spheres through one point leave after the contact shrink.
+  detail::MergeScale merge;
+  if (options.mode == MeshMode::Tolerance) merge.cap = 0.5 * tolerance;
 
   // Dual complex: boundary vertices, arcs, isolated balls.
   const auto t_complex = std::chrono::steady_clock::now();
@@ -79,7 +81,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   stats.hidden_balls = complex.hidden_balls;
   stats.topology = complex.topology;
   const std::uint32_t merged_boundary =
-      detail::collapse_short_arcs(complex, s.balls, kMergeDistance);
+      detail::collapse_short_arcs(complex, s.balls, merge);
   stats.boundary_vertices = std::uint32_t(complex.vertices.size()) - merged_boundary;
   stats.arcs = std::uint32_t(complex.arcs.size());
 
@@ -120,11 +122,39 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
       if (vertex_balls[3 * v] == Mesh::no_ball) vertex_balls[3 * v] = s.triangle_ball[t];
     }
 
+  // Every ball the complex exposes must come out of the patch stage with triangles (the
+  // clean-up below may then collapse a patch smaller than the merge distance away).
+  {
+    std::vector<std::uint8_t> exposed(s.balls.size(), 0);
+    for (const detail::CircleArc& a : complex.arcs) exposed[a.i] = exposed[a.j] = 1;
+    for (const std::uint32_t i : complex.isolated_balls) exposed[i] = 1;
+    const std::uint32_t lost = detail::exposed_ball_without_triangle(exposed, s.triangle_ball);
+    if (lost != detail::kNone)
+      return {StatusCode::MeshCheckFailed,
+              "mesh check failed: ball " + std::to_string(lost) + " is exposed but its patch has no triangle"};
+  }
+
   if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   detail::CleanupStats cleanup;
   detail::clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls,
-                        s.balls, kMergeDistance, cleanup);
+                        s.balls, merge, diagonal, cleanup);
   stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
+  stats.filled_voids = detail::fill_tiny_voids(s.positions, s.triangles, s.triangle_ball, vertex_balls,
+                                               s.balls, detail::void_fill_scale(merge.cap));
+
+  // The mesh must be the union's boundary before it is returned (always on; linear).
+  const auto t_check = std::chrono::steady_clock::now();
+  detail::SelfCheckInput check;
+  check.positions = &s.positions;
+  check.triangles = &s.triangles;
+  check.triangle_ball = &s.triangle_ball;
+  check.balls = &s.balls;
+  check.topology = complex.topology;
+  check.topology.voids -= stats.filled_voids;
+  check.diagonal = diagonal;
+  const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
+  stats.seconds_check = seconds_since(t_check);
+  if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
 
   out.positions.resize(3 * s.positions.size());
   for (std::size_t v = 0; v < s.positions.size(); ++v) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/mesh_cleanup.h"
 
+#include "detail/mesh_self_check.h"
+
 #include <algorithm>
 #include <tuple>
 
@@ -15,10 +17,138 @@ int ball_count(const std::vector<std::uint32_t>& vertex_balls, std::uint32_t v) 
   return k;
 }
 
+// Pieces of the boundary: boundary vertices joined along every arc. has_long_arc[root] is 1
+// for a piece with an arc longer than the merge distance (or going round its circle).
+struct Pieces {
+  std::vector<std::uint32_t> web;
+  std::vector<std::uint8_t> has_long_arc;
+  std::uint32_t find(std::uint32_t x) {
+    while (web[x] != x) x = web[x] = web[web[x]];
+    return x;
+  }
+};
+
+bool arc_is_short(const DualComplex& complex, const std::vector<Ball>& balls, const MergeScale& merge,
+                  const CircleArc& a) {
+  const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
+  const double min_distance = merge.distance(std::min(balls[a.i].r, balls[a.j].r));
+  return glm::dot(d, d) < min_distance * min_distance;
+}
+
+Pieces boundary_pieces(const DualComplex& complex, const std::vector<Ball>& balls, const MergeScale& merge) {
+  const std::size_t nv = complex.vertices.size();
+  Pieces p;
+  p.web.resize(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) p.web[v] = v;
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0) continue;
+    const std::uint32_t x = p.find(std::uint32_t(a.start)), y = p.find(std::uint32_t(a.end));
+    if (x != y) p.web[std::max(x, y)] = std::min(x, y);
+  }
+  p.has_long_arc.assign(nv, 0);
+  for (const CircleArc& a : complex.arcs)
+    if (a.start >= 0 && (a.wraps || !arc_is_short(complex, balls, merge, a)))
+      p.has_long_arc[p.find(std::uint32_t(a.start))] = 1;
+  return p;
+}
+
 }  // namespace
 
+std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
+                                const MergeScale& merge, std::vector<std::uint8_t>* tiny_vertex) {
+  Pieces pieces = boundary_pieces(complex, balls, merge);
+  const std::size_t nv = complex.vertices.size();
+  std::vector<std::uint8_t> seen(nv, 0);
+  std::uint32_t tiny = 0;
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0) continue;
+    const std::uint32_t root = pieces.find(std::uint32_t(a.start));
+    if (seen[root]) continue;
+    seen[root] = 1;
+    tiny += !pieces.has_long_arc[root];
+  }
+  if (tiny_vertex) {
+    tiny_vertex->assign(nv, 0);
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      const std::uint32_t root = pieces.find(v);
+      (*tiny_vertex)[v] = seen[root] && !pieces.has_long_arc[root];
+    }
+  }
+  return tiny;
+}
+
+std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                              std::vector<std::uint32_t>& triangle_ball,
+                              std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
+                              const MergeScale& fill) {
+  const std::size_t nv = positions.size(), nt = triangles.size() / 3;
+  std::vector<std::uint32_t> root(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) root[v] = v;
+  auto find = [&](std::uint32_t x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 1; k < 3; ++k) {
+      const std::uint32_t x = find(triangles[3 * t]), y = find(triangles[3 * t + k]);
+      if (x != y) root[std::max(x, y)] = std::min(x, y);
+    }
+  struct Shell {
+    double volume = 0, rmin = HUGE_VAL;
+    Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
+  };
+  std::vector<Shell> shell(nv);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* f = &triangles[3 * t];
+    const std::uint32_t sh = find(f[0]);
+    Shell& s = shell[sh];
+    // From a vertex of the shell: a tiny void far from the origin keeps its volume's sign.
+    const Vec3& o = positions[sh];
+    s.volume += glm::dot(positions[f[0]] - o, glm::cross(positions[f[1]] - o, positions[f[2]] - o)) / 6.0;
+    s.rmin = std::min(s.rmin, balls[triangle_ball[t]].r);
+    for (int k = 0; k < 3; ++k) {
+      s.lo = glm::min(s.lo, positions[f[k]]);
+      s.hi = glm::max(s.hi, positions[f[k]]);
+    }
+  }
+  std::vector<std::uint8_t> drop(nv, 0);
+  std::uint32_t filled = 0;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (find(v) != v || shell[v].rmin == HUGE_VAL) continue;
+    const Shell& s = shell[v];
+    if (s.volume < 0 && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
+      drop[v] = 1;
+      ++filled;
+    }
+  }
+  if (filled == 0) return 0;
+  std::size_t w = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (drop[find(triangles[3 * t])]) continue;
+    for (int k = 0; k < 3; ++k) triangles[3 * w + k] = triangles[3 * t + k];
+    triangle_ball[w++] = triangle_ball[t];
+  }
+  triangles.resize(3 * w);
+  triangle_ball.resize(w);
+  // Drop the vertices no triangle uses any more, keeping the order of the rest.
+  std::vector<std::uint32_t> new_index(nv, kNone);
+  for (const std::uint32_t v : triangles) new_index[v] = 0;
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (new_index[v] == kNone) continue;
+    new_index[v] = next;
+    positions[next] = positions[v];
+    for (int k = 0; k < 3; ++k) vertex_balls[3 * next + k] = vertex_balls[3 * v + k];
+    ++next;
+  }
+  positions.resize(next);
+  vertex_balls.resize(3 * next);
+  for (std::uint32_t& v : triangles) v = new_index[v];
+  return filled;
+}
+
 std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
-                                  double relative_distance) {
+                                  const MergeScale& merge) {
   const std::size_t nv = complex.vertices.size();
   std::vector<std::uint32_t> parent(nv);
   for (std::uint32_t v = 0; v < nv; ++v) parent[v] = v;
@@ -26,40 +156,46 @@ std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>&
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  auto is_short = [&](const CircleArc& a) {
-    const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
-    const double min_distance = relative_distance * std::min(balls[a.i].r, balls[a.j].r);
-    return glm::dot(d, d) < min_distance * min_distance;
-  };
+  auto is_short = [&](const CircleArc& a) { return arc_is_short(complex, balls, merge, a); };
   // A piece of the boundary whose arcs are all short (a void or a bubble smaller than the
   // merge distance) would collapse to a point and vanish, and the union's topology with it:
-  // keep such pieces whole. `web` joins the boundary vertices along every arc.
-  std::vector<std::uint32_t> web(nv);
-  for (std::uint32_t v = 0; v < nv; ++v) web[v] = v;
-  auto find_web = [&](std::uint32_t x) {
-    while (web[x] != x) x = web[x] = web[web[x]];
-    return x;
+  // keep such pieces whole.
+  Pieces pieces = boundary_pieces(complex, balls, merge);
+  auto find_web = [&](std::uint32_t x) { return pieces.find(x); };
+  const std::vector<std::uint8_t>& has_long_arc = pieces.has_long_arc;
+  // Clusters: the boundary vertices joined by short arcs. A cluster that holds both ends
+  // of a long arc would squeeze that arc to a point (a tiny void whose arcs are all short
+  // but one would vanish): such clusters are left as they are.
+  auto merge_clusters = [&](const std::vector<std::uint8_t>* keep_whole) {
+    for (std::uint32_t v = 0; v < nv; ++v) parent[v] = v;
+    std::uint32_t merged = 0;
+    for (const CircleArc& a : complex.arcs) {
+      if (a.start < 0 || a.wraps || !is_short(a)) continue;
+      if (!has_long_arc[find_web(std::uint32_t(a.start))]) continue;
+      if (keep_whole && (*keep_whole)[std::uint32_t(a.start)]) continue;
+      std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
+      if (x == y) continue;
+      if (y < x) std::swap(x, y);
+      parent[y] = x;  // the lower index survives: deterministic
+      ++merged;
+    }
+    return merged;
   };
-  for (const CircleArc& a : complex.arcs) {
-    if (a.start < 0) continue;
-    const std::uint32_t x = find_web(std::uint32_t(a.start)), y = find_web(std::uint32_t(a.end));
-    if (x != y) web[std::max(x, y)] = std::min(x, y);
-  }
-  std::vector<std::uint8_t> has_long_arc(nv, 0);
-  for (const CircleArc& a : complex.arcs)
-    if (a.start >= 0 && (a.wraps || !is_short(a))) has_long_arc[find_web(std::uint32_t(a.start))] = 1;
-
-  std::uint32_t merged = 0;
-  for (const CircleArc& a : complex.arcs) {
-    if (a.start < 0 || a.wraps || !is_short(a)) continue;
-    if (!has_long_arc[find_web(std::uint32_t(a.start))]) continue;
-    std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
-    if (x == y) continue;
-    if (y < x) std::swap(x, y);
-    parent[y] = x;  // the lower index survives: deterministic
-    ++merged;
-  }
+  std::uint32_t merged = merge_clusters(nullptr);
   if (merged == 0) return 0;
+  std::vector<std::uint8_t> squeezed(nv, 0);
+  bool any_squeezed = false;
+  for (const CircleArc& a : complex.arcs)
+    if (a.start >= 0 && !a.wraps && !is_short(a) && find(std::uint32_t(a.start)) == find(std::uint32_t(a.end))) {
+      squeezed[find(std::uint32_t(a.start))] = 1;
+      any_squeezed = true;
+    }
+  if (any_squeezed) {
+    std::vector<std::uint8_t> keep_whole(nv, 0);
+    for (std::uint32_t v = 0; v < nv; ++v) keep_whole[v] = squeezed[find(v)];
+    merged = merge_clusters(&keep_whole);
+    if (merged == 0) return 0;
+  }
   std::size_t w = 0;
   for (std::size_t k = 0; k < complex.arcs.size(); ++k) {
     CircleArc a = complex.arcs[k];
@@ -77,7 +213,7 @@ std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>&
 void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                    std::vector<std::uint32_t>& triangle_ball,
                    std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                   double relative_edge, CleanupStats& stats) {
+                   const MergeScale& merge, double diagonal, CleanupStats& stats) {
   stats = CleanupStats{};
   const std::size_t tcount = triangles.size() / 3;
   std::vector<std::vector<std::uint32_t>> incident(positions.size());
@@ -108,41 +244,56 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
   struct Candidate {
     double length2;
     std::uint32_t a, b;
+    std::uint32_t sliver;  // the sliver this edge would remove, or kNone for a short edge
   };
   std::vector<Candidate> candidates;
-  std::vector<std::uint32_t> na, nb, common, shared;
+  std::vector<std::uint32_t> na, nb, nx, common, shared;
   // Collapses can leave new short edges or needles behind: a few rounds settle them.
   for (int round = 0; round < 4; ++round) {
-    // Candidates: edges shorter than relative_edge·r, and the shortest edge of a needle
-    // (area below kNeedleArea·r²) when that edge is below kNeedleEdge·r.
-    constexpr double kNeedleArea = 1e-10, kNeedleEdge = 1e-4;
+    // Candidates: edges shorter than the merge distance, and the edges of a sliver (area below
+    // twice the self-check's bound, so that what the collapses move does not leave one just
+    // under it), shortest first.
+    constexpr double kSliverMargin = 2.0;
     candidates.clear();
     for (std::size_t t = 0; t < tcount; ++t) {
       if (dead[t]) continue;
       const double r = balls[triangle_ball[t]].r;
-      const double min2 = relative_edge * relative_edge * r * r;
+      const double min_edge = merge.distance(r);
+      const double min2 = min_edge * min_edge;
       const std::uint32_t* f = &triangles[3 * t];
       double l2[3];
       for (int k = 0; k < 3; ++k) {
         const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
         l2[k] = glm::dot(d, d);
-        if (l2[k] < min2) candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])});
+        if (l2[k] < min2)
+          candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), kNone});
       }
       const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]],
                                                         positions[f[2]] - positions[f[0]]));
-      const int k = int(std::min_element(l2, l2 + 3) - l2);
-      if (area < kNeedleArea * r * r && l2[k] >= min2 && l2[k] < kNeedleEdge * kNeedleEdge * r * r)
-        candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])});
+      // Only edges below a hundredth of the radius (and the merge cap): a flat "cap" of three
+      // nearly collinear far-apart points is left for the self-check to report.
+      const double max_edge = std::min(1e-2 * r, merge.cap);
+      if (area < kSliverMargin * sliver_area_bound(r, diagonal))
+        for (int k = 0; k < 3; ++k)
+          if (l2[k] >= min2 && l2[k] < max_edge * max_edge)
+            candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]),
+                                  std::uint32_t(t)});
     }
     if (candidates.empty()) break;
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-      return std::tie(x.length2, x.a, x.b) < std::tie(y.length2, y.a, y.b);
+      return std::tie(x.length2, x.a, x.b, x.sliver) < std::tie(y.length2, y.a, y.b, y.sliver);
     });
     const std::uint32_t merged_before = stats.merged_vertices;
     stats.kept_short_edges = 0;
     for (const Candidate& c : candidates) {
       std::uint32_t a = c.a, b = c.b;
       if (merged_away[a] || merged_away[b]) continue;
+      // A sliver's longer edges are tried only while the sliver is still there.
+      if (c.sliver != kNone) {
+        const std::uint32_t* f = &triangles[3 * c.sliver];
+        if (dead[c.sliver] || (f[0] != a && f[1] != a && f[2] != a) || (f[0] != b && f[1] != b && f[2] != b))
+          continue;
+      }
       neighbours(a, na);
       if (!std::binary_search(na.begin(), na.end(), b)) continue;
       neighbours(b, nb);
@@ -155,9 +306,15 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
           if (triangles[3 * t + k] == b) shared.push_back(t);
       }
       // Link condition for a closed manifold: the edge has two triangles whose third
-      // vertices are the only common neighbours; and neither end's fan is a lone
-      // tetrahedron.
-      if (shared.size() != 2 || common.size() != 2 || na.size() <= 3 || nb.size() <= 3) {
+      // vertices are the only common neighbours. And nothing is left with fewer than three
+      // neighbours: the two apexes each lose one, the merged vertex has na + nb - 4.
+      bool thin_apex = false;
+      if (common.size() == 2)
+        for (const std::uint32_t x : common) {
+          neighbours(x, nx);
+          thin_apex = thin_apex || nx.size() <= 3;
+        }
+      if (shared.size() != 2 || common.size() != 2 || thin_apex || na.size() + nb.size() < 7) {
         ++stats.kept_short_edges;
         continue;
       }

@@ -142,13 +142,17 @@ MeshTopologyReport analyze_mesh_topology(const Mesh& mesh) noexcept {
       shell_of[t] = root_to_shell[root];
     }
     r.shell_volumes.assign(r.shells, 0.0);
-    double o[3];
-    local_origin(mesh, o);
+    // Each shell's volume from one of its own vertices: a tiny shell far from the others
+    // (a void of 1e-4 of a radius) keeps its sign, which cancellation from a common origin
+    // would lose.
+    std::vector<const double*> shell_origin(r.shells, nullptr);
     r.shell_euler.assign(r.shells, 0);
     std::vector<std::uint32_t> vertex_shell(nv, 0xFFFFFFFFu);
     for (std::uint32_t t = 0; t < nt; ++t) {
       if (!good[t]) continue;
       const std::uint32_t* f = &mesh.triangles[3 * t];
+      const double*& o = shell_origin[shell_of[t]];
+      if (!o) o = &mesh.positions[3 * f[0]];
       r.shell_volumes[shell_of[t]] += tet_volume(o, &mesh.positions[3 * f[0]],
                                                  &mesh.positions[3 * f[1]],
                                                  &mesh.positions[3 * f[2]]);

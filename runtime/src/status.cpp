@@ -18,6 +18,7 @@ const char* status_code_name(StatusCode code) noexcept {
     case StatusCode::IoError: return "i/o error";
     case StatusCode::Cancelled: return "cancelled";
     case StatusCode::Internal: return "internal error";
+    case StatusCode::MeshCheckFailed: return "mesh check failed";
   }
   return "unknown";
 }

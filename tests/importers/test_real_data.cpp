@@ -52,7 +52,9 @@ Topology check_meshes_in_both_modes(const Balls& balls) {
     const MeshTopologyReport topo = analyze_mesh_topology(mesh);
     CHECK(topo.closed_manifold());
     CHECK(topo.degenerate_triangles == 0);
-    CHECK(topo.shells == stats.topology.components + stats.topology.voids);
+    // Voids under 1e-3 of a radius across are filled (and counted); the corpus test
+    // (tests/corpus) validates every one of these meshes against its union.
+    CHECK(topo.shells == stats.topology.components + stats.topology.voids - stats.filled_voids);
     CHECK(topo.total_genus == stats.topology.tunnels);
     topology = stats.topology;
   }
@@ -94,7 +96,7 @@ TEST_CASE("medial axes with interpolated cones and slabs mesh closed", "[importe
     REQUIRE(build_mesh(context, filled.view(), {}, mesh, &stats).ok());
     const MeshTopologyReport topo = analyze_mesh_topology(mesh);
     CHECK(topo.closed_manifold());
-    CHECK(topo.shells == stats.topology.components + stats.topology.voids);
+    CHECK(topo.shells == stats.topology.components + stats.topology.voids - stats.filled_voids);
     CHECK(topo.total_genus == stats.topology.tunnels);
   }
 }

@@ -179,24 +179,31 @@ TEST_CASE("the volume of two overlapping balls is within the tolerance bound", "
   }
 }
 
-TEST_CASE("a void smaller than the merge distance is kept, not collapsed away", "[runtime][build][degenerate]") {
-  // Four balls on a regular tetrahedron, radius just below the circumradius: they close a
-  // void around the centre about 1e-7 across, whose every arc is far below the 1e-5·r at
-  // which short arcs are merged. Merging them all would drop the void (a 1M-ball blob had
-  // one such void).
+TEST_CASE("a void under 1e-3 of a radius across is filled and counted, a larger one is kept", "[runtime][build][degenerate]") {
+  // Four balls on a regular tetrahedron, radius just below the circumradius R: they close a
+  // void around the centre about (R - r) across. At 1e-7·R every triangle of it would be a
+  // sliver: it is filled, counted in filled_voids, and the check expects one inner shell
+  // fewer. At 1e-2·R it is meshed. Either way the complex reports the void.
   const double R = 1.0;
-  const double r = R * (1.0 - 1e-7);
   const double a = R / std::sqrt(3.0);
-  const std::vector<double> xyzr = {a, a, a, r, a, -a, -a, r, -a, a, -a, r, -a, -a, a, r};
-  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
-    const Built b = build(xyzr, mode);
-    INFO(b.status.message);
-    REQUIRE(b.status.ok());
-    CHECK(b.stats.topology.components == 1);
-    CHECK(b.stats.topology.voids == 1);
-    const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
-    CHECK(topo.closed_manifold());
-    CHECK(topo.shells == 2);
-    CHECK(topo.total_genus == 0);
+  struct Size {
+    double gap;
+    std::uint32_t filled, shells;
+  };
+  for (const Size size : {Size{1e-7, 1, 1}, Size{1e-2, 0, 2}}) {
+    const double r = R * (1.0 - size.gap);
+    const std::vector<double> xyzr = {a, a, a, r, a, -a, -a, r, -a, a, -a, r, -a, -a, a, r};
+    for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+      const Built b = build(xyzr, mode);
+      INFO("gap " << size.gap << ": " << b.status.message);
+      REQUIRE(b.status.ok());
+      CHECK(b.stats.topology.components == 1);
+      CHECK(b.stats.topology.voids == 1);
+      CHECK(b.stats.filled_voids == size.filled);
+      const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
+      CHECK(topo.closed_manifold());
+      CHECK(topo.shells == size.shells);
+      CHECK(topo.total_genus == 0);
+    }
   }
 }

@@ -409,7 +409,9 @@ std::string check_union_mesh(const std::vector<double>& xyzr, const Mesh& mesh,
          << " misoriented edges, " << topo.nonmanifold_vertices << " non-manifold vertices, "
          << topo.degenerate_triangles << " degenerate triangles; ";
   if (topo.unused_vertices) fail << topo.unused_vertices << " unused vertices; ";
-  const Topology& b = stats.topology;
+  // Voids under 1e-3 of a radius across are filled by design (BuildStats::filled_voids).
+  Topology b = stats.topology;
+  b.voids -= stats.filled_voids;
   if (topo.shells != b.components + b.voids)
     fail << topo.shells << " shells but the dual complex has " << b.components
          << " components and " << b.voids << " voids; ";

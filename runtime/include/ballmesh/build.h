@@ -55,12 +55,17 @@ struct BuildStats {
   std::uint32_t arcs = 0;            // circle arcs between boundary vertices (full circles too)
   std::uint32_t merged_vertices = 0; // vertices removed by the degeneracy clean-up
   std::uint32_t resampled_balls = 0; // patches whose arcs had to be sampled finer and redone
+  // Voids less than 1e-3 of their smallest ball's radius across (and less than half the
+  // tolerance) are filled: their triangles would be slivers. The mesh then has
+  // topology.voids - filled_voids inner shells.
+  std::uint32_t filled_voids = 0;
   Topology topology;                 // of the dual complex (equal to the union's)
   double tolerance_used = 0.0;       // absolute tolerance applied (0 in paper mode)
   double diagonal = 0.0;             // bounding-box diagonal of the union
   double seconds_complex = 0.0;     // regular triangulation and its classification
   double seconds_triangulation = 0.0;  // of which building the regular triangulation
   double seconds_patches = 0.0;
+  double seconds_check = 0.0;        // build_mesh's check of its own output
   double seconds_total = 0.0;
 };
 
@@ -71,6 +76,12 @@ struct BuildStats {
 // Builds the mesh of the union of `balls`. On success `out` holds the mesh (replacing its
 // contents) and `stats`, when non-null, what was built. On failure `out` is empty and the
 // status says why; invalid input names the first offending ball.
+// Before returning success the mesh is checked (always, in time linear in its size): closed,
+// edge- and vertex-manifold, consistently oriented, as many outward shells as the union has
+// components and inward ones as it has voids, total genus equal to its tunnels, a triangle on
+// every exposed ball and none smaller than the sliver bound (1e-12 of the diagonal squared;
+// 1e-8 r² on a ball of radius r below a hundredth of the diagonal). A mesh that fails is
+// not returned: the status is MeshCheckFailed and its message names a ball involved.
 // Thread safety: concurrent calls are safe when each uses its own Context.
 // Determinism: the same balls and options give the same mesh, bit for bit.
 [[nodiscard]] Status build_mesh(Context& context, const BallsView& balls,

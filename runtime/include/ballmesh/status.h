@@ -16,6 +16,8 @@ enum class StatusCode {
   IoError,
   Cancelled,        // a progress callback returned false
   Internal,         // a bug in ballmesh: please report it with the input
+  MeshCheckFailed,  // build_mesh could not make a correct mesh of this input (its own check
+                    // of the output failed; the message names a ball): please report it
 };
 
 struct Status {

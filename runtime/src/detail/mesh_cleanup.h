@@ -3,6 +3,8 @@
 // through one point, tiny arcs) are merged by edge collapses that keep the mesh manifold.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +13,19 @@
 
 namespace ballmesh::detail {
 
-// Before tessellation: an arc whose ends are closer than `relative_distance` times the
+// How close two boundary points must be to be merged, for balls of radius r: `relative`·r,
+// but no more than `cap` (half the tolerance: merging moves the mesh by that much) and no
+// less than `floor_relative`·r (closer points are rounding noise that no sampling of the
+// arcs separates). Merging boundary points farther apart than 1e-5 r before tessellation
+// makes loops touch themselves (measured: a 10,000-ball blob breaks at 1e-4 r); the
+// clean-up collapses what is left of the slivers after tessellation, where the link
+// condition keeps the mesh manifold.
+struct MergeScale {
+  double relative = 1e-5, floor_relative = 1e-5, cap = HUGE_VAL;
+  double distance(double r) const { return std::max(floor_relative * r, std::min(relative * r, cap)); }
+};
+
+// Before tessellation: an arc whose ends are closer than the merge distance of the
 // smaller radius of its two balls (four or more
 // spheres through one point, as in grids of equal balls and unions of polar balls) is
 // collapsed: its two boundary vertices become one and the arc is dropped, unless every arc
@@ -19,21 +33,47 @@ namespace ballmesh::detail {
 // vanish: it is kept as it is). Returns the
 // number of vertices merged away; they stay in `complex.vertices` but no arc uses them.
 std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
-                                  double relative_distance);
+                                  const MergeScale& merge);
+
+// Voids that fit in a box this fraction of their smallest ball's radius across (at most half
+// the tolerance) are filled: below it their triangles come near the sliver bound.
+inline MergeScale void_fill_scale(double cap) {
+  MergeScale s;
+  s.relative = 1e-3;
+  s.cap = cap;
+  return s;
+}
+
+// The pieces of the boundary (boundary vertices joined by arcs) whose arcs are all shorter
+// than `merge`'s distance: with void_fill_scale, an upper bound on the voids fill_tiny_voids
+// fills.
+// `tiny_vertex`, when given, flags the boundary vertices of those pieces.
+std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
+                                const MergeScale& merge, std::vector<std::uint8_t>* tiny_vertex = nullptr);
+
+// After the clean-up: removes every shell that faces inwards (a void) and fits in a box whose
+// diagonal is below `fill`'s distance for its smallest ball (void_fill_scale). Such a void is below what the
+// mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
+// less than that distance, as merging does. Returns the number of voids filled.
+std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                              std::vector<std::uint32_t>& triangle_ball,
+                              std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
+                              const MergeScale& fill);
 
 struct CleanupStats {
   std::uint32_t merged_vertices = 0;
   std::uint32_t kept_short_edges = 0;  // short edges whose collapse would break the manifold
 };
 
-// Collapses edges shorter than `relative_edge` times the radius of their triangle's ball,
-// each only when the link condition holds (the two
+// Collapses edges shorter than the merge distance of their triangle's ball's radius,
+// and an edge of every sliver (detail/mesh_self_check.h's bound, for a bounding-box
+// `diagonal`), shortest first, each only when the link condition holds (the two
 // ends share exactly the two neighbours of the edge) and no remaining triangle flips. The
 // survivor is the end on more spheres, so vertices stay on the union's boundary. Unused
 // vertices are then dropped and the rest renumbered in their original order.
 void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                    std::vector<std::uint32_t>& triangle_ball,
                    std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                   double relative_edge, CleanupStats& stats);
+                   const MergeScale& merge, double diagonal, CleanupStats& stats);
 
 }  // namespace ballmesh::detail

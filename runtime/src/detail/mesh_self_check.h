@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// build_mesh's check of its own output before it returns success: a mesh that is not the
+// union's boundary is an error naming the balls, never a returned mesh. Linear in the mesh.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+
+#include "detail/geometry.h"
+
+namespace ballmesh::detail {
+
+// Triangles smaller than this are slivers (an engine's physics cooker rejects them, tangent
+// frames divide by them): kSliverArea · s², with s the triangle's ball radius but at most a
+// hundredth of the diagonal, i.e. 1e-12 of the diagonal squared on every ball that large.
+inline constexpr double kSliverArea = 1e-8;
+inline double sliver_area_bound(double radius, double diagonal) {
+  const double s = std::min(radius, 1e-2 * diagonal);
+  return kSliverArea * s * s;
+}
+
+struct SelfCheckInput {
+  const std::vector<Vec3>* positions = nullptr;
+  const std::vector<std::uint32_t>* triangles = nullptr;
+  const std::vector<std::uint32_t>* triangle_ball = nullptr;
+  const std::vector<Ball>* balls = nullptr;
+  // Per ball: 1 when it must carry a triangle (the dual complex gives it an exposed patch);
+  // null: not checked (build_mesh checks it before its clean-up, which may collapse a patch
+  // smaller than the merge distance away).
+  const std::vector<std::uint8_t>* exposed = nullptr;
+  Topology topology;  // the dual complex's Betti numbers
+  double diagonal = 0;
+};
+
+struct SelfCheckResult {
+  bool ok = true;
+  std::string message;  // the first failed property, naming balls; empty when ok
+  std::uint32_t outer_shells = 0, inner_shells = 0, genus = 0;
+};
+
+// The first ball flagged in `exposed` that no triangle lies on, or kNone.
+std::uint32_t exposed_ball_without_triangle(const std::vector<std::uint8_t>& exposed,
+                                            const std::vector<std::uint32_t>& triangle_ball);
+
+// Checks that the mesh is closed, edge- and vertex-manifold and consistently oriented; that
+// its shells facing out and in and its genus equal the complex's components, voids and
+// tunnels; that every exposed ball carries a triangle (when `exposed` is given); and that no triangle is a sliver.
+// `hooks` may run the per-vertex work in parallel; the result does not depend on it.
+SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& hooks);
+
+}  // namespace ballmesh::detail

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "detail/mesh_self_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "detail/parallel.h"
+#include "detail/union_find.h"
+
+namespace ballmesh::detail {
+namespace {
+
+// Per-vertex verdicts of the fan check.
+enum VertexFault : std::uint8_t {
+  kFine = 0,
+  kDuplicateEdge,  // two triangles run the same way along an edge (or overlap)
+  kOpenEdge,       // an edge with no triangle running back along it
+  kPinched,        // the triangles around the vertex are not one disk
+};
+
+const char* fault_text(std::uint8_t f) {
+  switch (f) {
+    case kDuplicateEdge: return "two triangles run the same way along an edge";
+    case kOpenEdge: return "an edge has a triangle on one side only (a hole)";
+    case kPinched: return "the triangles around a vertex are not one disk";
+  }
+  return "";
+}
+
+std::string ball_name(std::uint32_t b) { return "ball " + std::to_string(b); }
+
+}  // namespace
+
+SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& hooks) {
+  SelfCheckResult r;
+  const std::vector<Vec3>& P = *in.positions;
+  const std::vector<std::uint32_t>& T = *in.triangles;
+  const std::vector<std::uint32_t>& TB = *in.triangle_ball;
+  const std::vector<Ball>& balls = *in.balls;
+  const std::size_t nv = P.size(), nt = T.size() / 3;
+  auto fail = [&](std::string what) {
+    r.ok = false;
+    r.message = std::move(what);
+    return r;
+  };
+
+  // 1. Every triangle: indices in range and distinct, not a sliver.
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* f = &T[3 * t];
+    if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+      return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
+    const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
+    const double bound = sliver_area_bound(balls[TB[t]].r, in.diagonal);
+    if (!(area >= bound))
+      return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + std::to_string(area) +
+                  ", below " + std::to_string(bound) + ")");
+  }
+
+  // 2. Half-edges by their first vertex: for triangle (a, b, c), a -> b with c the link
+  // vertex, and so on around.
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  for (const std::uint32_t v : T) ++start[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  struct Out {
+    std::uint32_t to, link, tri;
+  };
+  std::vector<Out> out(T.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3], t};
+  }
+  constexpr std::size_t kGrain = 4096;
+  parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
+    for (std::size_t v = v0; v < v1; ++v)
+      std::sort(out.begin() + start[v], out.begin() + start[v + 1],
+                [](const Out& x, const Out& y) { return x.to < y.to; });
+  });
+  // 3. Around every vertex: each edge once each way, and the link one cycle.
+  std::vector<std::uint8_t> fault(nv, kFine);
+  auto find_out = [&](std::uint32_t from, std::uint32_t to) -> const Out* {
+    const auto first = out.begin() + start[from], last = out.begin() + start[from + 1];
+    const auto it = std::lower_bound(first, last, to, [](const Out& x, std::uint32_t y) { return x.to < y; });
+    return it != last && it->to == to ? &*it : nullptr;
+  };
+  parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
+    for (std::size_t v = v0; v < v1; ++v) {
+      const std::uint32_t s = start[v], e = start[v + 1];
+      if (s == e) continue;
+      std::uint8_t f = kFine;
+      for (std::uint32_t k = s; k < e && f == kFine; ++k) {
+        if (k + 1 < e && out[k].to == out[k + 1].to) f = kDuplicateEdge;
+        else if (!find_out(out[k].to, std::uint32_t(v))) f = kOpenEdge;
+      }
+      if (f == kFine) {
+        // Walk the link: from b to the link vertex c of (v, b, c), which must start the next
+        // half-edge at v; one disk when the walk visits every half-edge before it closes.
+        std::uint32_t steps = 0, at = s;
+        do {
+          const Out* next = find_out(std::uint32_t(v), out[at].link);
+          if (!next) {
+            f = kOpenEdge;
+            break;
+          }
+          at = std::uint32_t(next - out.data());
+          ++steps;
+        } while (at != s && steps <= e - s);
+        if (f == kFine && steps != e - s) f = kPinched;
+      }
+      fault[v] = f;
+    }
+  });
+  for (std::size_t v = 0; v < nv; ++v)
+    if (fault[v] != kFine)
+      return fail(std::string("the mesh is not a closed oriented manifold: ") + fault_text(fault[v]) +
+                  " on " + ball_name(TB[out[start[v]].tri]));
+
+  // 4. Shells: components over edges, each one's signed volume and Euler characteristic
+  // (closed: E = 3F/2, so chi = V - F/2).
+  UnionFind components(nv);
+  for (std::size_t t = 0; t < nt; ++t) {
+    components.unite(T[3 * t], T[3 * t + 1]);
+    components.unite(T[3 * t], T[3 * t + 2]);
+  }
+  std::vector<std::uint32_t> shell_of(nv, kNone);
+  std::vector<Vec3> shell_origin;  // a vertex of each shell: tiny shells far out keep their sign
+  std::uint32_t shells = 0;
+  for (std::uint32_t v = 0; v < nv; ++v)
+    if (start[v + 1] > start[v]) {
+      const std::uint32_t root = components.find(v);
+      if (shell_of[root] == kNone) {
+        shell_of[root] = shells++;
+        shell_origin.push_back(P[root]);
+      }
+      shell_of[v] = shell_of[root];
+    }
+  std::vector<double> volume(shells, 0);
+  std::vector<std::int64_t> twice_chi(shells, 0);  // 2V - F
+  std::vector<std::uint32_t> shell_ball(shells, kNone);
+  for (std::uint32_t v = 0; v < nv; ++v)
+    if (shell_of[v] != kNone) twice_chi[shell_of[v]] += 2;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* f = &T[3 * t];
+    const std::uint32_t sh = shell_of[f[0]];
+    const Vec3& o = shell_origin[sh];
+    volume[sh] += glm::dot(P[f[0]] - o, glm::cross(P[f[1]] - o, P[f[2]] - o)) / 6.0;
+    twice_chi[sh] -= 1;
+    if (shell_ball[sh] == kNone) shell_ball[sh] = TB[t];
+  }
+  std::int64_t genus = 0;
+  for (std::uint32_t sh = 0; sh < shells; ++sh) {
+    if (twice_chi[sh] % 4 != 0 || twice_chi[sh] > 4)
+      return fail("a shell through " + ball_name(shell_ball[sh]) + " has an impossible Euler characteristic");
+    genus += (4 - twice_chi[sh]) / 4;
+    if (volume[sh] > 0) ++r.outer_shells;
+    else if (volume[sh] < 0) ++r.inner_shells;
+    else return fail("a shell through " + ball_name(shell_ball[sh]) + " encloses no volume");
+  }
+  r.genus = std::uint32_t(genus);
+  const Topology& b = in.topology;
+  if (r.outer_shells != b.components || r.inner_shells != b.voids || r.genus != b.tunnels) {
+    // Name a ball of the smallest shell: the likeliest to be the wrong one.
+    std::uint32_t smallest = 0;
+    for (std::uint32_t sh = 1; sh < shells; ++sh)
+      if (std::fabs(volume[sh]) < std::fabs(volume[smallest])) smallest = sh;
+    return fail("the mesh has " + std::to_string(r.outer_shells) + " outer shells, " +
+                std::to_string(r.inner_shells) + " inner shells and genus " + std::to_string(r.genus) +
+                " where the union has " + std::to_string(b.components) + " components, " +
+                std::to_string(b.voids) + " voids and " + std::to_string(b.tunnels) +
+                " tunnels (smallest shell through " + ball_name(shells ? shell_ball[smallest] : kNone) + ")");
+  }
+
+  // 5. Every exposed ball carries a triangle.
+  if (in.exposed) {
+    const std::uint32_t lost = exposed_ball_without_triangle(*in.exposed, TB);
+    if (lost != kNone) return fail(ball_name(lost) + " is exposed but has no triangle");
+  }
+  return r;
+}
+
+std::uint32_t exposed_ball_without_triangle(const std::vector<std::uint8_t>& exposed,
+                                            const std::vector<std::uint32_t>& triangle_ball) {
+  std::vector<std::uint8_t> carried(exposed.size(), 0);
+  for (const std::uint32_t ball : triangle_ball) carried[ball] = 1;
+  for (std::size_t i = 0; i < exposed.size(); ++i)
+    if (exposed[i] && !carried[i]) return std::uint32_t(i);
+  return kNone;
+}
+
+}  // namespace ballmesh::detail
