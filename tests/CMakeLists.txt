@@ -63,3 +63,9 @@ set_tests_properties("installed ballmesh works with find_package and ballmesh_ad
 if(BALLMESH_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# The corpus of real and random unions (issue 14): every shared ball file, polar balls of the
+# shared surfaces, large random unions; both modes, each checked by the validator.
+add_executable(ballmesh_corpus corpus/corpus_main.cpp corpus/corpus_cases.cpp)
+target_link_libraries(ballmesh_corpus PRIVATE ballmesh::importers ballmesh::runtime)
+target_compile_definitions(ballmesh_corpus PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

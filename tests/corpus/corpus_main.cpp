@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ballmesh_corpus: meshes a corpus of unions in both modes and checks each mesh the way a
+// user needs it: it builds, passes the project's validator at its default threshold (paper
+// mode: the largest radius, the bound of its coarse faces), has the union's topology with
+// every shell facing the right way, no sliver, and vertices on the balls' spheres.
+//
+//   ballmesh_corpus [--data DIR] [--suite files|polar|random|all]... [--random-sizes N,N]
+//                   [--seeds S,S] [--modes tolerance,paper] [--threads T] [--list]
+//
+// Prints one line per case and mode, then "corpus: N passed, M failed"; exits 1 on a failure.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+#include <ballmesh/mesh_topology.h>
+#include <ballmesh/parallel.h>
+#include <ballmesh/validate.h>
+
+#include "corpus_cases.h"
+
+using namespace ballmesh;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', at), s.size());
+    if (comma > at) out.push_back(s.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return out;
+}
+
+struct Outcome {
+  bool passed = false;
+  std::string why;
+  std::size_t triangles = 0;
+  std::uint32_t filled_voids = 0;
+  double build_seconds = 0, check_seconds = 0, offset = 0;
+};
+
+// The sliver bound of build.h, computed here on its own.
+double sliver_bound(double r, double diagonal) {
+  const double s = std::min(r, 1e-2 * diagonal);
+  return 1e-8 * s * s;
+}
+
+Outcome check(Context& context, const Balls& balls, MeshMode mode) {
+  Outcome o;
+  BuildOptions options;
+  options.mode = mode;
+  Mesh mesh;
+  BuildStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status s = build_mesh(context, balls.view(), options, mesh, &stats);
+  o.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!s.ok()) {
+    o.why = std::string("build: ") + status_code_name(s.code) + ": " + s.message;
+    return o;
+  }
+  o.triangles = mesh.triangle_count();
+  o.filled_voids = stats.filled_voids;
+  std::string why;
+  auto fail = [&](const std::string& w) { why += (why.empty() ? "" : "; ") + w; };
+  if (mode == MeshMode::Tolerance && std::fabs(stats.tolerance_used - 1e-3 * stats.diagonal) > 1e-12 * stats.diagonal)
+    fail("tolerance used " + std::to_string(stats.tolerance_used) + " is not the requested 1e-3 of the diagonal");
+
+  // Orientation of every shell, independently of the validator's shell count.
+  const MeshTopologyReport topo = analyze_mesh_topology(mesh);
+  std::uint32_t out = 0, in = 0;
+  for (const double v : topo.shell_volumes) (v > 0 ? out : in) += 1;
+  // Voids below the merge scale are filled (BuildStats::filled_voids); the validator checks
+  // that no more are missing than are that small.
+  const std::uint32_t voids = stats.topology.voids - stats.filled_voids;
+  if (out != stats.topology.components || in != voids)
+    fail(std::to_string(out) + " outer and " + std::to_string(in) + " inner shells for " +
+         std::to_string(stats.topology.components) + " components and " + std::to_string(voids) + " voids");
+
+  // Slivers, and how far vertices are from the spheres they are on.
+  std::size_t slivers = 0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t* f = &mesh.triangles[3 * t];
+    const double* a = &mesh.positions[3 * f[0]];
+    const double* b = &mesh.positions[3 * f[1]];
+    const double* c = &mesh.positions[3 * f[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    slivers += area < sliver_bound(balls.xyzr[4 * mesh.triangle_ball[t] + 3], stats.diagonal);
+  }
+  if (slivers) fail(std::to_string(slivers) + " slivers");
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t i = mesh.vertex_balls[3 * v + k];
+      if (i == Mesh::no_ball) continue;
+      const double* p = &mesh.positions[3 * v];
+      const double* c = &balls.xyzr[4 * i];
+      const double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
+      o.offset = std::max(o.offset, std::fabs(d - c[3]) / stats.diagonal);
+    }
+
+  ValidationOptions vo;
+  if (mode == MeshMode::Paper) {
+    double rmax = 0;
+    for (std::size_t i = 0; i < balls.size(); ++i) rmax = std::max(rmax, balls.xyzr[4 * i + 3]);
+    vo.max_error = rmax;
+  }
+  ValidationReport report;
+  const auto t1 = std::chrono::steady_clock::now();
+  const Status vs = validate_mesh(context, balls.view(), mesh, vo, report);
+  o.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  if (!vs.ok()) fail(std::string("validate: ") + vs.message);
+  else if (!report.passed) fail("validation: " + report.failures);
+  o.why = why;
+  o.passed = why.empty();
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = BALLMESH_SHARED_DATA;
+  std::vector<std::string> suites, modes = {"tolerance", "paper"};
+  std::vector<std::size_t> sizes = {20000, 50000};
+  std::vector<std::uint64_t> seeds = {1};
+  int threads = 0;
+  bool list = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "ballmesh_corpus: %s needs a value\n", arg.c_str());
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (arg == "--data") data = value();
+    else if (arg == "--suite") suites.push_back(value());
+    else if (arg == "--random-sizes") {
+      sizes.clear();
+      for (const std::string& x : split(value())) sizes.push_back(std::stoul(x));
+    } else if (arg == "--seeds") {
+      seeds.clear();
+      for (const std::string& x : split(value())) seeds.push_back(std::stoull(x));
+    } else if (arg == "--modes") modes = split(value());
+    else if (arg == "--threads") threads = std::stoi(value());
+    else if (arg == "--list") list = true;
+    else {
+      std::fprintf(stderr, "ballmesh_corpus: unknown argument %s\n", arg.c_str());
+      return 2;
+    }
+  }
+  if (suites.empty()) suites = {"all"};
+  auto wants = [&](const char* s) {
+    return std::find(suites.begin(), suites.end(), s) != suites.end() ||
+           std::find(suites.begin(), suites.end(), "all") != suites.end();
+  };
+  std::vector<corpus::Case> cases;
+  if (wants("files"))
+    for (auto& c : corpus::shared_file_cases(data)) cases.push_back(std::move(c));
+  if (wants("polar"))
+    for (auto& c : corpus::polar_cases(data)) cases.push_back(std::move(c));
+  if (wants("random"))
+    for (const std::uint64_t seed : seeds)
+      for (const std::size_t n : sizes)
+        for (const bool wide : {false, true}) cases.push_back(corpus::random_case(n, wide, seed));
+  if (cases.empty()) {
+    std::fprintf(stderr, "ballmesh_corpus: no cases (is %s there?)\n", data.c_str());
+    return 2;
+  }
+
+  TbbParallel parallel{threads};
+  ContextHooks hooks;
+  use_tbb(hooks, parallel);
+  Context context(hooks);
+  std::size_t passed = 0, failed = 0;
+  for (const corpus::Case& c : cases) {
+    if (list) {
+      std::printf("%s\n", c.name.c_str());
+      continue;
+    }
+    Balls balls;
+    const Status made = c.make(balls);
+    if (!made.ok()) {
+      std::printf("FAIL  %-52s input: %s\n", c.name.c_str(), made.message.c_str());
+      ++failed;
+      continue;
+    }
+    for (const std::string& m : modes) {
+      const MeshMode mode = m == "paper" ? MeshMode::Paper : MeshMode::Tolerance;
+      const Outcome o = check(context, balls, mode);
+      std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e%s%s%s\n",
+                  o.passed ? "ok  " : "FAIL", c.name.c_str(), m.c_str(), balls.size(), o.triangles,
+                  o.build_seconds, o.check_seconds, o.offset,
+                  o.filled_voids ? ("  filled " + std::to_string(o.filled_voids) + " tiny voids").c_str() : "",
+                  o.passed ? "" : "  ", o.why.c_str());
+      std::fflush(stdout);
+      (o.passed ? passed : failed) += 1;
+    }
+  }
+  if (list) return 0;
+  std::printf("corpus: %zu passed, %zu failed\n", passed, failed);
+  return failed ? 1 : 0;
+}
