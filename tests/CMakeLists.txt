@@ -11,9 +11,12 @@ add_executable(test_runtime
   runtime/test_build_configurations.cpp
   runtime/test_build_blobs.cpp
   runtime/test_build_contract.cpp
+  runtime/test_build_self_check.cpp
   runtime/test_mesh_topology.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2 Threads::Threads)
+target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2 Threads::Threads glm::glm)
+# The self-check test plants defects in the check's own input (runtime/src/detail).
+target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 
 add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp importers/test_importers.cpp)

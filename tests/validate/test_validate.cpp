@@ -304,3 +304,34 @@ TEST_CASE("validate_mesh rejects bad input", "[validate][invalid]") {
   CHECK(validate_mesh(c, BallsView::from_doubles(ball.data(), 1), m, {}, r).code == StatusCode::InvalidArgument);
   CHECK(validate_mesh(c, BallsView{}, m, {}, r).code == StatusCode::InvalidArgument);
 }
+
+TEST_CASE("the validator finds one exposed ball left out of a 20,000-ball union, where random samples do not", "[validate][defects][per-ball]") {
+  // A blob of 20,000 balls, meshed; then a small ball that pokes out of one boundary point
+  // is added to the balls but not to the mesh. The union -> mesh distance it leaves is its
+  // height over the surface.
+  std::vector<double> xyzr = test::random_blob(20000, 3);
+  Context context;
+  Mesh mesh;
+  BuildStats stats;
+  REQUIRE(build_mesh(context, BallsView::from_doubles(xyzr.data(), 20000), {}, mesh, &stats).ok());
+  // The mesh vertex farthest along +x lies on the union's boundary: a ball of radius 0.05
+  // centred 0.04 beyond it sticks out by 0.09 (the threshold is 1e-3 of the diagonal, 0.047).
+  std::size_t far = 0;
+  for (std::size_t v = 1; v < mesh.vertex_count(); ++v)
+    if (mesh.positions[3 * v] > mesh.positions[3 * far]) far = v;
+  xyzr.insert(xyzr.end(), {mesh.positions[3 * far] + 0.1, mesh.positions[3 * far + 1], mesh.positions[3 * far + 2], 0.05});
+  const BallsView with_extra = BallsView::from_doubles(xyzr.data(), 20001);
+  ValidationOptions random_only;
+  random_only.probes_per_ball = 0;
+  ValidationReport before, after;
+  REQUIRE(validate_mesh(context, with_extra, mesh, random_only, before).ok());
+  REQUIRE(validate_mesh(context, with_extra, mesh, {}, after).ok());
+  INFO("random samples: " << before.failures << "; per ball: " << after.failures);
+  // One ball of 0.05 among 20,000: the random union samples (about 60,000 attempts over
+  // 270,000 of sphere area) land on its 0.03 of area less than once in a hundred runs.
+  CHECK(before.union_to_mesh_max < before.threshold);
+  CHECK_FALSE(after.passed);
+  CHECK(after.union_to_mesh_max > 0.06);
+  CHECK(after.union_to_mesh_worst_ball == 20000);
+  CHECK(after.failures.find("ball 20000") != std::string::npos);
+}
