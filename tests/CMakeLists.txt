@@ -22,6 +22,7 @@ catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp importers/test_importers.cpp)
 target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Catch2::Catch2)
 target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 catch_discover_tests(test_io)
 
 add_executable(test_validate main.cpp validate/test_validate.cpp render/test_render.cpp)

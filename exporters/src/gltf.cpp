@@ -23,7 +23,10 @@
 
 #include <ballmesh/version.h>
 
+#include <nlohmann/json.hpp>
+
 #include "atomic_file.h"
+#include "stored_mesh_check.h"
 #include "vertex_streams.h"
 
 namespace ballmesh::exporters {
@@ -129,6 +132,15 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
       qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
       qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
     }
+    // Vertices closer than the quantum become one point: then the file is no longer this
+    // mesh, and int16 has no more bits to give.
+    const detail::StoredMeshCheck check =
+        detail::check_stored_positions(vs.positions, std::vector<double>(q.begin(), q.end()), vs.indices);
+    if (!check.ok())
+      return {StatusCode::Unsupported,
+              "KHR_mesh_quantization's 16-bit positions (a step of " + std::to_string(s / 32767.0) +
+                  ") are too coarse for this mesh: " + check.describe() +
+                  "; write it with Draco (its bits are raised until the mesh survives) or as float"};
     const auto packed = strided<std::int16_t, 3, 8>(q);
     ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
                                 TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, true, qlo, qhi);
@@ -214,23 +226,45 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
     float_bounds(vs.positions, lo, hi);
     for (int k = 0; k < 3; ++k) range = std::max(range, hi[k] - lo[k]);
   }
-  const int bits = o.draco_position_bits > 0 ? o.draco_position_bits : bits_for(range, max_error);
-  draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits);
-  if (nrm >= 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, o.draco_normal_bits);
-  encoder.SetSpeedOptions(o.draco_speed, o.draco_speed);
+  // Bits from the error bound, or as asked; then more, one at a time, until the decoded mesh
+  // is still the mesh (no two of its vertices on one quantized point, no flat triangle).
+  const bool fixed_bits = o.draco_position_bits > 0;
+  int bits = fixed_bits ? o.draco_position_bits : bits_for(range, max_error);
   draco::EncoderBuffer encoded;
-  const draco::Status es = encoder.EncodeMeshToBuffer(*mesh, &encoded);
-  if (!es.ok()) return {StatusCode::Internal, std::string("draco encoding failed: ") + es.error_msg()};
+  std::unique_ptr<draco::Mesh> decoded;
+  for (;; ++bits) {
+    draco::Encoder encoder;
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits);
+    if (nrm >= 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, o.draco_normal_bits);
+    encoder.SetSpeedOptions(o.draco_speed, o.draco_speed);
+    encoded.Clear();
+    const draco::Status es = encoder.EncodeMeshToBuffer(*mesh, &encoded);
+    if (!es.ok()) return {StatusCode::Internal, std::string("draco encoding failed: ") + es.error_msg()};
+    // Accessors describe the decoded mesh (Draco may reorder and merge points): decode ours.
+    draco::DecoderBuffer in;
+    in.Init(encoded.data(), encoded.size());
+    draco::Decoder decoder;
+    auto decoded_or = decoder.DecodeMeshFromBuffer(&in);
+    if (!decoded_or.ok()) return {StatusCode::Internal, "draco could not decode its own stream"};
+    decoded = std::move(decoded_or).value();
+    const draco::PointAttribute* dp = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    std::vector<double> xyz(3 * std::size_t(decoded->num_points()));
+    for (draco::PointIndex p(0); p < decoded->num_points(); ++p) {
+      float v[3];
+      dp->GetMappedValue(p, v);
+      for (int k = 0; k < 3; ++k) xyz[3 * p.value() + k] = v[k];
+    }
+    std::vector<std::uint32_t> faces(3 * std::size_t(decoded->num_faces()));
+    for (draco::FaceIndex f(0); f < decoded->num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) faces[3 * f.value() + k] = decoded->face(f)[k].value();
+    const detail::StoredMeshCheck check = detail::check_decoded_mesh(vs.positions, xyz, faces);
+    if (check.ok()) break;
+    if (fixed_bits || bits >= 30)
+      return {StatusCode::Unsupported,
+              "Draco at " + std::to_string(bits) + " position bits is no longer this mesh (" + check.describe() +
+                  ")" + (fixed_bits ? ": give more bits or leave them to the exporter" : "")};
+  }
   bound = std::sqrt(3.0) * 0.5 * range / (std::pow(2.0, bits) - 1.0);
-
-  // Accessors describe the decoded mesh (Draco may reorder and merge points): decode ours.
-  draco::DecoderBuffer in;
-  in.Init(encoded.data(), encoded.size());
-  draco::Decoder decoder;
-  auto decoded_or = decoder.DecodeMeshFromBuffer(&in);
-  if (!decoded_or.ok()) return {StatusCode::Internal, "draco could not decode its own stream"};
-  const std::unique_ptr<draco::Mesh> decoded = std::move(decoded_or).value();
   points = decoded->num_points();
   const draco::PointAttribute* dpos = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
   std::vector<double> lo(3, HUGE_VAL), hi(3, -HUGE_VAL);
@@ -386,10 +420,20 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
         clean();
         return {StatusCode::IoError, path + ": cannot write the .gltf and .bin"};
       }
-      struct stat st {};
-      if (::stat(tmp_gltf.c_str(), &st) != 0) {
+      // tinygltf reports success for files its streams failed to finish (a full disk): read
+      // both back, the .bin must be whole and the .gltf must parse.
+      struct stat st {}, bst {};
+      bool whole = ::stat(tmp_gltf.c_str(), &st) == 0 && ::stat(tmp_bin.c_str(), &bst) == 0 &&
+                   std::size_t(bst.st_size) == bin_size;
+      if (whole) {
+        std::ifstream in(tmp_gltf, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        whole = nlohmann::json::accept(text.str());
+      }
+      if (!whole) {
         clean();
-        return {StatusCode::IoError, path + ": the .gltf was not written"};
+        return {StatusCode::IoError, path + ": the .gltf and .bin could not be written whole"};
       }
       total = std::size_t(st.st_size) + bin_size;
       if (std::rename(tmp_bin.c_str(), (dir + "/" + bin_name).c_str()) != 0 ||

@@ -119,7 +119,7 @@ set_tests_properties("cli render draws a given mesh" PROPERTIES PASS_REGULAR_EXP
 add_test(NAME "cli validate reads a Draco GLB"
   COMMAND sh -c "${bm} convert -q ${sample} ${out}/draco.glb --draco && ${bm} validate ${sample} ${out}/draco.glb; echo code=$?")
 set_tests_properties("cli validate reads a Draco GLB" PROPERTIES
-  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, [0-9]+ triangles.*rays: +20000.*code=[05]")
+  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, [0-9]+ triangles, closed manifold.*rays: +20000.*result: +passed.*code=0")
 
 # --from-surface: a mesh from ../shared/data to its polar balls and their mesh.
 set(spot ${PROJECT_SOURCE_DIR}/../shared/data/meshes/spot.obj)

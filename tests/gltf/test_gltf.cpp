@@ -25,6 +25,7 @@
 #include <ballmesh/mesh_topology.h>
 
 #include "configurations.h"
+#include "temp_dir.h"
 
 using namespace ballmesh;
 using exporters::Encoding;
@@ -62,10 +63,7 @@ const std::vector<Built>& meshes() {
   return all;
 }
 
-std::string temp_dir() {
-  char tmpl[] = "/tmp/ballmesh-gltf-XXXXXX";
-  return mkdtemp(tmpl);
-}
+std::string temp_dir() { return test::TempDirs::make("gltf"); }
 
 // Runs the Khronos validator; returns its summary line and messages.
 std::pair<int, std::string> validate(const std::string& file) {
@@ -308,13 +306,26 @@ TEST_CASE("glTF output to an unwritable place fails and leaves the old file", "[
   exporters::GltfOptions text;
   text.binary = false;
   CHECK(exporters::write_gltf(dir + "/no/such/dir/x.gltf", b.mesh, balls, text).code == StatusCode::IoError);
+  // A write that fails halfway (the file size limit) leaves the old file, .glb or .gltf with
+  // its .bin, as it was and nothing else beside it.
   const std::string existing = dir + "/old.glb";
   { std::ofstream(existing) << "old"; }
-  CHECK(exporters::write_gltf(existing + "/x.glb", b.mesh, balls, {}).code == StatusCode::IoError);
-  std::ifstream in(existing);
-  std::string content;
-  in >> content;
-  CHECK(content == "old");
+  { std::ofstream(dir + "/old.gltf") << "old"; }
+  { std::ofstream(dir + "/old.bin") << "old"; }
+  {
+    const test::FileSizeLimit limit(64);
+    CHECK(exporters::write_gltf(existing, b.mesh, balls, {}).code == StatusCode::IoError);
+    CHECK(exporters::write_gltf(dir + "/old.gltf", b.mesh, balls, text).code == StatusCode::IoError);
+  }
+  for (const char* name : {"/old.glb", "/old.gltf", "/old.bin"}) {
+    std::ifstream in(dir + name);
+    std::string content;
+    in >> content;
+    CHECK(content == "old");
+  }
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  CHECK(entries == 3);
   // Sizes as reported.
   exporters::GltfReport report;
   REQUIRE(exporters::write_gltf(dir + "/t.gltf", b.mesh, balls, text, &report).ok());

@@ -11,6 +11,8 @@
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 
+#include "temp_dir.h"
+
 using namespace ballmesh;
 
 namespace {
@@ -29,10 +31,7 @@ std::string slurp(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-std::string temp_dir() {
-  char tmpl[] = "/tmp/ballmesh-test-XXXXXX";
-  return mkdtemp(tmpl);
-}
+std::string temp_dir() { return test::TempDirs::make("io"); }
 }  // namespace
 
 TEST_CASE("write_ply writes a binary PLY that reads back exactly", "[exporters][ply]") {
@@ -90,12 +89,16 @@ TEST_CASE("an unwritable path fails cleanly and leaves the old file", "[exporter
   const Status missing = exporters::write_ply(dir + "/no/such/dir/t.ply", tetrahedron());
   CHECK(missing.code == StatusCode::IoError);
   CHECK(missing.message.find("no/such/dir") != std::string::npos);
-  // An existing file in a read-only directory stays as it was (root ignores permissions,
-  // so use a path whose parent is a file instead).
+  // A write that fails halfway (the file size limit: root ignores permissions, not this)
+  // leaves the old file as it was and no temporary file beside it.
   const std::string existing = dir + "/old.obj";
   { std::ofstream(existing) << "old"; }
-  const Status under_file = exporters::write_obj(existing + "/x.obj", tetrahedron());
-  CHECK(under_file.code == StatusCode::IoError);
+  {
+    const test::FileSizeLimit limit(64);
+    const Status cut = exporters::write_obj(existing, tetrahedron());
+    CHECK(cut.code == StatusCode::IoError);
+    CHECK(cut.message.find("old.obj") != std::string::npos);
+  }
   CHECK(slurp(existing) == "old");
   // Replacing works and leaves no temporary files behind.
   REQUIRE(exporters::write_obj(existing, tetrahedron()).ok());

@@ -9,6 +9,8 @@
 #include <ballmesh/exporters/png.h>
 #include <ballmesh/render.h>
 
+#include "temp_dir.h"
+
 using namespace ballmesh;
 
 namespace {
@@ -48,8 +50,7 @@ TEST_CASE("write_png writes a PNG of the image's size", "[render][png]") {
   im.width = 7;
   im.height = 5;
   im.rgb.assign(7 * 5 * 3, 128);
-  char tmpl[] = "/tmp/ballmesh-png-XXXXXX";
-  const std::string path = std::string(mkdtemp(tmpl)) + "/a.png";
+  const std::string path = test::TempDirs::make("png") + "/a.png";
   REQUIRE(exporters::write_png(path, im).ok());
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "stored_mesh_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ballmesh::exporters::detail {
+namespace {
+
+template <typename T>
+std::array<T, 3> point(const std::vector<T>& xyz, std::size_t v) {
+  return {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+}
+
+// Distinct points among xyz.
+template <typename T>
+std::size_t distinct_points(const std::vector<T>& xyz) {
+  std::vector<std::array<T, 3>> p(xyz.size() / 3);
+  for (std::size_t v = 0; v < p.size(); ++v) p[v] = point(xyz, v);
+  std::sort(p.begin(), p.end());
+  return std::size_t(std::unique(p.begin(), p.end()) - p.begin());
+}
+
+std::size_t flat_triangles(const std::vector<double>& xyz, const std::vector<std::uint32_t>& indices) {
+  std::size_t flat = 0;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const auto a = point(xyz, indices[t]), b = point(xyz, indices[t + 1]), c = point(xyz, indices[t + 2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    flat += n[0] == 0 && n[1] == 0 && n[2] == 0;
+  }
+  return flat;
+}
+
+}  // namespace
+
+std::string StoredMeshCheck::describe() const {
+  std::string s;
+  if (merged_vertices) s += std::to_string(merged_vertices) + " vertices merge";
+  if (flat_triangles) s += (s.empty() ? "" : ", ") + std::to_string(flat_triangles) + " triangles are flat";
+  return s;
+}
+
+StoredMeshCheck check_stored_positions(const std::vector<float>& original, const std::vector<double>& stored,
+                                       const std::vector<std::uint32_t>& indices) {
+  StoredMeshCheck r;
+  // Mesh vertices: classes of equal original positions; each must keep a stored point of
+  // its own (copies of one vertex store the same point, as they round alike).
+  const std::size_t n = original.size() / 3;
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return point(original, a) < point(original, b) || (point(original, a) == point(original, b) && a < b);
+  });
+  std::vector<std::array<double, 3>> per_vertex;
+  for (std::size_t k = 0; k < n; ++k)
+    if (k == 0 || point(original, order[k]) != point(original, order[k - 1]))
+      per_vertex.push_back(point(stored, order[k]));
+  const std::size_t vertices = per_vertex.size();
+  std::sort(per_vertex.begin(), per_vertex.end());
+  r.merged_vertices = vertices - std::size_t(std::unique(per_vertex.begin(), per_vertex.end()) - per_vertex.begin());
+  r.flat_triangles = flat_triangles(stored, indices);
+  return r;
+}
+
+StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,
+                                   const std::vector<std::uint32_t>& decoded_indices) {
+  StoredMeshCheck r;
+  const std::size_t before = distinct_points(original), after = distinct_points(decoded);
+  r.merged_vertices = before > after ? before - after : 0;
+  r.flat_triangles = flat_triangles(decoded, decoded_indices);
+  return r;
+}
+
+}  // namespace ballmesh::exporters::detail

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What a glTF client decodes must still be the mesh: an encoding that rounds positions
+// (KHR_mesh_quantization's int16, Draco's quantization) can put two vertices of the mesh on
+// one point, leaving zero-area triangles and a surface that is no longer a manifold. The
+// exporter checks the positions as stored before it writes them.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ballmesh::exporters::detail {
+
+struct StoredMeshCheck {
+  std::size_t merged_vertices = 0;  // mesh vertices that share a stored point with another
+  std::size_t flat_triangles = 0;   // triangles with no area once stored
+  bool ok() const { return merged_vertices == 0 && flat_triangles == 0; }
+  std::string describe() const;     // "3 vertices merge, 5 triangles are flat"
+};
+
+// `original` and `stored`: x, y, z per stream vertex before and after encoding (equal
+// originals are one mesh vertex, split for its normals); `indices`: 3 per triangle.
+StoredMeshCheck check_stored_positions(const std::vector<float>& original,
+                                       const std::vector<double>& stored,
+                                       const std::vector<std::uint32_t>& indices);
+
+// For an encoder that renumbers the points (Draco): the mesh's distinct positions against
+// the decoded ones, and the decoded triangles' areas.
+StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,
+                                   const std::vector<std::uint32_t>& decoded_indices);
+
+}  // namespace ballmesh::exporters::detail
