@@ -119,21 +119,34 @@ double unit_sagitta(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // How far the part of the sphere that planar triangle (a, b, c) stands for lies from the
-// flat triangle through its lifted corners (qa, qb, qc), on the unit sphere: the largest
-// distance of the lifted centroid and edge midpoints. The sagitta above bounds the other
-// direction. A planar triangle of a patch that covers most of its sphere can have all three
-// corners by the pole, a flat lid close to the sphere near them while it stands for the whole
-// far side: the sagitta is small, this gap is not.
-double lift_gap(const Projection& proj, const Point2& a, const Point2& b, const Point2& c,
-                const Vec3& qa, const Vec3& qb, const Vec3& qc) {
-  const Point2 probes[4] = {CGAL::centroid(a, b, c), CGAL::midpoint(a, b), CGAL::midpoint(b, c),
-                            CGAL::midpoint(c, a)};
+// flat triangle through its lifted corners (qa, qb, qc), on the unit sphere, and where: the
+// largest distance over the lifted centroid, edge midpoints and the triangle's point
+// nearest the plane's origin (which lifts to the point farthest from the pole: a triangle
+// over the origin stands for the far side of the sphere). The sagitta above bounds the other
+// direction. A patch that covers most of its sphere can have all its corners by the pole,
+// flat triangles close to the sphere near them while they stand for the whole far side: the
+// sagitta is small, this gap is not.
+struct LiftGap {
   double gap = 0;
+  Point2 worst = Point2(0, 0);  // inside the triangle (pulled a tenth towards the centroid)
+};
+LiftGap lift_gap(const Projection& proj, const Point2& a, const Point2& b, const Point2& c,
+                 const Vec3& qa, const Vec3& qb, const Vec3& qc) {
+  const Point2 centroid = CGAL::centroid(a, b, c);
+  const Vec3 nearest = closest_on_triangle(Vec3(0.0), Vec3(a.x(), a.y(), 0), Vec3(b.x(), b.y(), 0),
+                                           Vec3(c.x(), c.y(), 0));
+  const Point2 probes[5] = {centroid, CGAL::midpoint(a, b), CGAL::midpoint(b, c), CGAL::midpoint(c, a),
+                            Point2(nearest.x, nearest.y)};
+  LiftGap r;
   for (const Point2& p : probes) {
     const Vec3 q = proj.lift(p.x(), p.y());
-    gap = std::max(gap, glm::length(q - closest_on_triangle(q, qa, qb, qc)));
+    const double gap = glm::length(q - closest_on_triangle(q, qa, qb, qc));
+    if (gap > r.gap) {
+      r.gap = gap;
+      r.worst = Point2(0.9 * p.x() + 0.1 * centroid.x(), 0.9 * p.y() + 0.1 * centroid.y());
+    }
   }
-  return gap;
+  return r;
 }
 
 // Chords of the loops that cross another chord or pass through another boundary point, by
@@ -307,6 +320,10 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
   struct Insert {
     Point2 p;
     double scale;  // size of the face or edge that asked for it
+    // The face's centroid, tried when p (its circumcentre) lies between a chord and its arc,
+    // inside a neighbour: else a big face by the boundary would never be split.
+    bool has_fallback = false;
+    Point2 fallback = Point2(0, 0);
   };
   std::vector<Insert> inserts;
   for (int pass = 0; pass < 64; ++pass) {
@@ -316,11 +333,19 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
                    &c = f->vertex(2)->point();
       const bool flat = share_one_circle(f->vertex(0), f->vertex(1), f->vertex(2));
+      LiftGap gap;
       if (!flat) {
         const Vec3 qa = proj.lift(a.x(), a.y()), qb = proj.lift(b.x(), b.y()),
                    qc = proj.lift(c.x(), c.y());
         const bool sagitta_ok = unit_tol == HUGE_VAL || unit_sagitta(qa, qb, qc) <= unit_tol;
-        if (sagitta_ok && lift_gap(proj, a, b, c, qa, qb, qc) <= std::min(unit_tol, kPaperLiftGap)) continue;
+        gap = lift_gap(proj, a, b, c, qa, qb, qc);
+        const bool gap_ok = gap.gap <= std::min(unit_tol, kPaperLiftGap);
+        if (sagitta_ok && gap_ok) continue;
+        if (sagitta_ok) {
+          // Split where the face strays most from the sphere it stands for.
+          inserts.push_back({gap.worst, std::sqrt(CGAL::squared_radius(a, b, c)), false, gap.worst});
+          continue;
+        }
       }
       // The planar circumcentre when it falls inside the domain away from the
       // constraints, else the centroid (always inside this face).
@@ -331,8 +356,8 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       const bool usable = !flat && ((lt == Cdt::FACE && at->info().in_domain()) ||
                                     (lt == Cdt::EDGE && !cdt.is_constrained({at, li}) &&
                                      at->info().in_domain()));
-      if (!usable) p = CGAL::centroid(a, b, c);
-      inserts.push_back({p, std::sqrt(CGAL::squared_radius(a, b, c))});
+      const Point2 centroid = CGAL::centroid(a, b, c);
+      inserts.push_back({usable ? p : centroid, std::sqrt(CGAL::squared_radius(a, b, c)), usable, centroid});
     }
     for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
       const Face_handle f = e->first;
@@ -353,7 +378,8 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       return {StatusCode::InvalidArgument,
               "the tolerance asks for more triangles than max_triangles allows"};
     for (const Insert& ins : inserts) {
-      const Point2& p = ins.p;
+      Point2 p = ins.p;
+      if (ins.has_fallback && covered(proj.lift(p.x(), p.y()))) p = ins.fallback;
       Cdt::Locate_type lt;
       int li;
       const Face_handle at = cdt.locate(p, lt, li);
