@@ -69,11 +69,12 @@ bool measure_exposed_coverage(const CoverageRequest& rq, Progress& progress, Cov
   const BallGrid grid(distinct);
   const std::size_t n = distinct.size();
   const ContextHooks& hooks = progress.hooks();
-  // Distance to the mesh, 0 near an excluded point (they are few: looked through only for a
-  // point that is far from the mesh).
+  // Distance to the mesh, 0 near an excluded point. They can be many (polar balls have
+  // thousands of tiny pieces): looked through only for a point farther from the mesh than
+  // twice the radius (the validator's threshold), which a good mesh never has.
   auto distance = [&](const Vec3& q) {
     const double d = distance_to_mesh(rq.mesh, *rq.positions, *rq.triangles, q);
-    if (d > rq.excluded_radius && rq.excluded_points)
+    if (d > 2 * rq.excluded_radius && rq.excluded_points)
       for (const Vec3& x : *rq.excluded_points)
         if (glm::length(q - x) <= rq.excluded_radius) return 0.0;
     return d;

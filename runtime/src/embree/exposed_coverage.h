@@ -25,8 +25,8 @@ struct CoverageRequest {
   std::uint64_t seed = 1;
   std::uint32_t probes_per_ball = 32;
   std::uint32_t shared_samples = 20000;                 // shared out by exposed area
-  // Exposed points within `excluded_radius` of one of these are not measured (the boundary
-  // of voids build_mesh fills).
+  // Exposed points within `excluded_radius` of one of these are not counted when they are
+  // farther than 2·excluded_radius from the mesh (the boundary of voids build_mesh fills).
   const std::vector<Vec3>* excluded_points = nullptr;
   double excluded_radius = 0;
 };
