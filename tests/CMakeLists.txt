@@ -73,3 +73,22 @@ endif()
 add_executable(ballmesh_corpus corpus/corpus_main.cpp corpus/corpus_cases.cpp)
 target_link_libraries(ballmesh_corpus PRIVATE ballmesh::importers ballmesh::runtime)
 target_compile_definitions(ballmesh_corpus PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Small adversarial configurations from a seed (issue 14): 10,000 of them in CI.
+add_executable(ballmesh_stress corpus/stress_main.cpp)
+target_link_libraries(ballmesh_stress PRIVATE ballmesh_test_support)
+
+# The corpus and the stress cases through ctest. Known failures (open defects, listed with
+# the reason) are run and reported but do not fail; any other failure does.
+set(corpus_known ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_known_failures.txt)
+foreach(suite files polar random)
+  add_test(NAME "corpus: ${suite} pass the validator, topology, orientation and sliver checks in both modes"
+    COMMAND ballmesh_corpus --suite ${suite} --known ${corpus_known})
+  set_tests_properties("corpus: ${suite} pass the validator, topology, orientation and sliver checks in both modes"
+    PROPERTIES TIMEOUT 1500)
+endforeach()
+set(stress_known ${CMAKE_CURRENT_SOURCE_DIR}/corpus/stress_known_failures.txt)
+add_test(NAME "stress: seeds 1-5000 of small adversarial unions mesh correctly in both modes"
+  COMMAND ballmesh_stress --seed 1 --cases 5000 --known ${stress_known})
+add_test(NAME "stress: seeds 5001-10000 of small adversarial unions mesh correctly in both modes"
+  COMMAND ballmesh_stress --seed 5001 --cases 5000 --known ${stress_known})

@@ -34,13 +34,15 @@ Case file_case(const std::string& path, const std::string& label, importers::Imp
   return {label, [path, options](Balls& out) { return importers::import_balls_file(path, options, out); }};
 }
 
-// The smallest vertex radius of a medial axis: interpolated balls come a quarter of it apart.
+// Interpolated balls come a quarter of the median vertex radius apart. (A quarter of the
+// smallest radius gives camilaceles-two_voxel_sizes 1.4 million balls, a minute a build.)
 Status medial_spacing(const std::string& path, double& spacing) {
   Balls vertices;
   if (Status s = importers::import_balls_file(path, {}, vertices); !s.ok()) return s;
-  double rmin = HUGE_VAL;
-  for (std::size_t i = 0; i < vertices.size(); ++i) rmin = std::min(rmin, vertices.xyzr[4 * i + 3]);
-  spacing = 0.25 * rmin;
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < vertices.size(); ++i) radii.push_back(vertices.xyzr[4 * i + 3]);
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  spacing = 0.25 * radii[radii.size() / 2];
   return Status::success();
 }
 

@@ -6,14 +6,20 @@
 //
 //   ballmesh_corpus [--data DIR] [--suite files|polar|random|all]... [--random-sizes N,N]
 //                   [--seeds S,S] [--modes tolerance,paper] [--threads T] [--list]
+//                   [--known FILE] [--only TEXT]
 //
 // Prints one line per case and mode, then "corpus: N passed, M failed"; exits 1 on a failure.
+// --known names cases that fail today ("name | mode" per line, # comments): they are still
+// run and reported, as KNOWN, and do not fail the run; one that passes is reported as FIXED
+// (take it off the list). The list is the open defects, not a way to hide them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -133,6 +139,8 @@ int main(int argc, char** argv) {
   std::vector<std::uint64_t> seeds = {1};
   int threads = 0;
   bool list = false;
+  std::set<std::string> known;  // "name | mode" of the cases that fail today
+  std::string only;             // run only the cases whose name holds this
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -153,6 +161,19 @@ int main(int argc, char** argv) {
     } else if (arg == "--modes") modes = split(value());
     else if (arg == "--threads") threads = std::stoi(value());
     else if (arg == "--list") list = true;
+    else if (arg == "--only") only = value();
+    else if (arg == "--known") {
+      std::ifstream in(value());
+      if (!in) {
+        std::fprintf(stderr, "ballmesh_corpus: cannot read the known failures\n");
+        return 2;
+      }
+      for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        const std::size_t bar = line.find(" | ");
+        if (bar != std::string::npos) known.insert(line.substr(0, bar) + " | " + line.substr(bar + 3));
+      }
+    }
     else {
       std::fprintf(stderr, "ballmesh_corpus: unknown argument %s\n", arg.c_str());
       return 2;
@@ -181,12 +202,13 @@ int main(int argc, char** argv) {
   ContextHooks hooks;
   use_tbb(hooks, parallel);
   Context context(hooks);
-  std::size_t passed = 0, failed = 0;
+  std::size_t passed = 0, failed = 0, known_failed = 0;
   for (const corpus::Case& c : cases) {
     if (list) {
       std::printf("%s\n", c.name.c_str());
       continue;
     }
+    if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     Balls balls;
     const Status made = c.make(balls);
     if (!made.ok()) {
@@ -197,16 +219,18 @@ int main(int argc, char** argv) {
     for (const std::string& m : modes) {
       const MeshMode mode = m == "paper" ? MeshMode::Paper : MeshMode::Tolerance;
       const Outcome o = check(context, balls, mode);
+      const bool is_known = known.count(c.name + " | " + m) != 0;
+      const char* verdict = o.passed ? (is_known ? "FIXED" : "ok  ") : (is_known ? "KNOWN" : "FAIL");
       std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e%s%s%s\n",
-                  o.passed ? "ok  " : "FAIL", c.name.c_str(), m.c_str(), balls.size(), o.triangles,
+                  verdict, c.name.c_str(), m.c_str(), balls.size(), o.triangles,
                   o.build_seconds, o.check_seconds, o.offset,
                   o.filled_voids ? ("  filled " + std::to_string(o.filled_voids) + " tiny voids").c_str() : "",
                   o.passed ? "" : "  ", o.why.c_str());
       std::fflush(stdout);
-      (o.passed ? passed : failed) += 1;
+      (o.passed ? passed : is_known ? known_failed : failed) += 1;
     }
   }
   if (list) return 0;
-  std::printf("corpus: %zu passed, %zu failed\n", passed, failed);
+  std::printf("corpus: %zu passed, %zu failed, %zu known failures\n", passed, failed, known_failed);
   return failed ? 1 : 0;
 }

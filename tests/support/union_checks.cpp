@@ -422,8 +422,19 @@ std::string check_union_mesh(const std::vector<double>& xyzr, const Mesh& mesh,
   if (negative != b.voids || positive != b.components)
     fail << positive << " outward and " << negative << " inward shells, expected "
          << b.components << " and " << b.voids << "; ";
-  const double area = min_triangle_area(mesh);
-  if (area < 1e-12 * diag * diag) fail << "a triangle of area " << area << "; ";
+  // Slivers: below 1e-12 of the diagonal squared, or on a ball under a hundredth of the
+  // diagonal 1e-8 r² (a sphere of 5e-7 of the diagonal has less area than four triangles of
+  // 1e-12 diag²). build.h states the same bound.
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t* f = &mesh.triangles[3 * t];
+    const V3 a = vertex(mesh, f[0]), b = vertex(mesh, f[1]), c = vertex(mesh, f[2]);
+    const double s = std::min(balls[mesh.triangle_ball[t]].r, 1e-2 * diag);
+    const double area = 0.5 * norm(cross(b - a, c - a));
+    if (area < 1e-8 * s * s) {
+      fail << "a sliver of area " << area << " on ball " << mesh.triangle_ball[t] << "; ";
+      break;
+    }
+  }
   const double close = min_vertex_distance(mesh);
   if (close < 1e-9 * diag) fail << "two vertices " << close << " apart; ";
   const double offset = max_vertex_offset(balls, mesh);
