@@ -30,7 +30,7 @@ namespace {
 std::vector<double> blob(std::size_t n) { return ballmesh::test::random_blob(n, n); }
 
 struct Result {
-  double median_seconds, complex_seconds, triangulation_seconds, patch_seconds;
+  double median_seconds, complex_seconds, triangulation_seconds, patch_seconds, check_seconds;
   std::size_t triangles;
   std::uint32_t patches, resampled;
 };
@@ -59,6 +59,7 @@ int child(std::size_t n, ballmesh::MeshMode mode, int repeat, int threads, int f
     r.complex_seconds = stats.seconds_complex;
     r.triangulation_seconds = stats.seconds_triangulation;
     r.patch_seconds = stats.seconds_patches;
+    r.check_seconds = stats.seconds_check;
     r.triangles = mesh.triangle_count();
     r.patches = stats.patches;
     r.resampled = stats.resampled_balls;
@@ -79,8 +80,8 @@ int main(int argc, char** argv) {
     else sizes.push_back(std::size_t(std::strtoull(argv[i], nullptr, 10)));
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
-  std::printf("%10s %-9s %10s %12s %10s %8s %10s %10s %9s %9s %9s\n", "balls", "mode", "median_s",
-              "balls_per_s", "complex_s", "(rt_s)", "patches_s", "triangles", "patches", "resampled",
+  std::printf("%10s %-9s %10s %12s %10s %8s %10s %8s %10s %9s %9s %9s\n", "balls", "mode", "median_s",
+              "balls_per_s", "complex_s", "(rt_s)", "patches_s", "check_s", "triangles", "patches", "resampled",
               "peak_MiB");
   for (const std::size_t n : sizes) {
     for (const auto mode : {ballmesh::MeshMode::Tolerance, ballmesh::MeshMode::Paper}) {
@@ -102,10 +103,10 @@ int main(int argc, char** argv) {
         std::printf("%10zu failed\n", n);
         continue;
       }
-      std::printf("%10zu %-9s %10.3f %12.0f %10.3f %8.3f %10.3f %10zu %9u %9u %9.1f\n", n,
+      std::printf("%10zu %-9s %10.3f %12.0f %10.3f %8.3f %10.3f %8.3f %10zu %9u %9u %9.1f\n", n,
                   mode == ballmesh::MeshMode::Paper ? "paper" : "tolerance", r.median_seconds,
                   double(n) / r.median_seconds, r.complex_seconds, r.triangulation_seconds,
-                  r.patch_seconds, r.triangles,
+                  r.patch_seconds, r.check_seconds, r.triangles,
                   r.patches, r.resampled, double(usage.ru_maxrss) / 1024.0);
       std::fflush(stdout);
     }

@@ -52,6 +52,107 @@ Pieces boundary_pieces(const DualComplex& complex, const std::vector<Ball>& ball
   return p;
 }
 
+// Merges the three corners of triangle t into the one on the most spheres, when the result
+// is still a closed manifold around it: the merged vertex's triangles form one disk, every
+// neighbour keeps three neighbours, and no triangle turns over. Returns false (changing
+// nothing) otherwise.
+bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, const std::vector<Vec3>& positions,
+                       const std::vector<std::uint32_t>& vertex_balls,
+                       std::vector<std::vector<std::uint32_t>>& incident, std::vector<std::uint8_t>& dead,
+                       std::vector<std::uint8_t>& merged_away) {
+  std::uint32_t corner[3] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
+  std::uint32_t keep = corner[0];
+  for (const std::uint32_t c : corner)
+    if (ball_count(vertex_balls, c) > ball_count(vertex_balls, keep) ||
+        (ball_count(vertex_balls, c) == ball_count(vertex_balls, keep) && c < keep))
+      keep = c;
+  auto is_corner = [&](std::uint32_t v) { return v == corner[0] || v == corner[1] || v == corner[2]; };
+  // The triangles around the corners, as they would be after the merge.
+  struct Local {
+    std::uint32_t tri;
+    std::uint32_t v[3];
+    bool dies;
+  };
+  std::vector<Local> around;
+  for (const std::uint32_t c : corner)
+    for (const std::uint32_t u : incident[c]) {
+      if (dead[u]) continue;
+      bool seen = false;
+      for (const Local& l : around) seen = seen || l.tri == u;
+      if (seen) continue;
+      Local l{u, {triangles[3 * u], triangles[3 * u + 1], triangles[3 * u + 2]}, false};
+      int corners = 0;
+      for (std::uint32_t& x : l.v)
+        if (is_corner(x)) {
+          x = keep;
+          ++corners;
+        }
+      l.dies = corners >= 2;
+      around.push_back(l);
+    }
+  // One disk around the merged vertex: its link edges (a -> b for triangle (keep, a, b)) form a
+  // single cycle through distinct vertices.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+  for (const Local& l : around) {
+    if (l.dies) continue;
+    const int k = l.v[0] == keep ? 0 : l.v[1] == keep ? 1 : 2;
+    link.emplace_back(l.v[(k + 1) % 3], l.v[(k + 2) % 3]);
+  }
+  if (link.size() < 3) return false;
+  std::sort(link.begin(), link.end());
+  for (std::size_t k = 1; k < link.size(); ++k)
+    if (link[k].first == link[k - 1].first) return false;
+  std::size_t steps = 0;
+  std::uint32_t at = link[0].first;
+  do {
+    const auto it = std::lower_bound(link.begin(), link.end(), std::make_pair(at, std::uint32_t(0)));
+    if (it == link.end() || it->first != at) return false;
+    at = it->second;
+    ++steps;
+  } while (at != link[0].first && steps <= link.size());
+  if (steps != link.size()) return false;
+  // Every neighbour keeps at least three neighbours: count them over its surviving triangles.
+  for (const auto& e : link) {
+    const std::uint32_t w = e.first;
+    std::vector<std::uint32_t> nb;
+    for (const std::uint32_t u : incident[w]) {
+      if (dead[u]) continue;
+      const Local* changed = nullptr;
+      for (const Local& l : around) changed = l.tri == u ? &l : changed;
+      if (changed && changed->dies) continue;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = changed ? changed->v[k] : triangles[3 * u + k];
+        if (x != w) nb.push_back(x);
+      }
+    }
+    std::sort(nb.begin(), nb.end());
+    if (std::unique(nb.begin(), nb.end()) - nb.begin() < 3) return false;
+  }
+  // No triangle turns over.
+  for (const Local& l : around) {
+    if (l.dies) continue;
+    const Vec3 before = glm::cross(positions[triangles[3 * l.tri + 1]] - positions[triangles[3 * l.tri]],
+                                   positions[triangles[3 * l.tri + 2]] - positions[triangles[3 * l.tri]]);
+    const Vec3 after = glm::cross(positions[l.v[1]] - positions[l.v[0]], positions[l.v[2]] - positions[l.v[0]]);
+    if (glm::dot(before, after) <= 0) return false;
+  }
+  for (const Local& l : around) {
+    if (l.dies) {
+      dead[l.tri] = 1;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) triangles[3 * l.tri + k] = l.v[k];
+    if (std::find(incident[keep].begin(), incident[keep].end(), l.tri) == incident[keep].end())
+      incident[keep].push_back(l.tri);
+  }
+  for (const std::uint32_t c : corner)
+    if (c != keep) {
+      incident[c].clear();
+      merged_away[c] = 1;
+    }
+  return true;
+}
+
 }  // namespace
 
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
@@ -80,7 +181,7 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill) {
+                              const MergeScale& fill, double diagonal) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
   std::vector<std::uint32_t> root(nv);
   for (std::uint32_t v = 0; v < nv; ++v) root[v] = v;
@@ -95,6 +196,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     }
   struct Shell {
     double volume = 0, rmin = HUGE_VAL;
+    bool sliver = false;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
   std::vector<Shell> shell(nv);
@@ -106,6 +208,8 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     const Vec3& o = positions[sh];
     s.volume += glm::dot(positions[f[0]] - o, glm::cross(positions[f[1]] - o, positions[f[2]] - o)) / 6.0;
     s.rmin = std::min(s.rmin, balls[triangle_ball[t]].r);
+    const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
+    s.sliver = s.sliver || area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal);
     for (int k = 0; k < 3; ++k) {
       s.lo = glm::min(s.lo, positions[f[k]]);
       s.hi = glm::max(s.hi, positions[f[k]]);
@@ -116,7 +220,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (find(v) != v || shell[v].rmin == HUGE_VAL) continue;
     const Shell& s = shell[v];
-    if (s.volume < 0 && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
+    if (s.volume < 0 && s.sliver && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
       drop[v] = 1;
       ++filled;
     }
@@ -342,6 +446,21 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
       incident[b].clear();
       merged_away[b] = 1;
       ++stats.merged_vertices;
+    }
+    // A sliver none of whose edges could collapse (a tiny patch in a cluster where four
+    // spheres nearly meet, every pair of its corners joined by an arc) goes as a whole: its
+    // three corners become one, kept when the result checks out locally.
+    for (std::uint32_t t = 0; t < tcount; ++t) {
+      if (dead[t]) continue;
+      const std::uint32_t* f = &triangles[3 * t];
+      const double r = balls[triangle_ball[t]].r;
+      const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
+      const double longest = std::max({glm::length(positions[f[1]] - positions[f[0]]),
+                                       glm::length(positions[f[2]] - positions[f[1]]),
+                                       glm::length(positions[f[0]] - positions[f[2]])});
+      if (area >= kSliverMargin * sliver_area_bound(r, diagonal) || longest >= std::min(1e-2 * r, merge.cap)) continue;
+      if (collapse_triangle(t, triangles, positions, vertex_balls, incident, dead, merged_away))
+        stats.merged_vertices += 2;
     }
     if (stats.merged_vertices == merged_before) break;
   }

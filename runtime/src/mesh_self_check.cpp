@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "detail/parallel.h"
@@ -30,6 +31,12 @@ const char* fault_text(std::uint8_t f) {
 
 std::string ball_name(std::uint32_t b) { return "ball " + std::to_string(b); }
 
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
 }  // namespace
 
 SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& hooks) {
@@ -53,8 +60,8 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
     const double bound = sliver_area_bound(balls[TB[t]].r, in.diagonal);
     if (!(area >= bound))
-      return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + std::to_string(area) +
-                  ", below " + std::to_string(bound) + ")");
+      return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area) + ", below " +
+                  number(bound) + ")");
   }
 
   // 2. Half-edges by their first vertex: for triangle (a, b, c), a -> b with c the link

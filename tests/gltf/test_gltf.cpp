@@ -342,3 +342,49 @@ TEST_CASE("write_gltf rejects bad options and meshes", "[exporters][gltf][invali
   // Sphere normals need the balls.
   CHECK(exporters::write_gltf("/tmp/x.glb", b.mesh, BallsView{}, {}).code == StatusCode::InvalidArgument);
 }
+
+TEST_CASE("_BALL above 65,535 balls is stored as FLOAT and names the ball each vertex lies on", "[exporters][gltf][ball]") {
+  // The ring's mesh, its balls moved to indices from 70,000 on behind far-away unused ones.
+  const Built& ring = meshes()[1];
+  constexpr std::uint32_t kOffset = 70000;
+  std::vector<double> xyzr;
+  for (std::uint32_t i = 0; i < kOffset; ++i) xyzr.insert(xyzr.end(), {1e6 + i, 0, 0, 0.1});
+  xyzr.insert(xyzr.end(), ring.xyzr.begin(), ring.xyzr.end());
+  Mesh mesh = ring.mesh;
+  for (std::uint32_t& b : mesh.triangle_ball) b += kOffset;
+  for (std::uint32_t& b : mesh.vertex_balls)
+    if (b != Mesh::no_ball) b += kOffset;
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  const std::string dir = temp_dir();
+  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco}) {
+    exporters::GltfOptions o;
+    o.encoding = e;
+    o.ball_attribute = true;
+    exporters::GltfReport report;
+    REQUIRE(exporters::write_gltf(dir + "/ball.glb", mesh, balls, o, &report).ok());
+    std::string error;
+    const Loaded l = load(dir + "/ball.glb", true, e, error);
+    INFO(int(e) << ": " << error);
+    REQUIRE(l.balls.size() == l.positions.size() / 3);
+    for (std::size_t v = 0; v < l.balls.size(); ++v) {
+      const double b = l.balls[v];
+      REQUIRE(b == std::floor(b));
+      REQUIRE(b >= kOffset);
+      REQUIRE(b < double(xyzr.size() / 4));
+      const double* c = &xyzr[4 * std::size_t(b)];
+      const double* p = &l.positions[3 * v];
+      const double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
+      CHECK(std::fabs(d - c[3]) <= report.position_error_bound + 1e-6 * c[3]);
+    }
+  }
+  // The accessor is FLOAT (glTF keeps UNSIGNED_INT for indices).
+  tinygltf::TinyGLTF reader;
+  tinygltf::Model model;
+  std::string err, warn;
+  exporters::GltfOptions o;
+  o.ball_attribute = true;
+  REQUIRE(exporters::write_gltf(dir + "/ball.glb", mesh, balls, o).ok());
+  REQUIRE(reader.LoadBinaryFromFile(&model, &err, &warn, dir + "/ball.glb"));
+  const auto& prim = model.meshes.at(0).primitives.at(0);
+  CHECK(model.accessors.at(prim.attributes.at("_BALL")).componentType == TINYGLTF_COMPONENT_TYPE_FLOAT);
+}

@@ -52,7 +52,7 @@ Topology check_meshes_in_both_modes(const Balls& balls) {
     const MeshTopologyReport topo = analyze_mesh_topology(mesh);
     CHECK(topo.closed_manifold());
     CHECK(topo.degenerate_triangles == 0);
-    // Voids under 1e-3 of a radius across are filled (and counted); the corpus test
+    // Voids too small to mesh without slivers are filled (and counted); the corpus test
     // (tests/corpus) validates every one of these meshes against its union.
     CHECK(topo.shells == stats.topology.components + stats.topology.voids - stats.filled_voids);
     CHECK(topo.total_genus == stats.topology.tunnels);

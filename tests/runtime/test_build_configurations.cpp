@@ -179,11 +179,11 @@ TEST_CASE("the volume of two overlapping balls is within the tolerance bound", "
   }
 }
 
-TEST_CASE("a void under 1e-3 of a radius across is filled and counted, a larger one is kept", "[runtime][build][degenerate]") {
+TEST_CASE("a void of slivers is filled and counted, a larger one is kept", "[runtime][build][degenerate]") {
   // Four balls on a regular tetrahedron, radius just below the circumradius R: they close a
-  // void around the centre about (R - r) across. At 1e-7·R every triangle of it would be a
-  // sliver: it is filled, counted in filled_voids, and the check expects one inner shell
-  // fewer. At 1e-2·R it is meshed. Either way the complex reports the void.
+  // void around the centre about (R - r) across. At 1e-7·R every triangle of it is a sliver:
+  // it is filled, counted in filled_voids, and the check expects one inner shell fewer. At
+  // 1e-2·R it is meshed. Either way the complex reports the void.
   const double R = 1.0;
   const double a = R / std::sqrt(3.0);
   struct Size {

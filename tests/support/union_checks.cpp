@@ -348,7 +348,8 @@ double sampled_union_to_mesh(const std::vector<Sphere>& balls, const Mesh& mesh,
     }
     worst = std::max(worst, best);
   }
-  return worst;
+  // Asked for samples and found no exposed point: no evidence, not a distance of 0.
+  return samples > 0 && taken == 0 ? HUGE_VAL : worst;
 }
 
 bool self_intersects(const Mesh& mesh) {
@@ -409,7 +410,7 @@ std::string check_union_mesh(const std::vector<double>& xyzr, const Mesh& mesh,
          << " misoriented edges, " << topo.nonmanifold_vertices << " non-manifold vertices, "
          << topo.degenerate_triangles << " degenerate triangles; ";
   if (topo.unused_vertices) fail << topo.unused_vertices << " unused vertices; ";
-  // Voids under 1e-3 of a radius across are filled by design (BuildStats::filled_voids).
+  // Voids too small to mesh without slivers are filled by design (BuildStats::filled_voids).
   Topology b = stats.topology;
   b.voids -= stats.filled_voids;
   if (topo.shells != b.components + b.voids)

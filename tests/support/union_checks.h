@@ -40,7 +40,7 @@ double sampled_mesh_to_union(const std::vector<Sphere>& balls, const Mesh& mesh,
                              std::size_t samples, std::uint32_t seed);
 
 // Largest distance from points sampled on exposed sphere parts (inside no other ball) to
-// the mesh.
+// the mesh; infinite when it was asked for samples and found no exposed point.
 double sampled_union_to_mesh(const std::vector<Sphere>& balls, const Mesh& mesh,
                              std::size_t samples, std::uint32_t seed);
 

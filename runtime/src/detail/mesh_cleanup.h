@@ -35,11 +35,11 @@ struct MergeScale {
 std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
                                   const MergeScale& merge);
 
-// Voids that fit in a box this fraction of their smallest ball's radius across (at most half
-// the tolerance) are filled: below it their triangles come near the sliver bound.
+// Voids with a sliver that fit in a box 1e-2 of their smallest ball's radius across (at most
+// half the tolerance) are filled: the clean-up cannot collapse a closed tetrahedron.
 inline MergeScale void_fill_scale(double cap) {
   MergeScale s;
-  s.relative = 1e-3;
+  s.relative = 1e-2;
   s.cap = cap;
   return s;
 }
@@ -51,14 +51,15 @@ inline MergeScale void_fill_scale(double cap) {
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
                                 const MergeScale& merge, std::vector<std::uint8_t>* tiny_vertex = nullptr);
 
-// After the clean-up: removes every shell that faces inwards (a void) and fits in a box whose
-// diagonal is below `fill`'s distance for its smallest ball (void_fill_scale). Such a void is below what the
+// After the clean-up: removes every shell that faces inwards (a void), has a sliver (for a
+// bounding box of this `diagonal`) and fits in a box whose diagonal is below `fill`'s
+// distance for its smallest ball (void_fill_scale). Such a void is below what the
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
-// less than that distance, as merging does. Returns the number of voids filled.
+// less than that distance (at most half the tolerance). Returns the number of voids filled.
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill);
+                              const MergeScale& fill, double diagonal);
 
 struct CleanupStats {
   std::uint32_t merged_vertices = 0;
