@@ -21,6 +21,7 @@
 #include <new>
 #include <sstream>
 
+#include <ballmesh/mesh_topology.h>
 #include <ballmesh/version.h>
 
 #include <nlohmann/json.hpp>
@@ -107,8 +108,8 @@ bool balls_fit_short(const detail::VertexStreams& vs) {
   return true;
 }
 
-Status add_plain(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs,
-                 const GltfOptions& o, Ids& ids, double& bound) {
+Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs,
+                 const MeshTopologyReport& topology, const GltfOptions& o, Ids& ids, double& bound) {
   std::vector<double> lo, hi;
   const std::size_t n = vs.vertex_count();
   if (o.encoding == Encoding::Float) {
@@ -132,11 +133,12 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
       qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
       qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
     }
-    // Vertices closer than the quantum become one point: then the file is no longer this
-    // mesh, and int16 has no more bits to give.
-    const detail::StoredMeshCheck check =
-        detail::check_stored_positions(vs.positions, std::vector<double>(q.begin(), q.end()), vs.indices);
-    if (!check.ok())
+    // Vertices closer than the quantum become one point. int16 has no more bits to give:
+    // the triangles that collapses make flat are dropped when the rest is still the mesh
+    // (closed, manifold, its shells and genus); else the file would not be this mesh.
+    const std::vector<double> stored(q.begin(), q.end());
+    const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
+    if (!check.ok() && !detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus))
       return {StatusCode::Unsupported,
               "KHR_mesh_quantization's 16-bit positions (a step of " + std::to_string(s / 32767.0) +
                   ") are too coarse for this mesh: " + check.describe() +
@@ -337,13 +339,17 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
     Ids ids;
     double bound = 0;
     std::size_t stored_vertices = vs.vertex_count();
+    const std::size_t mesh_triangles = vs.indices.size() / 3;
     if (o.encoding == Encoding::Draco) {
       if (Status st = add_draco(model, buf, vs, o, max_error, prim, ids, bound, stored_vertices); !st.ok())
         return st;
       model.extensionsUsed.push_back("KHR_draco_mesh_compression");
       model.extensionsRequired.push_back("KHR_draco_mesh_compression");
     } else {
-      if (Status st = add_plain(model, buf, vs, o, ids, bound); !st.ok()) return st;
+      // The mesh's shells and genus, which a quantized file must keep.
+      const MeshTopologyReport topology =
+          o.encoding == Encoding::Quantized ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
+      if (Status st = add_plain(model, buf, vs, topology, o, ids, bound); !st.ok()) return st;
       if (o.encoding == Encoding::Quantized) {
         model.extensionsUsed.push_back("KHR_mesh_quantization");
         model.extensionsRequired.push_back("KHR_mesh_quantization");
@@ -447,6 +453,7 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
     if (report) {
       report->vertices = stored_vertices;
       report->triangles = vs.indices.size() / 3;
+      report->collapsed_triangles = mesh_triangles - vs.indices.size() / 3;
       report->bytes = total;
       report->position_error_bound = bound;
     }

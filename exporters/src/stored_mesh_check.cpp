@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numeric>
 
+#include <ballmesh/mesh.h>
+#include <ballmesh/mesh_topology.h>
+
 namespace ballmesh::exporters::detail {
 namespace {
 
@@ -62,6 +65,37 @@ StoredMeshCheck check_stored_positions(const std::vector<float>& original, const
   r.merged_vertices = vertices - std::size_t(std::unique(per_vertex.begin(), per_vertex.end()) - per_vertex.begin());
   r.flat_triangles = flat_triangles(stored, indices);
   return r;
+}
+
+bool drop_collapsed_triangles(const std::vector<double>& stored, std::vector<std::uint32_t>& indices,
+                              std::uint32_t shells, std::uint32_t genus) {
+  // Weld the stream vertices by stored point.
+  const std::size_t n = stored.size() / 3;
+  std::vector<std::uint32_t> order(n), weld(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return point(stored, a) < point(stored, b) || (point(stored, a) == point(stored, b) && a < b);
+  });
+  Mesh welded;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 || point(stored, order[k]) != point(stored, order[k - 1])) {
+      const auto p = point(stored, order[k]);
+      welded.positions.insert(welded.positions.end(), p.begin(), p.end());
+    }
+    weld[order[k]] = std::uint32_t(welded.positions.size() / 3 - 1);
+  }
+  std::vector<std::uint32_t> kept;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const std::uint32_t a = weld[indices[t]], b = weld[indices[t + 1]], c = weld[indices[t + 2]];
+    if (a == b || b == c || a == c) continue;  // two corners on one point: collapsed
+    kept.insert(kept.end(), {indices[t], indices[t + 1], indices[t + 2]});
+    welded.triangles.insert(welded.triangles.end(), {a, b, c});
+  }
+  if (flat_triangles(stored, kept) != 0) return false;
+  const MeshTopologyReport topo = analyze_mesh_topology(welded);
+  if (!topo.closed_manifold() || topo.shells != shells || topo.total_genus != genus) return false;
+  indices.swap(kept);
+  return true;
 }
 
 StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,

@@ -26,6 +26,13 @@ StoredMeshCheck check_stored_positions(const std::vector<float>& original,
                                        const std::vector<double>& stored,
                                        const std::vector<std::uint32_t>& indices);
 
+// Collapses what the quantum merges: drops the triangles that two corners on one stored
+// point make flat, when what is left, welded by stored point, is a closed oriented manifold
+// with no flat triangle and the reference's shells and genus. Returns false, leaving
+// `indices` as they were, otherwise.
+bool drop_collapsed_triangles(const std::vector<double>& stored, std::vector<std::uint32_t>& indices,
+                              std::uint32_t shells, std::uint32_t genus);
+
 // For an encoder that renumbers the points (Draco): the mesh's distinct positions against
 // the decoded ones, and the decoded triangles' areas.
 StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,

@@ -165,6 +165,33 @@ Loaded load(const std::string& file, bool binary, Encoding encoding, std::string
   return out;
 }
 
+// The decoded triangles over their distinct positions (streams split vertices by normal).
+Mesh welded(const Loaded& l) {
+  std::map<std::array<double, 3>, std::uint32_t> index;
+  Mesh m;
+  std::vector<std::uint32_t> id(l.positions.size() / 3);
+  for (std::size_t v = 0; v < id.size(); ++v) {
+    const std::array<double, 3> p = {l.positions[3 * v], l.positions[3 * v + 1], l.positions[3 * v + 2]};
+    const auto it = index.emplace(p, std::uint32_t(index.size())).first;
+    if (it->second == m.positions.size() / 3) m.positions.insert(m.positions.end(), p.begin(), p.end());
+    id[v] = it->second;
+  }
+  for (const std::uint32_t v : l.triangles) m.triangles.push_back(id[v]);
+  return m;
+}
+
+std::size_t flat_triangles(const Loaded& l) {
+  std::size_t flat = 0;
+  for (std::size_t t = 0; t + 2 < l.triangles.size(); t += 3) {
+    const double* a = &l.positions[3 * l.triangles[t]];
+    const double* b = &l.positions[3 * l.triangles[t + 1]];
+    const double* c = &l.positions[3 * l.triangles[t + 2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    flat += u[1] * w[2] - u[2] * w[1] == 0 && u[2] * w[0] - u[0] * w[2] == 0 && u[0] * w[1] - u[1] * w[0] == 0;
+  }
+  return flat;
+}
+
 double volume_of(const std::vector<double>& positions, const std::vector<std::uint32_t>& triangles) {
   Mesh m;
   m.positions = positions;
@@ -215,7 +242,10 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       const Status s = exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report);
       INFO(s.message);
       REQUIRE(s.ok());
-      CHECK(report.triangles == b.mesh.triangle_count());
+      // Only int16 may leave out triangles its quantum collapsed (a few, checked below).
+      if (v.encoding != Encoding::Quantized) CHECK(report.collapsed_triangles == 0);
+      CHECK(report.collapsed_triangles <= b.mesh.triangle_count() / 1000);
+      CHECK(report.triangles + report.collapsed_triangles == b.mesh.triangle_count());
       CHECK(report.position_error_bound <= o.max_position_error);
 
       const auto [code, text] = validate(file);
@@ -227,9 +257,19 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       const Loaded l = load(file, v.binary, v.encoding, error);
       INFO(error);
       REQUIRE(error.empty());
-      CHECK(l.triangles.size() == b.mesh.triangles.size());
+      CHECK(l.triangles.size() == 3 * report.triangles);
       const double bound = report.position_error_bound * (1 + 1e-6) + 1e-12;
-      if (v.encoding != Encoding::Draco) {
+      {
+        // What a client decodes is still the mesh: welded by position, a closed oriented
+        // manifold with no flat triangle and the mesh's shells and genus.
+        const MeshTopologyReport want = analyze_mesh_topology(b.mesh);
+        const MeshTopologyReport got = analyze_mesh_topology(welded(l));
+        CHECK(got.closed_manifold());
+        CHECK(got.shells == want.shells);
+        CHECK(got.total_genus == want.total_genus);
+        CHECK(flat_triangles(l) == 0);
+      }
+      if (v.encoding != Encoding::Draco && report.collapsed_triangles == 0) {
         // Stored triangles are the mesh's, in order: compare corner by corner.
         double worst = 0;
         for (std::size_t c = 0; c < l.triangles.size(); ++c) {
@@ -240,7 +280,8 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
         }
         CHECK(worst <= bound);
       } else {
-        // Draco reorders: every decoded point must lie within the bound of a mesh vertex.
+        // Draco reorders, and int16 may leave triangles out: every decoded point must lie
+        // within the bound of a mesh vertex.
         std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
         const double cell = std::max(bound, 1e-9) * 2;
         auto key = [&](const double* p) {

@@ -52,6 +52,9 @@ struct GltfOptions {
 // What a write produced.
 struct GltfReport {
   std::size_t vertices = 0, triangles = 0;  // as stored (after splitting or Draco dedup)
+  // Triangles left out because the int16 quantum put two of their corners on one point (the
+  // rest checked to be the same closed manifold, shells and genus).
+  std::size_t collapsed_triangles = 0;
   std::size_t bytes = 0;                    // total file bytes (.glb, or .gltf + .bin)
   double position_error_bound = 0;          // worst position error the encoding adds
 };
