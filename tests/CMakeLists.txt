@@ -82,11 +82,13 @@ target_link_libraries(ballmesh_stress PRIVATE ballmesh_test_support)
 # The corpus and the stress cases through ctest. Known failures (open defects, listed with
 # the reason) are run and reported but do not fail; any other failure does.
 set(corpus_known ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_known_failures.txt)
-foreach(suite files polar random)
-  add_test(NAME "corpus: ${suite} pass the validator, topology, orientation and sliver checks in both modes"
-    COMMAND ballmesh_corpus --suite ${suite} --known ${corpus_known})
-  set_tests_properties("corpus: ${suite} pass the validator, topology, orientation and sliver checks in both modes"
-    PROPERTIES TIMEOUT 1500)
+# Four parts of about equal time, so that ctest -j runs them side by side.
+set(corpus_parts "files" "random" "polar --skip 32k" "polar --only 32k")
+foreach(part IN LISTS corpus_parts)
+  separate_arguments(args UNIX_COMMAND "--suite ${part}")
+  set(name "corpus: ${part} pass the validator, topology, orientation and sliver checks in both modes")
+  add_test(NAME "${name}" COMMAND ballmesh_corpus ${args} --known ${corpus_known})
+  set_tests_properties("${name}" PROPERTIES TIMEOUT 1500)
 endforeach()
 set(stress_known ${CMAKE_CURRENT_SOURCE_DIR}/corpus/stress_known_failures.txt)
 add_test(NAME "stress: seeds 1-5000 of small adversarial unions mesh correctly in both modes"

@@ -6,7 +6,7 @@
 //
 //   ballmesh_corpus [--data DIR] [--suite files|polar|random|all]... [--random-sizes N,N]
 //                   [--seeds S,S] [--modes tolerance,paper] [--threads T] [--list]
-//                   [--known FILE] [--only TEXT]
+//                   [--known FILE] [--only TEXT] [--skip TEXT]
 //
 // Prints one line per case and mode, then "corpus: N passed, M failed"; exits 1 on a failure.
 // --known names cases that fail today ("name | mode" per line, # comments): they are still
@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
   bool list = false;
   std::set<std::string> known;  // "name | mode" of the cases that fail today
   std::string only;             // run only the cases whose name holds this
+  std::string skip;             // and not those whose name holds this
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
     else if (arg == "--threads") threads = std::stoi(value());
     else if (arg == "--list") list = true;
     else if (arg == "--only") only = value();
+    else if (arg == "--skip") skip = value();
     else if (arg == "--known") {
       std::ifstream in(value());
       if (!in) {
@@ -209,6 +211,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
+    if (!skip.empty() && c.name.find(skip) != std::string::npos) continue;
     Balls balls;
     const Status made = c.make(balls);
     if (!made.ok()) {

@@ -32,6 +32,9 @@ constexpr double kPaperLiftGap = 0.5;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct FaceInfo {
   int nesting = -1;
+  // The face was found close enough to its sphere: its corners never change, so later
+  // refinement passes need not look at it again (a new face starts unsettled).
+  bool settled = false;
   bool in_domain() const { return nesting % 2 == 1; }
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
@@ -329,19 +332,20 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
   for (int pass = 0; pass < 64; ++pass) {
     inserts.clear();
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-      if (!f->info().in_domain()) continue;
+      if (!f->info().in_domain() || f->info().settled) continue;
       const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
                    &c = f->vertex(2)->point();
       const bool flat = share_one_circle(f->vertex(0), f->vertex(1), f->vertex(2));
-      LiftGap gap;
       if (!flat) {
         const Vec3 qa = proj.lift(a.x(), a.y()), qb = proj.lift(b.x(), b.y()),
                    qc = proj.lift(c.x(), c.y());
         const bool sagitta_ok = unit_tol == HUGE_VAL || unit_sagitta(qa, qb, qc) <= unit_tol;
-        gap = lift_gap(proj, a, b, c, qa, qb, qc);
-        const bool gap_ok = gap.gap <= std::min(unit_tol, kPaperLiftGap);
-        if (sagitta_ok && gap_ok) continue;
         if (sagitta_ok) {
+          const LiftGap gap = lift_gap(proj, a, b, c, qa, qb, qc);
+          if (gap.gap <= std::min(unit_tol, kPaperLiftGap)) {
+            f->info().settled = true;
+            continue;
+          }
           // Split where the face strays most from the sphere it stands for.
           inserts.push_back({gap.worst, std::sqrt(CGAL::squared_radius(a, b, c)), false, gap.worst});
           continue;
