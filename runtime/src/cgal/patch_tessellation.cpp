@@ -32,9 +32,10 @@ constexpr double kPaperLiftGap = 0.5;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct FaceInfo {
   int nesting = -1;
-  // The face was found close enough to its sphere: its corners never change, so later
-  // refinement passes need not look at it again (a new face starts unsettled).
-  bool settled = false;
+  // The corners the face had when it was found close enough to its sphere: later passes
+  // skip it while it still has them. (CGAL reuses a face in place when it inserts a point
+  // in it or flips an edge, so a flag alone would outlive the face it was set for.)
+  const void* settled[3] = {nullptr, nullptr, nullptr};
   bool in_domain() const { return nesting % 2 == 1; }
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
@@ -329,10 +330,15 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
     Point2 fallback = Point2(0, 0);
   };
   std::vector<Insert> inserts;
+  auto is_settled = [](Face_handle f) {
+    for (int k = 0; k < 3; ++k)
+      if (f->info().settled[k] != &*f->vertex(k)) return false;
+    return true;
+  };
   for (int pass = 0; pass < 64; ++pass) {
     inserts.clear();
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-      if (!f->info().in_domain() || f->info().settled) continue;
+      if (!f->info().in_domain() || is_settled(f)) continue;
       const Point2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(),
                    &c = f->vertex(2)->point();
       const bool flat = share_one_circle(f->vertex(0), f->vertex(1), f->vertex(2));
@@ -343,7 +349,7 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
         if (sagitta_ok) {
           const LiftGap gap = lift_gap(proj, a, b, c, qa, qb, qc);
           if (gap.gap <= std::min(unit_tol, kPaperLiftGap)) {
-            f->info().settled = true;
+            for (int k = 0; k < 3; ++k) f->info().settled[k] = &*f->vertex(k);
             continue;
           }
           // Split where the face strays most from the sphere it stands for.
