@@ -17,6 +17,24 @@ int ball_count(const std::vector<std::uint32_t>& vertex_balls, std::uint32_t v) 
   return k;
 }
 
+// Drops the vertices no triangle uses, keeping the order of the rest, and renumbers.
+void drop_unused_vertices(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                          std::vector<std::uint32_t>& vertex_balls) {
+  std::vector<std::uint32_t> new_index(positions.size(), kNone);
+  for (const std::uint32_t v : triangles) new_index[v] = 0;
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    if (new_index[v] == kNone) continue;
+    new_index[v] = next;
+    positions[next] = positions[v];
+    for (int k = 0; k < 3; ++k) vertex_balls[3 * next + k] = vertex_balls[3 * v + k];
+    ++next;
+  }
+  positions.resize(next);
+  vertex_balls.resize(3 * next);
+  for (std::uint32_t& v : triangles) v = new_index[v];
+}
+
 // Pieces of the boundary: boundary vertices joined along every arc. has_long_arc[root] is 1
 // for a piece with an arc longer than the merge distance (or going round its circle).
 struct Pieces {
@@ -234,20 +252,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   }
   triangles.resize(3 * w);
   triangle_ball.resize(w);
-  // Drop the vertices no triangle uses any more, keeping the order of the rest.
-  std::vector<std::uint32_t> new_index(nv, kNone);
-  for (const std::uint32_t v : triangles) new_index[v] = 0;
-  std::uint32_t next = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (new_index[v] == kNone) continue;
-    new_index[v] = next;
-    positions[next] = positions[v];
-    for (int k = 0; k < 3; ++k) vertex_balls[3 * next + k] = vertex_balls[3 * v + k];
-    ++next;
-  }
-  positions.resize(next);
-  vertex_balls.resize(3 * next);
-  for (std::uint32_t& v : triangles) v = new_index[v];
+  drop_unused_vertices(positions, triangles, vertex_balls);
   return filled;
 }
 
@@ -475,19 +480,7 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
   }
   triangles.resize(3 * w);
   triangle_ball.resize(w);
-  std::vector<std::uint32_t> new_index(positions.size(), kNone);
-  for (const std::uint32_t v : triangles) new_index[v] = 0;
-  std::uint32_t next = 0;
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    if (new_index[v] == kNone) continue;
-    new_index[v] = next;
-    positions[next] = positions[v];
-    for (int k = 0; k < 3; ++k) vertex_balls[3 * next + k] = vertex_balls[3 * v + k];
-    ++next;
-  }
-  positions.resize(next);
-  vertex_balls.resize(3 * next);
-  for (std::uint32_t& v : triangles) v = new_index[v];
+  drop_unused_vertices(positions, triangles, vertex_balls);
 }
 
 }  // namespace ballmesh::detail
