@@ -69,7 +69,9 @@ Outcome check(Context& context, const Balls& balls, MeshMode mode) {
   const Status s = build_mesh(context, balls.view(), options, mesh, &stats);
   o.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!s.ok()) {
-    o.why = std::string("build: ") + status_code_name(s.code) + ": " + s.message;
+    // The self-check's messages already say "mesh check failed".
+    const std::string code = status_code_name(s.code);
+    o.why = "build: " + (s.message.rfind(code, 0) == 0 ? s.message : code + ": " + s.message);
     return o;
   }
   o.triangles = mesh.triangle_count();

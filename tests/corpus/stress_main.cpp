@@ -33,42 +33,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double distance_to_triangle(const double p[3], const double* a, const double* b, const double* c) {
-  // Ericson, Real-Time Collision Detection, 5.1.5, on plain arrays.
-  auto sub = [](const double* x, const double* y, double* out) {
-    for (int k = 0; k < 3; ++k) out[k] = x[k] - y[k];
-  };
-  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  double ab[3], ac[3], ap[3], bp[3], cp[3], q[3];
-  sub(b, a, ab);
-  sub(c, a, ac);
-  sub(p, a, ap);
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  auto at = [&](double s, double t) {
-    for (int k = 0; k < 3; ++k) q[k] = a[k] + s * ab[k] + t * ac[k];
-  };
-  sub(p, b, bp);
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  sub(p, c, cp);
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-  if (d1 <= 0 && d2 <= 0) at(0, 0);
-  else if (d3 >= 0 && d4 <= d3) at(1, 0);
-  else if (vc <= 0 && d1 >= 0 && d3 <= 0) at(d1 / (d1 - d3), 0);
-  else if (d6 >= 0 && d5 <= d6) at(0, 1);
-  else if (vb <= 0 && d2 >= 0 && d6 <= 0) at(0, d2 / (d2 - d6));
-  else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    at(1 - w, w);
-  } else {
-    const double denom = 1.0 / (va + vb + vc);
-    at(vb * denom, vc * denom);
-  }
-  double d[3];
-  sub(p, q, d);
-  return std::sqrt(dot(d, d));
-}
-
 // Both sides of the distance by brute force (small unions only); empty when within tau.
 std::string brute_force_distances(const std::vector<double>& xyzr, const Mesh& mesh, double tau) {
   const std::size_t n = xyzr.size() / 4, nt = mesh.triangle_count();
@@ -105,7 +69,7 @@ std::string brute_force_distances(const std::vector<double>& xyzr, const Mesh& m
       double best = HUGE_VAL;
       for (std::size_t t = 0; t < nt && best > tau; ++t) {
         const std::uint32_t* f = &mesh.triangles[3 * t];
-        best = std::min(best, distance_to_triangle(q, &mesh.positions[3 * f[0]], &mesh.positions[3 * f[1]],
+        best = std::min(best, test::point_triangle_distance(q, &mesh.positions[3 * f[0]], &mesh.positions[3 * f[1]],
                                                    &mesh.positions[3 * f[2]]));
       }
       if (best > tau) return "ball " + std::to_string(i) + "'s exposed point " + std::to_string(best) + " from the mesh";
@@ -241,7 +205,8 @@ int main(int argc, char** argv) {
       BuildStats stats;
       const Status s = build_mesh(context, BallsView::from_doubles(g.xyzr.data(), g.xyzr.size() / 4), o, mesh, &stats);
       std::string why;
-      if (!s.ok()) why = std::string("build: ") + status_code_name(s.code) + ": " + s.message;
+      const std::string code = status_code_name(s.code);
+      if (!s.ok()) why = "build: " + (s.message.rfind(code, 0) == 0 ? s.message : code + ": " + s.message);
       else {
         why = test::check_union_mesh(g.xyzr, mesh, stats, 0.0, false);
         // Within the tolerance both ways; the far side of a filled void or a merged cluster

@@ -169,6 +169,11 @@ double point_triangle_distance(V3 p, V3 a, V3 b, V3 c) {
 
 }  // namespace
 
+double point_triangle_distance(const double p[3], const double a[3], const double b[3], const double c[3]) {
+  return point_triangle_distance(V3{p[0], p[1], p[2]}, V3{a[0], a[1], a[2]}, V3{b[0], b[1], b[2]},
+                                 V3{c[0], c[1], c[2]});
+}
+
 std::vector<Sphere> spheres_of(const std::vector<double>& xyzr) {
   std::vector<Sphere> out;
   for (std::size_t i = 0; i + 3 < xyzr.size(); i += 4) out.push_back({xyzr[i], xyzr[i + 1], xyzr[i + 2], xyzr[i + 3]});

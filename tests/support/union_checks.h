@@ -27,6 +27,9 @@ double union_signed_distance(const std::vector<Sphere>& balls, const double p[3]
 // the ray from p in direction d stays inside the union.
 double union_exit_distance(const std::vector<Sphere>& balls, const double p[3], const double d[3]);
 
+// Distance from p to the triangle (a, b, c).
+double point_triangle_distance(const double p[3], const double a[3], const double b[3], const double c[3]);
+
 // Largest |union_signed_distance| over the mesh's vertices.
 double max_vertex_offset(const std::vector<Sphere>& balls, const Mesh& mesh);
 
