@@ -179,11 +179,6 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
                 " tunnels (smallest shell through " + ball_name(shells ? shell_ball[smallest] : kNone) + ")");
   }
 
-  // 5. Every exposed ball carries a triangle.
-  if (in.exposed) {
-    const std::uint32_t lost = exposed_ball_without_triangle(*in.exposed, TB);
-    if (lost != kNone) return fail(ball_name(lost) + " is exposed but has no triangle");
-  }
   return r;
 }
 

@@ -36,7 +36,6 @@ struct Planted {
     in.triangles = &mesh.triangles;
     in.triangle_ball = &mesh.triangle_ball;
     in.balls = &balls;
-    in.exposed = &exposed;
     in.topology = stats.topology;
     in.topology.voids -= stats.filled_voids;
     in.diagonal = stats.diagonal;

@@ -27,10 +27,6 @@ struct SelfCheckInput {
   const std::vector<std::uint32_t>* triangles = nullptr;
   const std::vector<std::uint32_t>* triangle_ball = nullptr;
   const std::vector<Ball>* balls = nullptr;
-  // Per ball: 1 when it must carry a triangle (the dual complex gives it an exposed patch);
-  // null: not checked (build_mesh checks it before its clean-up, which may collapse a patch
-  // smaller than the merge distance away).
-  const std::vector<std::uint8_t>* exposed = nullptr;
   Topology topology;  // the dual complex's Betti numbers
   double diagonal = 0;
 };
@@ -41,13 +37,15 @@ struct SelfCheckResult {
   std::uint32_t outer_shells = 0, inner_shells = 0, genus = 0;
 };
 
-// The first ball flagged in `exposed` that no triangle lies on, or kNone.
+// The first ball flagged in `exposed` that no triangle lies on, or kNone. build_mesh asks
+// it after the patch stage: the clean-up may then collapse a patch smaller than the merge
+// distance away.
 std::uint32_t exposed_ball_without_triangle(const std::vector<std::uint8_t>& exposed,
                                             const std::vector<std::uint32_t>& triangle_ball);
 
 // Checks that the mesh is closed, edge- and vertex-manifold and consistently oriented; that
 // its shells facing out and in and its genus equal the complex's components, voids and
-// tunnels; that every exposed ball carries a triangle (when `exposed` is given); and that no triangle is a sliver.
+// tunnels; and that no triangle is a sliver.
 // `hooks` may run the per-vertex work in parallel; the result does not depend on it.
 SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& hooks);
 
