@@ -17,6 +17,8 @@ void ViewerState::stop_worker() {
   worker_.join();
   cancel_ = false;
   done_ = false;
+  if (pending_.status.code == StatusCode::Cancelled) ++cancelled_rebuilds_;
+  pending_ = Result{};
 }
 
 bool ViewerState::fail(const std::string& message) {

@@ -34,6 +34,9 @@ class ViewerState {
   void start_rebuild();
   bool poll();  // true when a finished rebuild was taken in
   bool busy() const { return worker_.joinable(); }
+  // How many running rebuilds a newer request stopped, counted only when the library
+  // returned StatusCode::Cancelled for them (a build that ran to its end is not counted).
+  int cancelled_rebuilds() const { return cancelled_rebuilds_; }
   double progress() const { return progress_.load(); }  // of the running rebuild, 0..1
   bool export_glb(const std::string& path);
 
@@ -84,6 +87,7 @@ class ViewerState {
   std::string message_;
   bool error_ = false;
   int generation_ = 0;
+  int cancelled_rebuilds_ = 0;
 };
 
 }  // namespace ballmesh::viewer

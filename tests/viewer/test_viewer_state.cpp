@@ -67,7 +67,8 @@ TEST_CASE("a rebuild on the worker thread replaces a running one and gives the n
   state.build.relative_tolerance = 1e-4;  // slow: cancelled by the next request
   state.start_rebuild();
   state.build.mode = MeshMode::Paper;
-  state.start_rebuild();
+  state.start_rebuild();  // stops the first: its build must end Cancelled, not run to its end
+  CHECK(state.cancelled_rebuilds() == 1);
   CHECK(state.busy());
   const int before = state.generation();
   while (!state.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
