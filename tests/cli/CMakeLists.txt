@@ -3,45 +3,54 @@
 set(sample ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 
-add_test(NAME "cli convert writes a PLY and prints counts"
-  COMMAND ballmesh convert ${sample} ${out}/ubq.ply)
-set_tests_properties("cli convert writes a PLY and prints counts" PROPERTIES
-  PASS_REGULAR_EXPRESSION "balls: +1231 .*patches: +[0-9]+.*vertices: +[0-9]+.*triangles: +[0-9]+.*build time")
+# A CLI test that checks both what the commands print and how they end: ctest's
+# PASS_REGULAR_EXPRESSION alone ignores the exit code, so the script's last status is
+# printed as "exit=N" and must be `exit_code`. `regex` is matched against the whole output
+# (CMake regex; '.' spans lines). Scripts read back the files they write.
+function(ballmesh_cli_test name exit_code regex script)
+  add_test(NAME "${name}" COMMAND sh -c "${script}; echo \"exit=$?\"")
+  set_tests_properties("${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}.*exit=${exit_code}[^0-9]")
+endfunction()
+set(bm $<TARGET_FILE:ballmesh>)
+set(gltf_validator "${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm")
+# A PNG starts with the bytes 0x89 'P' 'N' 'G'.
+set(is_png "head -c 4 FILE | tail -c 3 | grep -q PNG")
 
-add_test(NAME "cli convert in paper mode writes an OBJ"
-  COMMAND ballmesh convert ${sample} ${out}/ubq.obj --paper)
-set_tests_properties("cli convert in paper mode writes an OBJ" PROPERTIES
-  PASS_REGULAR_EXPRESSION "mode: +paper")
+# The union of ubiquitin's 1231 atoms has 4 shells (3 voids) and 187 tunnels.
+set(ubq_topology "closed manifold, 4 shell\\(s\\), genus 187")
 
-add_test(NAME "cli convert takes an absolute tolerance"
-  COMMAND ballmesh convert ${sample} ${out}/ubq-tol.ply --tolerance 0.01 --ascii)
-set_tests_properties("cli convert takes an absolute tolerance" PROPERTIES
-  PASS_REGULAR_EXPRESSION "mode: +tolerance 0.01")
+ballmesh_cli_test("cli convert writes a PLY and prints counts" 0
+  "balls: +1231 .*patches: +[0-9]+.*vertices: +[0-9]+.*triangles: +[0-9]+.*build time.*mesh: +[0-9]+ vertices, [0-9]+ triangles, ${ubq_topology}.*result: +passed"
+  "rm -f ${out}/ubq.ply; ${bm} convert ${sample} ${out}/ubq.ply && ${bm} validate ${sample} ${out}/ubq.ply")
 
-add_test(NAME "cli convert reports a bad input line"
-  COMMAND ballmesh convert ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/bad.ply)
-set_tests_properties("cli convert reports a bad input line" PROPERTIES
-  PASS_REGULAR_EXPRESSION "ballmesh: error: .*bad.xyzr:3: expected a finite radius > 0")
+# A paper-mode mesh is inscribed in the union (chords of its spheres), so the validator's
+# distance and parity checks fail it by design: read back for its topology only.
+ballmesh_cli_test("cli convert in paper mode writes an OBJ" 5
+  "mode: +paper.*convert=0.*mesh: +[0-9]+ vertices, [0-9]+ triangles, ${ubq_topology}"
+  "rm -f ${out}/ubq.obj; ${bm} convert ${sample} ${out}/ubq.obj --paper; echo convert=$?; ${bm} validate ${sample} ${out}/ubq.obj")
+
+ballmesh_cli_test("cli convert takes an absolute tolerance" 0
+  "mode: +tolerance 0.01.*ascii-ok.*threshold 0.01\\).*result: +passed"
+  "rm -f ${out}/ubq-tol.ply; ${bm} convert ${sample} ${out}/ubq-tol.ply --tolerance 0.01 --ascii && head -2 ${out}/ubq-tol.ply | grep -q 'format ascii' && echo ascii-ok && ${bm} validate ${sample} ${out}/ubq-tol.ply --max-error 0.01")
+
+ballmesh_cli_test("cli convert reports a bad input line" 2
+  "ballmesh: error: .*bad.xyzr:3: expected a finite radius > 0"
+  "${bm} convert ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/bad.ply 2>&1")
 
 add_test(NAME "cli convert fails with exit code 2 on a missing file"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${out}/does-not-exist.xyzr ${out}/x.ply; test $? -eq 2")
 
-add_test(NAME "cli convert rejects an unknown output format"
-  COMMAND ballmesh convert ${sample} ${out}/x.stl)
-set_tests_properties("cli convert rejects an unknown output format" PROPERTIES
-  PASS_REGULAR_EXPRESSION "unknown output format")
+ballmesh_cli_test("cli convert rejects an unknown output format" 1 "unknown output format.*no-file"
+  "rm -f ${out}/x.stl; ${bm} convert ${sample} ${out}/x.stl 2>&1; code=$?; test ! -e ${out}/x.stl && echo no-file; (exit $code)")
 
 add_test(NAME "cli rejects an unknown option with exit code 1"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${sample} ${out}/x.ply --no-such-option; test $? -eq 1")
 
-add_test(NAME "cli convert help shows examples"
-  COMMAND ballmesh convert --help)
-set_tests_properties("cli convert help shows examples" PROPERTIES
-  PASS_REGULAR_EXPRESSION "Examples:.*ballmesh convert balls.xyzr mesh.glb")
+ballmesh_cli_test("cli convert help shows examples" 0 "Examples:.*ballmesh convert balls.xyzr mesh.glb"
+  "${bm} convert --help")
 
-add_test(NAME "minimal sample writes a GLB" COMMAND ballmesh_minimal ${out}/minimal.glb)
-set_tests_properties("minimal sample writes a GLB" PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ vertices, [0-9]+ triangles, 3 patches")
+ballmesh_cli_test("minimal sample writes a GLB" 0 "[0-9]+ vertices, [0-9]+ triangles, 3 patches.*errors 0 warnings 0"
+  "rm -f ${out}/minimal.glb; $<TARGET_FILE:ballmesh_minimal> ${out}/minimal.glb && ${gltf_validator} ${out}/minimal.glb")
 
 add_test(NAME "cli convert writes the same bytes twice"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-a.ply && $<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/det-b.ply && cmp ${out}/det-a.ply ${out}/det-b.ply")
@@ -57,81 +66,70 @@ add_test(NAME "cli convert exits 4 when the output cannot be written"
 foreach(variant "default" "--quantize" "--draco;--ball-attribute" "--normals;smooth" "--normals;none;--quantize")
   string(REPLACE ";" " " label "${variant}")
   string(MAKE_C_IDENTIFIER "${label}" id)
-  add_test(NAME "cli convert writes a valid GLB (${label})"
-    COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/cli-${id}.glb $<$<NOT:$<STREQUAL:${variant},default>>:${label}> && ${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm ${out}/cli-${id}.glb")
-  set_tests_properties("cli convert writes a valid GLB (${label})" PROPERTIES
-    PASS_REGULAR_EXPRESSION "errors 0 warnings 0")
+  ballmesh_cli_test("cli convert writes a valid GLB (${label})" 0 "errors 0 warnings 0"
+    "rm -f ${out}/cli-${id}.glb; ${bm} convert -q ${sample} ${out}/cli-${id}.glb $<$<NOT:$<STREQUAL:${variant},default>>:${label}> && ${gltf_validator} ${out}/cli-${id}.glb")
 endforeach()
 
-add_test(NAME "cli convert writes .gltf with its .bin"
-  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/cli.gltf && test -s ${out}/cli.bin && ${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm ${out}/cli.gltf")
-set_tests_properties("cli convert writes .gltf with its .bin" PROPERTIES PASS_REGULAR_EXPRESSION "errors 0 warnings 0")
+ballmesh_cli_test("cli convert writes .gltf with its .bin" 0 "errors 0 warnings 0.*result: +passed"
+  "rm -f ${out}/cli.gltf ${out}/cli.bin; ${bm} convert -q ${sample} ${out}/cli.gltf && test -s ${out}/cli.bin && ${gltf_validator} ${out}/cli.gltf && ${bm} validate ${sample} ${out}/cli.gltf")
 
-add_test(NAME "cli render writes a three-panel PNG"
-  COMMAND ballmesh render ${sample} ${out}/preview.png)
-set_tests_properties("cli render writes a three-panel PNG" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*preview.png \\(1510x400\\)")
+string(REPLACE FILE ${out}/preview.png png_check "${is_png}")
+ballmesh_cli_test("cli render writes a three-panel PNG" 0 "wrote .*preview.png \\(1510x400\\)"
+  "rm -f ${out}/preview.png; ${bm} render ${sample} ${out}/preview.png && ${png_check}")
 
 # End to end on real files from ../shared/data, checked with the validator.
 set(data ${PROJECT_SOURCE_DIR}/../shared/data)
-set(bm $<TARGET_FILE:ballmesh>)
 foreach(file sph/bunny-1500.sph molecules/apbs-fkbp-1d7h-dmso-complex.pqr ma/chuyiyao-dolphin250.ma sofa-sph/floor.sph molecules/apbs-1UBQ.pdb)
   string(MAKE_C_IDENTIFIER "${file}" id)
-  add_test(NAME "cli converts and validates ${file}"
-    COMMAND sh -c "${bm} convert ${data}/${file} ${out}/${id}.glb --validate --report ${out}/${id}.json && grep -q '\"passed\": true' ${out}/${id}.json && ${bm} validate ${data}/${file} ${out}/${id}.glb")
-  set_tests_properties("cli converts and validates ${file}" PROPERTIES PASS_REGULAR_EXPRESSION "result: +passed")
+  ballmesh_cli_test("cli converts and validates ${file}" 0 "result: +passed"
+    "rm -f ${out}/${id}.glb ${out}/${id}.json; ${bm} convert ${data}/${file} ${out}/${id}.glb --validate --report ${out}/${id}.json && grep -q '\"passed\": true' ${out}/${id}.json && ${bm} validate ${data}/${file} ${out}/${id}.glb")
 endforeach()
 
-add_test(NAME "cli validate reads OBJ, PLY and .gltf meshes"
-  COMMAND sh -c "for f in v.obj v.ply v.gltf; do ${bm} convert -q ${sample} ${out}/$f && ${bm} validate ${sample} ${out}/$f | grep -q 'result: *passed' || exit 1; done; echo all-valid")
-set_tests_properties("cli validate reads OBJ, PLY and .gltf meshes" PROPERTIES PASS_REGULAR_EXPRESSION "all-valid")
+ballmesh_cli_test("cli validate reads OBJ, PLY and .gltf meshes" 0 "all-valid"
+  "for f in v.obj v.ply v.gltf; do rm -f ${out}/$f; ${bm} convert -q ${sample} ${out}/$f && ${bm} validate ${sample} ${out}/$f | grep -q 'result: *passed' || exit 1; done; echo all-valid")
 
 add_test(NAME "cli validate fails with exit code 5 on the wrong mesh"
   COMMAND sh -c "${bm} convert -q ${data}/sph/bunny-1500.sph ${out}/bunny.glb && ${bm} validate ${sample} ${out}/bunny.glb; test $? -eq 5")
 
-add_test(NAME "cli validate reads a foreign mesh and reports its topology"
-  COMMAND ${bm} validate ${data}/ma/chuyiyao-dolphin250.ma ${data}/ma/chuyiyao-dolphin.off)
-set_tests_properties("cli validate reads a foreign mesh and reports its topology" PROPERTIES
-  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, 30196 triangles, closed manifold" WILL_FAIL FALSE)
+# The dolphin's own surface is not the union of its 250 medial balls: read, measured, failed.
+ballmesh_cli_test("cli validate reads a foreign mesh and reports its topology" 5
+  "mesh: +[0-9]+ vertices, 30196 triangles, closed manifold, 1 shell\\(s\\), genus 0.*result: +FAILED"
+  "${bm} validate ${data}/ma/chuyiyao-dolphin250.ma ${data}/ma/chuyiyao-dolphin.off")
 
 add_test(NAME "cli converts a folder, reports the broken file and exits with the failure count"
   COMMAND sh -c "rm -rf ${out}/batch-in ${out}/batch-out && mkdir -p ${out}/batch-in && cp ${data}/sph/cup.sph ${data}/sofa-sph/liver.sph ${out}/batch-in/ && cp ${CMAKE_CURRENT_SOURCE_DIR}/bad.xyzr ${out}/batch-in/broken.xyzr && ${bm} convert ${out}/batch-in ${out}/batch-out -j 2; code=$?; test -s ${out}/batch-out/cup.glb && test -s ${out}/batch-out/liver.glb && test ! -e ${out}/batch-out/broken.glb && test $code -eq 1 && echo batch-ok")
 set_tests_properties("cli converts a folder, reports the broken file and exits with the failure count" PROPERTIES
   PASS_REGULAR_EXPRESSION "2 converted, 1 failed.*batch-ok")
 
-add_test(NAME "cli info describes a ball file"
-  COMMAND ${bm} info ${data}/molecules/apbs-ubq.pqr)
-set_tests_properties("cli info describes a ball file" PROPERTIES
-  PASS_REGULAR_EXPRESSION "balls: +1231 .*union: +1 component\\(s\\), 3 void\\(s\\), 187 tunnel\\(s\\)")
+ballmesh_cli_test("cli info describes a ball file" 0
+  "balls: +1231 .*union: +1 component\\(s\\), 3 void\\(s\\), 187 tunnel\\(s\\)"
+  "${bm} info ${data}/molecules/apbs-ubq.pqr")
 
-add_test(NAME "cli info and convert speak JSON"
-  COMMAND sh -c "${bm} info --json ${sample} && ${bm} convert --json ${sample} ${out}/j.glb")
-set_tests_properties("cli info and convert speak JSON" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"tunnels\": 187.*\"triangles\": [0-9]+")
+# Each JSON document is parsed (Node's JSON.parse) and its numbers read back.
+set(json_read "${BALLMESH_NODE_EXECUTABLE} -e \"const j = JSON.parse(require('fs').readFileSync(process.argv[1], 'utf8')); console.log(process.argv[2] + '=' + j[process.argv[2]])\"")
+ballmesh_cli_test("cli info and convert speak JSON" 0 "tunnels=187.*triangles=[1-9][0-9]*"
+  "rm -f ${out}/j.glb; ${bm} info --json ${sample} > ${out}/info.json && ${json_read} ${out}/info.json tunnels && ${bm} convert --json ${sample} ${out}/j.glb > ${out}/convert.json && ${json_read} ${out}/convert.json triangles && test -s ${out}/j.glb")
 
-add_test(NAME "cli convert turns Z-up data to Y-up and scales it"
-  COMMAND sh -c "printf '0 0 5 1\\n' > ${out}/zup.xyzr && ${bm} convert -q --up z --scale 0.5 ${out}/zup.xyzr ${out}/zup.obj && awk '/^v / { n++; if ($3 < 1.99 || $3 > 3.01 || $2 < -0.51 || $2 > 0.51 || $4 < -0.51 || $4 > 0.51) bad++ } END { if (n > 0 && !bad) print \"up-ok\" }' ${out}/zup.obj")
-set_tests_properties("cli convert turns Z-up data to Y-up and scales it" PROPERTIES PASS_REGULAR_EXPRESSION "up-ok")
+ballmesh_cli_test("cli convert turns Z-up data to Y-up and scales it" 0 "up-ok"
+  "printf '0 0 5 1\\n' > ${out}/zup.xyzr && rm -f ${out}/zup.obj && ${bm} convert -q --up z --scale 0.5 ${out}/zup.xyzr ${out}/zup.obj && awk '/^v / { n++; if ($3 < 1.99 || $3 > 3.01 || $2 < -0.51 || $2 > 0.51 || $4 < -0.51 || $4 > 0.51) bad++ } END { if (n > 0 && !bad) print \"up-ok\"; else exit 1 }' ${out}/zup.obj")
 
-add_test(NAME "cli render draws a given mesh"
-  COMMAND sh -c "${bm} convert -q ${sample} ${out}/r.glb && ${bm} render ${sample} ${out}/r.glb ${out}/r.png")
-set_tests_properties("cli render draws a given mesh" PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*r.png \\(1510x400\\)")
+string(REPLACE FILE ${out}/r.png png_check "${is_png}")
+ballmesh_cli_test("cli render draws a given mesh" 0 "wrote .*r.png \\(1510x400\\)"
+  "rm -f ${out}/r.png; ${bm} convert -q ${sample} ${out}/r.glb && ${bm} render ${sample} ${out}/r.glb ${out}/r.png && ${png_check}")
 
-add_test(NAME "cli validate reads a Draco GLB"
-  COMMAND sh -c "${bm} convert -q ${sample} ${out}/draco.glb --draco && ${bm} validate ${sample} ${out}/draco.glb; echo code=$?")
-set_tests_properties("cli validate reads a Draco GLB" PROPERTIES
-  PASS_REGULAR_EXPRESSION "mesh: +[0-9]+ vertices, [0-9]+ triangles, closed manifold.*rays: +20000.*result: +passed.*code=0")
+ballmesh_cli_test("cli validate reads a Draco GLB" 0
+  "mesh: +[0-9]+ vertices, [0-9]+ triangles, ${ubq_topology}.*rays: +20000.*result: +passed"
+  "rm -f ${out}/draco.glb; ${bm} convert -q ${sample} ${out}/draco.glb --draco && ${bm} validate ${sample} ${out}/draco.glb")
 
 # --from-surface: a mesh from ../shared/data to its polar balls and their mesh.
 set(spot ${PROJECT_SOURCE_DIR}/../shared/data/meshes/spot.obj)
-add_test(NAME "cli convert --from-surface meshes the polar balls and measures the distance to the surface"
-  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${spot} ${out}/spot.glb --from-surface --validate --balls-out ${out}/spot.xyzr && $<TARGET_FILE:ballmesh> info ${out}/spot.xyzr")
-set_tests_properties("cli convert --from-surface meshes the polar balls and measures the distance to the surface" PROPERTIES
-  PASS_REGULAR_EXPRESSION "4000 samples, [0-9]+ inner polar balls \\(inside test: mesh\\).*validation: passed.*distance to the input surface: mesh to surface max [0-9.e-]+.*balls: +[0-9]+ ")
+ballmesh_cli_test("cli convert --from-surface meshes the polar balls and measures the distance to the surface" 0
+  "4000 samples, [0-9]+ inner polar balls \\(inside test: mesh\\).*validation: passed.*distance to the input surface: mesh to surface max [0-9.e-]+.*balls: +[0-9]+ .*result: +passed"
+  "rm -f ${out}/spot.glb ${out}/spot.xyzr; ${bm} convert ${spot} ${out}/spot.glb --from-surface --validate --balls-out ${out}/spot.xyzr && ${bm} info ${out}/spot.xyzr && ${bm} validate ${out}/spot.xyzr ${out}/spot.glb")
 add_test(NAME "cli convert --from-surface writes the same bytes twice"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-a.ply --from-surface --inside powercrust --samples 3000 && $<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-b.ply --from-surface --inside powercrust --samples 3000 && cmp ${out}/spot-a.ply ${out}/spot-b.ply")
 add_test(NAME "cli surface options without --from-surface are a usage error"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${sample} ${out}/x.ply --samples 100; test $? -eq 1")
-add_test(NAME "cli convert --from-surface names a bad point line"
-  COMMAND sh -c "rm -f ${out}/never.ply; printf '0 0 0\\n1 0 zero\\n' > ${out}/bad.xyz; $<TARGET_FILE:ballmesh> convert ${out}/bad.xyz ${out}/never.ply --from-surface 2>&1; test $? -eq 2 && test ! -e ${out}/never.ply && echo exit-2-no-output")
-set_tests_properties("cli convert --from-surface names a bad point line" PROPERTIES
-  PASS_REGULAR_EXPRESSION "bad.xyz:2: expected a finite number, got 'zero'.*exit-2-no-output")
+ballmesh_cli_test("cli convert --from-surface names a bad point line" 0
+  "bad.xyz:2: expected a finite number, got 'zero'.*exit-2-no-output"
+  "rm -f ${out}/never.ply; printf '0 0 0\\n1 0 zero\\n' > ${out}/bad.xyz; ${bm} convert ${out}/bad.xyz ${out}/never.ply --from-surface 2>&1; test $? -eq 2 && test ! -e ${out}/never.ply && echo exit-2-no-output")
