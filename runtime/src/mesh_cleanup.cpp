@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdio>
+#include <cstdlib>
 #include "detail/mesh_cleanup.h"
 
 #include "detail/mesh_self_check.h"
@@ -78,6 +80,7 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
                        const std::vector<std::uint32_t>& vertex_balls,
                        std::vector<std::vector<std::uint32_t>>& incident, std::vector<std::uint8_t>& dead,
                        std::vector<std::uint8_t>& merged_away) {
+  auto dbg_fail = [&](int why) { if (std::getenv("BM_DBG")) std::fprintf(stderr, "collapse_triangle %u fails at %d\n", t, why); return false; };
   std::uint32_t corner[3] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
   std::uint32_t keep = corner[0];
   for (const std::uint32_t c : corner)
@@ -116,19 +119,31 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
     const int k = l.v[0] == keep ? 0 : l.v[1] == keep ? 1 : 2;
     link.emplace_back(l.v[(k + 1) % 3], l.v[(k + 2) % 3]);
   }
-  if (link.size() < 3) return false;
+  if (link.size() < 3) {
+    if (std::getenv("BM_DBG")) {
+      for (const Local& l : around) {
+        std::fprintf(stderr, "  tri %u dies %d now:", l.tri, int(l.dies));
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t x = triangles[3 * l.tri + k];
+          std::fprintf(stderr, " %u(deg %zu, balls %u, %.9g %.9g %.9g)", x, incident[x].size(), ball_count(vertex_balls, x), positions[x].x, positions[x].y, positions[x].z);
+        }
+        std::fprintf(stderr, "\n");
+      }
+    }
+    return dbg_fail(1);
+  }
   std::sort(link.begin(), link.end());
   for (std::size_t k = 1; k < link.size(); ++k)
-    if (link[k].first == link[k - 1].first) return false;
+    if (link[k].first == link[k - 1].first) return dbg_fail(2);
   std::size_t steps = 0;
   std::uint32_t at = link[0].first;
   do {
     const auto it = std::lower_bound(link.begin(), link.end(), std::make_pair(at, std::uint32_t(0)));
-    if (it == link.end() || it->first != at) return false;
+    if (it == link.end() || it->first != at) return dbg_fail(3);
     at = it->second;
     ++steps;
   } while (at != link[0].first && steps <= link.size());
-  if (steps != link.size()) return false;
+  if (steps != link.size()) return dbg_fail(4);
   // Every neighbour keeps at least three neighbours: count them over its surviving triangles.
   for (const auto& e : link) {
     const std::uint32_t w = e.first;
@@ -144,7 +159,7 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
       }
     }
     std::sort(nb.begin(), nb.end());
-    if (std::unique(nb.begin(), nb.end()) - nb.begin() < 3) return false;
+    if (std::unique(nb.begin(), nb.end()) - nb.begin() < 3) return dbg_fail(5);
   }
   // No triangle turns over.
   for (const Local& l : around) {
@@ -152,7 +167,7 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
     const Vec3 before = glm::cross(positions[triangles[3 * l.tri + 1]] - positions[triangles[3 * l.tri]],
                                    positions[triangles[3 * l.tri + 2]] - positions[triangles[3 * l.tri]]);
     const Vec3 after = glm::cross(positions[l.v[1]] - positions[l.v[0]], positions[l.v[2]] - positions[l.v[0]]);
-    if (glm::dot(before, after) <= 0) return false;
+    if (glm::dot(before, after) <= 0) return dbg_fail(6);
   }
   for (const Local& l : around) {
     if (l.dies) {
@@ -238,6 +253,8 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (find(v) != v || shell[v].rmin == HUGE_VAL) continue;
     const Shell& s = shell[v];
+    if (std::getenv("BM_DBG") && s.sliver)
+      std::fprintf(stderr, "shell %u sliver volume %g extent %g fill %g rmin %g\n", v, s.volume, glm::length(s.hi - s.lo), fill.distance(s.rmin), s.rmin);
     if (s.volume < 0 && s.sliver && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
       drop[v] = 1;
       ++filled;

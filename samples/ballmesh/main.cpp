@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
   std::string vformat = "auto";
   bool vkeep = false;
   CLI::App* validate = app.add_subcommand("validate", "Check a mesh against the union of its balls");
-  validate->footer(std::string("MESH: .glb, .gltf, .obj, .ply or .off (not Draco-compressed).\n"
+  validate->footer(std::string("MESH: .glb or .gltf (plain, quantized or Draco-compressed), .obj, .ply or .off.\n"
                                "Fails (exit 5) on a deviation above --max-error, a one-sided ray, a parity or\n"
                                "inside/outside disagreement, a topology mismatch, or an open or non-manifold mesh.\n\n"
                                "Examples:\n  ballmesh validate balls.xyzr mesh.glb\n"
