@@ -71,6 +71,8 @@ void parse_obj(std::string_view text, const std::string& name, Mesh& out, std::v
         long long i;
         double d;
         if (!to_double(idx, d) || d != std::floor(d)) lines.fail("expected vertex indices in 'f'");
+        // Beyond any vertex count: rejected before the conversion, which would overflow.
+        if (std::fabs(d) > 4294967295.0) lines.fail("face index " + std::string(idx) + " out of range");
         i = (long long)d;
         const long long n = (long long)out.vertex_count();
         if (i < 0) i = n + i + 1;  // relative indices
@@ -240,6 +242,8 @@ void parse_ply(std::string_view bytes, const std::string& name, Mesh& out, std::
             const double v = read(p.type);
             if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index")) {
               if (v < 0) throw ParseFailure{name + ": a negative vertex index"};
+              if (v > 4294967295.0 || v != std::floor(v))
+                throw ParseFailure{name + ": vertex index " + std::to_string(v) + " is not a 32-bit index"};
               poly.push_back(std::uint32_t(v));
             }
           }
@@ -418,7 +422,8 @@ void parse_draco_gltf(std::string_view bytes, const std::string& name, Mesh& out
           split = split || ext.at("attributes").contains("NORMAL");
           const auto& view = doc.at("bufferViews").at(ext.at("bufferView").get<std::size_t>());
           const std::size_t offset = view.value("byteOffset", std::size_t(0)), length = view.at("byteLength").get<std::size_t>();
-          if (offset + length > bin.size()) throw ParseFailure{name + ": a Draco stream runs past its buffer"};
+          if (offset > bin.size() || length > bin.size() - offset)
+            throw ParseFailure{name + ": a Draco stream runs past its buffer"};
           draco::DecoderBuffer in;
           in.Init(bin.data() + offset, length);
           draco::Decoder decoder;
@@ -489,7 +494,7 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
         const std::size_t first_index = out.triangles.size();
         if (prim.indices >= 0) {
           for (const double i : accessor_values(model, prim.indices, name)) {
-            if (i >= double(n)) throw ParseFailure{name + ": an index out of range"};
+            if (!(i >= 0 && i < double(n)) || i != std::floor(i)) throw ParseFailure{name + ": an index out of range"};
             out.triangles.push_back(base_vertex + std::uint32_t(i));
           }
         } else {
@@ -521,13 +526,12 @@ std::string read_whole_file(const std::string& path, bool& ok) {
 
 }  // namespace
 
-Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept {
+Status import_surface_bytes(std::string_view bytes, const std::string& path, const std::string& extension,
+                            SurfaceInput& out) noexcept {
   out = {};
   try {
-    bool opened = false;
-    const std::string bytes = read_whole_file(path, opened);
-    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
-    const std::string ext = detail::lower_extension(path);
+    std::string ext = extension;
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     Mesh mesh;
     std::vector<double> normals;
     if (ext == "obj") parse_obj(bytes, path, mesh, &normals);
@@ -559,13 +563,26 @@ Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept 
   }
 }
 
-Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
-  out.clear();
+Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept {
+  out = {};
   try {
     bool opened = false;
     const std::string bytes = read_whole_file(path, opened);
     if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
-    const std::string ext = detail::lower_extension(path);
+    return import_surface_bytes(bytes, path, detail::lower_extension(path), out);
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    return {StatusCode::IoError, path + ": " + e.what()};
+  }
+}
+
+Status import_mesh_bytes(std::string_view bytes, const std::string& path, const std::string& extension,
+                         Mesh& out) noexcept {
+  out.clear();
+  try {
+    std::string ext = extension;
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext == "obj") parse_obj(bytes, path, out);
     else if (ext == "off") parse_off(bytes, path, out);
     else if (ext == "ply") parse_ply(bytes, path, out);
@@ -586,6 +603,20 @@ Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
   } catch (const std::exception& e) {
     out.clear();
     return {StatusCode::ParseError, path + ": " + e.what()};
+  }
+}
+
+Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
+  out.clear();
+  try {
+    bool opened = false;
+    const std::string bytes = read_whole_file(path, opened);
+    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
+    return import_mesh_bytes(bytes, path, detail::lower_extension(path), out);
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    return {StatusCode::IoError, path + ": " + e.what()};
   }
 }
 

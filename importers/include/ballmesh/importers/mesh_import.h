@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <ballmesh/mesh.h>
@@ -30,5 +31,13 @@ struct SurfaceInput {
 // .xyz/.pts/.txt ("x y z" or "x y z nx ny nz" per line). Normals are read only for point
 // sets: a mesh's faces say where outside is.
 [[nodiscard]] Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept;
+
+// The same from bytes in memory (an asset pipeline's buffer, a fuzzer's input): `extension`
+// (without the dot, any case) picks the format as the file name's would, and `name` is what
+// error messages call the input.
+[[nodiscard]] Status import_mesh_bytes(std::string_view bytes, const std::string& name,
+                                       const std::string& extension, Mesh& out) noexcept;
+[[nodiscard]] Status import_surface_bytes(std::string_view bytes, const std::string& name,
+                                          const std::string& extension, SurfaceInput& out) noexcept;
 
 }  // namespace ballmesh::importers

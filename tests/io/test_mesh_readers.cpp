@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mesh and surface readers (validation and --from-surface read them): every encoding of
+// one small mesh reads back as the same closed mesh, from a file and from memory, and input
+// the fuzzers found overflowing a conversion is an error naming the file and line.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/mesh.h>
+
+using namespace ballmesh;
+
+namespace {
+const std::string kMeshes = std::string(BALLMESH_TEST_DATA) + "/meshes/";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("every encoding of one mesh reads back as its 14 vertices and 24 triangles", "[importers][mesh]") {
+  for (const char* file : {"two-balls.glb", "two-balls-quantized.glb", "two-balls-draco.glb", "two-balls-embedded.gltf",
+                           "two-balls-ascii.ply", "two-balls-binary.ply", "two-balls.obj", "two-balls.off"}) {
+    INFO(file);
+    Mesh from_file;
+    REQUIRE(importers::import_mesh_file(kMeshes + file, from_file).ok());
+    CHECK(from_file.vertex_count() == 14);
+    CHECK(from_file.triangle_count() == 24);
+    // Closed: every directed edge has its opposite.
+    std::multiset<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (std::size_t t = 0; t < from_file.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) edges.emplace(from_file.triangles[3 * t + k], from_file.triangles[3 * t + (k + 1) % 3]);
+    for (const auto& e : edges) CHECK(edges.count({e.second, e.first}) == 1);
+
+    const std::string name(file);
+    Mesh from_memory;
+    REQUIRE(importers::import_mesh_bytes(slurp(kMeshes + file), name, name.substr(name.rfind('.') + 1), from_memory).ok());
+    CHECK(from_memory.positions == from_file.positions);
+    CHECK(from_memory.triangles == from_file.triangles);
+  }
+}
+
+TEST_CASE("a point set with normals reads as points and outward normals", "[importers][mesh]") {
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(kMeshes + "octahedron-normals.xyz", s).ok());
+  CHECK(s.positions.size() == 18);
+  CHECK(s.normals.size() == 18);
+  CHECK(s.triangles.empty());
+}
+
+TEST_CASE("face indices beyond 32 bits are a parse error and not an overflow", "[importers][mesh]") {
+  Mesh m;
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1704580000000000000000000000000000000\n";
+  Status s = importers::import_mesh_bytes(obj, "big.obj", "obj", m);
+  CHECK(s.code == StatusCode::ParseError);
+  CHECK(s.message.find("big.obj:4") != std::string::npos);
+  CHECK(m.triangle_count() == 0);
+
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 8370390000\n";
+  s = importers::import_mesh_bytes(ply, "big.ply", "PLY", m);
+  CHECK(s.code == StatusCode::ParseError);
+  CHECK(s.message.find("not a 32-bit index") != std::string::npos);
+
+  s = importers::import_mesh_bytes(obj, "x.stl", "stl", m);
+  CHECK(s.code == StatusCode::Unsupported);
+}
