@@ -12,6 +12,7 @@ add_executable(test_runtime
   runtime/test_build_blobs.cpp
   runtime/test_build_contract.cpp
   runtime/test_build_self_check.cpp
+  runtime/test_mesh_cleanup.cpp
   runtime/test_union_oracle.cpp
   runtime/test_mesh_topology.cpp)
 find_package(Threads REQUIRED)

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <cstdio>
-#include <cstdlib>
 #include "detail/mesh_cleanup.h"
 
 #include "detail/mesh_self_check.h"
@@ -74,13 +72,13 @@ Pieces boundary_pieces(const DualComplex& complex, const std::vector<Ball>& ball
 
 // Merges the three corners of triangle t into the one on the most spheres, when the result
 // is still a closed manifold around it: the merged vertex's triangles form one disk, every
-// neighbour keeps three neighbours, and no triangle turns over. Returns false (changing
-// nothing) otherwise.
+// neighbour keeps three neighbours, and no triangle turns over. A vertex whose triangles all
+// fold away with the merge (see "fin" below) goes too, when it is closer than `reach` to the
+// merged vertex. Returns false (changing nothing) otherwise.
 bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, const std::vector<Vec3>& positions,
                        const std::vector<std::uint32_t>& vertex_balls,
                        std::vector<std::vector<std::uint32_t>>& incident, std::vector<std::uint8_t>& dead,
-                       std::vector<std::uint8_t>& merged_away) {
-  auto dbg_fail = [&](int why) { if (std::getenv("BM_DBG")) std::fprintf(stderr, "collapse_triangle %u fails at %d\n", t, why); return false; };
+                       std::vector<std::uint8_t>& merged_away, double reach) {
   std::uint32_t corner[3] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
   std::uint32_t keep = corner[0];
   for (const std::uint32_t c : corner)
@@ -111,6 +109,38 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
       l.dies = corners >= 2;
       around.push_back(l);
     }
+  // A fin: two surviving triangles on the same three vertices, back to back. It appears when a
+  // vertex next to two corners (an arc point between two of the cluster's boundary vertices)
+  // has all its triangles around the cluster: after the merge they fold onto each other. The
+  // pair goes, and with it that vertex, when every one of its triangles is gone.
+  std::vector<std::uint32_t> orphans;
+  for (std::size_t i = 0; i < around.size(); ++i)
+    for (std::size_t j = i + 1; j < around.size(); ++j) {
+      Local& x = around[i];
+      Local& y = around[j];
+      if (x.dies || y.dies) continue;
+      const int k = y.v[0] == x.v[0] ? 0 : y.v[1] == x.v[0] ? 1 : y.v[2] == x.v[0] ? 2 : -1;
+      if (k < 0) continue;
+      const bool same = y.v[(k + 1) % 3] == x.v[1] && y.v[(k + 2) % 3] == x.v[2];
+      const bool opposite = y.v[(k + 1) % 3] == x.v[2] && y.v[(k + 2) % 3] == x.v[1];
+      if (same) return false;  // a doubled triangle: not a fin, leave it to the self-check
+      if (!opposite) continue;
+      x.dies = y.dies = true;
+      for (const std::uint32_t w : x.v) {
+        if (w == keep) continue;
+        bool all_die = true;
+        for (const std::uint32_t u : incident[w]) {
+          if (dead[u]) continue;
+          const Local* mine = nullptr;
+          for (const Local& l : around) mine = l.tri == u ? &l : mine;
+          all_die = all_die && mine && mine->dies;
+        }
+        if (!all_die) continue;
+        // Dropping it re-chords its arc: only next to the cluster, never a distant point.
+        if (glm::length(positions[w] - positions[keep]) >= reach) return false;
+        orphans.push_back(w);
+      }
+    }
   // One disk around the merged vertex: its link edges (a -> b for triangle (keep, a, b)) form a
   // single cycle through distinct vertices.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
@@ -119,31 +149,19 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
     const int k = l.v[0] == keep ? 0 : l.v[1] == keep ? 1 : 2;
     link.emplace_back(l.v[(k + 1) % 3], l.v[(k + 2) % 3]);
   }
-  if (link.size() < 3) {
-    if (std::getenv("BM_DBG")) {
-      for (const Local& l : around) {
-        std::fprintf(stderr, "  tri %u dies %d now:", l.tri, int(l.dies));
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t x = triangles[3 * l.tri + k];
-          std::fprintf(stderr, " %u(deg %zu, balls %u, %.9g %.9g %.9g)", x, incident[x].size(), ball_count(vertex_balls, x), positions[x].x, positions[x].y, positions[x].z);
-        }
-        std::fprintf(stderr, "\n");
-      }
-    }
-    return dbg_fail(1);
-  }
+  if (link.size() < 3) return false;
   std::sort(link.begin(), link.end());
   for (std::size_t k = 1; k < link.size(); ++k)
-    if (link[k].first == link[k - 1].first) return dbg_fail(2);
+    if (link[k].first == link[k - 1].first) return false;
   std::size_t steps = 0;
   std::uint32_t at = link[0].first;
   do {
     const auto it = std::lower_bound(link.begin(), link.end(), std::make_pair(at, std::uint32_t(0)));
-    if (it == link.end() || it->first != at) return dbg_fail(3);
+    if (it == link.end() || it->first != at) return false;
     at = it->second;
     ++steps;
   } while (at != link[0].first && steps <= link.size());
-  if (steps != link.size()) return dbg_fail(4);
+  if (steps != link.size()) return false;
   // Every neighbour keeps at least three neighbours: count them over its surviving triangles.
   for (const auto& e : link) {
     const std::uint32_t w = e.first;
@@ -159,7 +177,7 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
       }
     }
     std::sort(nb.begin(), nb.end());
-    if (std::unique(nb.begin(), nb.end()) - nb.begin() < 3) return dbg_fail(5);
+    if (std::unique(nb.begin(), nb.end()) - nb.begin() < 3) return false;
   }
   // No triangle turns over.
   for (const Local& l : around) {
@@ -167,7 +185,7 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
     const Vec3 before = glm::cross(positions[triangles[3 * l.tri + 1]] - positions[triangles[3 * l.tri]],
                                    positions[triangles[3 * l.tri + 2]] - positions[triangles[3 * l.tri]]);
     const Vec3 after = glm::cross(positions[l.v[1]] - positions[l.v[0]], positions[l.v[2]] - positions[l.v[0]]);
-    if (glm::dot(before, after) <= 0) return dbg_fail(6);
+    if (glm::dot(before, after) <= 0) return false;
   }
   for (const Local& l : around) {
     if (l.dies) {
@@ -183,6 +201,10 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
       incident[c].clear();
       merged_away[c] = 1;
     }
+  for (const std::uint32_t w : orphans) {
+    incident[w].clear();
+    merged_away[w] = 1;
+  }
   return true;
 }
 
@@ -253,8 +275,6 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (find(v) != v || shell[v].rmin == HUGE_VAL) continue;
     const Shell& s = shell[v];
-    if (std::getenv("BM_DBG") && s.sliver)
-      std::fprintf(stderr, "shell %u sliver volume %g extent %g fill %g rmin %g\n", v, s.volume, glm::length(s.hi - s.lo), fill.distance(s.rmin), s.rmin);
     if (s.volume < 0 && s.sliver && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
       drop[v] = 1;
       ++filled;
@@ -481,7 +501,8 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
                                        glm::length(positions[f[2]] - positions[f[1]]),
                                        glm::length(positions[f[0]] - positions[f[2]])});
       if (area >= kSliverMargin * sliver_area_bound(r, diagonal) || longest >= std::min(1e-2 * r, merge.cap)) continue;
-      if (collapse_triangle(t, triangles, positions, vertex_balls, incident, dead, merged_away))
+      if (collapse_triangle(t, triangles, positions, vertex_balls, incident, dead, merged_away,
+                            std::min(1e-2 * r, merge.cap)))
         stats.merged_vertices += 2;
     }
     if (stats.merged_vertices == merged_before) break;
