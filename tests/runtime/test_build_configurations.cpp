@@ -4,6 +4,7 @@
 // both ways and free of self-intersections.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <ballmesh/build.h>
@@ -206,4 +207,28 @@ TEST_CASE("a void of slivers is filled and counted, a larger one is kept", "[run
       CHECK(topo.total_genus == 0);
     }
   }
+}
+
+TEST_CASE("a ball not much bigger than the tolerance is within it over all of its exposed sphere", "[runtime][build][configurations]") {
+  // Stress seed 6229: four equal balls through cospherical points and a small ball at their
+  // centre (r = 0.056, 1.6 tau at 1e-2), exposed all round but for four tiny caps. Its patch
+  // was 24 faces between its loops whose planes pass near its centre: within the sagitta,
+  // the probes missed what they stood for, and a union point was 0.054 from the mesh.
+  const std::vector<double> xyzr = {
+      0.78933051259883713, 0.23959906402779646, 0.56528721053767095, 0.94456134928829449,
+      -0.9377903598214512, 0.30651257361568185, -0.16309286692386149, 0.94456134928829449,
+      0.95295407360068052, -0.035091418186183082, 0.30107661147546971, 0.94456134928829449,
+      0.62885963659402766, 0.75600114852682554, -0.18165302334106115, 0.94456134928829449,
+      0, 0, 0, 0.055738253530193529};
+  const Built b = build(xyzr, MeshMode::Tolerance, 1e-2);
+  INFO(b.status.message);
+  REQUIRE(b.status.ok());
+  REQUIRE(b.stats.tolerance_used > 0.9 * xyzr[19]);
+  const std::vector<test::Sphere> balls = test::spheres_of(xyzr);
+  // Exposed points sampled by area: some hundreds land on the small ball.
+  double worst = 0;
+  for (std::uint32_t seed = 1; seed <= 8; ++seed)
+    worst = std::max(worst, test::sampled_union_to_mesh(balls, b.mesh, 20000, seed));
+  CHECK(worst <= b.stats.tolerance_used);
+  CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, b.stats.tolerance_used, true) == "");
 }

@@ -153,6 +153,19 @@ LiftGap lift_gap(const Projection& proj, const Point2& a, const Point2& b, const
   return r;
 }
 
+// How far the part of the unit sphere a planar triangle can stand for reaches from the plane
+// through its lifted corners: the planar circumdisc lifts to the cap of that plane away from
+// the pole, and the lifted triangle lies in it. 1 + s d for the plane n.x = d (|n| = 1),
+// s = +1 when the pole is on the side n points to: over 1 when the cap holds the centre.
+double far_cap_height(const Vec3& pole, const Vec3& qa, const Vec3& qb, const Vec3& qc) {
+  const Vec3 n = glm::cross(qb - qa, qc - qa);
+  const double len = glm::length(n);
+  if (len <= 0) return 0;
+  const Vec3 u = n / len;
+  const double d = glm::dot(u, qa);
+  return 1.0 + (glm::dot(u, pole) > d ? d : -d);
+}
+
 // Chords of the loops that cross another chord or pass through another boundary point, by
 // exact predicates (only run when the triangulation refused the loops).
 void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
@@ -348,13 +361,21 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
         const bool sagitta_ok = unit_tol == HUGE_VAL || unit_sagitta(qa, qb, qc) <= unit_tol;
         if (sagitta_ok) {
           const LiftGap gap = lift_gap(proj, a, b, c, qa, qb, qc);
-          if (gap.gap <= std::min(unit_tol, kPaperLiftGap)) {
+          // A ball not much bigger than the tolerance (tau >= r/2) passes the sagitta with a
+          // plane close to its centre, and the probes can miss the far side of what such a
+          // face stands for: bound the whole of it by its cap. (Below that, the sagitta keeps
+          // faces small and the cap adds nothing.)
+          const bool cap_ok = unit_tol < kPaperLiftGap || far_cap_height(proj.pole, qa, qb, qc) <= unit_tol;
+          if (gap.gap <= std::min(unit_tol, kPaperLiftGap) && cap_ok) {
             for (int k = 0; k < 3; ++k) f->info().settled[k] = &*f->vertex(k);
             continue;
           }
-          // Split where the face strays most from the sphere it stands for.
-          inserts.push_back({gap.worst, std::sqrt(CGAL::squared_radius(a, b, c)), false, gap.worst});
-          continue;
+          // Split where the face strays most from the sphere it stands for; a face whose cap
+          // is too tall splits at its circumcentre, the top of the cap, below.
+          if (gap.gap > std::min(unit_tol, kPaperLiftGap)) {
+            inserts.push_back({gap.worst, std::sqrt(CGAL::squared_radius(a, b, c)), false, gap.worst});
+            continue;
+          }
         }
       }
       // The planar circumcentre when it falls inside the domain away from the
