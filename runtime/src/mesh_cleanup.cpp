@@ -238,6 +238,14 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
                               const MergeScale& fill, double diagonal) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
+  // Only a shell with a sliver is filled: most meshes have none, and need no shells.
+  bool any_sliver = false;
+  for (std::size_t t = 0; t < nt && !any_sliver; ++t) {
+    const std::uint32_t* f = &triangles[3 * t];
+    const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
+    any_sliver = area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal);
+  }
+  if (!any_sliver) return 0;
   std::vector<std::uint32_t> root(nv);
   for (std::uint32_t v = 0; v < nv; ++v) root[v] = v;
   auto find = [&](std::uint32_t x) {

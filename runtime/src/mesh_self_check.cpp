@@ -52,16 +52,34 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     return r;
   };
 
-  // 1. Every triangle: indices in range and distinct, not a sliver.
-  for (std::size_t t = 0; t < nt; ++t) {
+  // 1. Every triangle: indices in range and distinct, not a sliver. In parallel, each block
+  // noting its first bad triangle; the first of those is reported, whatever the threads.
+  constexpr std::size_t kGrain = 4096;
+  const std::size_t blocks = (nt + kGrain - 1) / kGrain;
+  std::vector<std::size_t> first_bad(blocks, nt);
+  parallel_for(hooks, blocks, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b)
+      for (std::size_t t = b * kGrain; t < std::min(nt, (b + 1) * kGrain); ++t) {
+        const std::uint32_t* f = &T[3 * t];
+        bool bad = f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2];
+        if (!bad) {
+          const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
+          bad = !(area >= sliver_area_bound(balls[TB[t]].r, in.diagonal));
+        }
+        if (bad) {
+          first_bad[b] = t;
+          break;
+        }
+      }
+  });
+  for (const std::size_t t : first_bad) {
+    if (t == nt) continue;
     const std::uint32_t* f = &T[3 * t];
     if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
       return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
     const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
-    const double bound = sliver_area_bound(balls[TB[t]].r, in.diagonal);
-    if (!(area >= bound))
-      return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area) + ", below " +
-                  number(bound) + ")");
+    return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area) + ", below " +
+                number(sliver_area_bound(balls[TB[t]].r, in.diagonal)) + ")");
   }
 
   // 2. Half-edges by their first vertex: for triangle (a, b, c), a -> b with c the link
@@ -79,7 +97,6 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       for (int k = 0; k < 3; ++k)
         out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3], t};
   }
-  constexpr std::size_t kGrain = 4096;
   parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
     for (std::size_t v = v0; v < v1; ++v)
       std::sort(out.begin() + start[v], out.begin() + start[v + 1],

@@ -524,14 +524,34 @@ std::string read_whole_file(const std::string& path, bool& ok) {
   return s.str();
 }
 
+std::string lowercase(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Reads the file at `path` whole and hands its bytes and extension to `from_bytes` (one of
+// the import_*_bytes below).
+template <typename Out, typename FromBytes>
+Status import_from_file(const std::string& path, Out& out, FromBytes from_bytes) noexcept {
+  try {
+    bool opened = false;
+    const std::string bytes = read_whole_file(path, opened);
+    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
+    return from_bytes(bytes, path, detail::lower_extension(path), out);
+  } catch (const std::bad_alloc&) {
+    return {StatusCode::OutOfMemory, path + ": out of memory"};
+  } catch (const std::exception& e) {
+    return {StatusCode::IoError, path + ": " + e.what()};
+  }
+}
+
 }  // namespace
 
 Status import_surface_bytes(std::string_view bytes, const std::string& path, const std::string& extension,
                             SurfaceInput& out) noexcept {
   out = {};
   try {
-    std::string ext = extension;
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowercase(extension);
     Mesh mesh;
     std::vector<double> normals;
     if (ext == "obj") parse_obj(bytes, path, mesh, &normals);
@@ -565,24 +585,14 @@ Status import_surface_bytes(std::string_view bytes, const std::string& path, con
 
 Status import_surface_file(const std::string& path, SurfaceInput& out) noexcept {
   out = {};
-  try {
-    bool opened = false;
-    const std::string bytes = read_whole_file(path, opened);
-    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
-    return import_surface_bytes(bytes, path, detail::lower_extension(path), out);
-  } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
-  } catch (const std::exception& e) {
-    return {StatusCode::IoError, path + ": " + e.what()};
-  }
+  return import_from_file(path, out, import_surface_bytes);
 }
 
 Status import_mesh_bytes(std::string_view bytes, const std::string& path, const std::string& extension,
                          Mesh& out) noexcept {
   out.clear();
   try {
-    std::string ext = extension;
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowercase(extension);
     if (ext == "obj") parse_obj(bytes, path, out);
     else if (ext == "off") parse_off(bytes, path, out);
     else if (ext == "ply") parse_ply(bytes, path, out);
@@ -608,16 +618,7 @@ Status import_mesh_bytes(std::string_view bytes, const std::string& path, const 
 
 Status import_mesh_file(const std::string& path, Mesh& out) noexcept {
   out.clear();
-  try {
-    bool opened = false;
-    const std::string bytes = read_whole_file(path, opened);
-    if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
-    return import_mesh_bytes(bytes, path, detail::lower_extension(path), out);
-  } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
-  } catch (const std::exception& e) {
-    return {StatusCode::IoError, path + ": " + e.what()};
-  }
+  return import_from_file(path, out, import_mesh_bytes);
 }
 
 }  // namespace ballmesh::importers
