@@ -134,17 +134,31 @@ struct LiftGap {
   double gap = 0;
   Point2 worst = Point2(0, 0);  // inside the triangle (pulled a tenth towards the centroid)
 };
+// Probes within `limit` of the flat point with their barycentric coordinates (an upper bound
+// on their distance to the flat triangle) skip the exact distance: the verdict against
+// `limit`, and the worst probe when one is over it, are those of the exact distances.
 LiftGap lift_gap(const Projection& proj, const Point2& a, const Point2& b, const Point2& c,
-                 const Vec3& qa, const Vec3& qb, const Vec3& qc) {
+                 const Vec3& qa, const Vec3& qb, const Vec3& qc, double limit) {
   const Point2 centroid = CGAL::centroid(a, b, c);
   const Vec3 nearest = closest_on_triangle(Vec3(0.0), Vec3(a.x(), a.y(), 0), Vec3(b.x(), b.y(), 0),
                                            Vec3(c.x(), c.y(), 0));
+  // Barycentric coordinates of `nearest` (on the triangle, so each in [0, 1]).
+  const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+  double wb = 0, wc = 0;
+  if (det != 0) {
+    wb = ((nearest.x - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (nearest.y - a.y())) / det;
+    wc = ((b.x() - a.x()) * (nearest.y - a.y()) - (nearest.x - a.x()) * (b.y() - a.y())) / det;
+  }
   const Point2 probes[5] = {centroid, CGAL::midpoint(a, b), CGAL::midpoint(b, c), CGAL::midpoint(c, a),
                             Point2(nearest.x, nearest.y)};
+  const Vec3 flat[5] = {(qa + qb + qc) / 3.0, 0.5 * (qa + qb), 0.5 * (qb + qc), 0.5 * (qc + qa),
+                        (1.0 - wb - wc) * qa + wb * qb + wc * qc};
   LiftGap r;
-  for (const Point2& p : probes) {
+  for (int k = 0; k < 5; ++k) {
+    const Point2& p = probes[k];
     const Vec3 q = proj.lift(p.x(), p.y());
-    const double gap = glm::length(q - closest_on_triangle(q, qa, qb, qc));
+    const double bound = glm::length(q - flat[k]);
+    const double gap = bound <= limit ? bound : glm::length(q - closest_on_triangle(q, qa, qb, qc));
     if (gap > r.gap) {
       r.gap = gap;
       r.worst = Point2(0.9 * p.x() + 0.1 * centroid.x(), 0.9 * p.y() + 0.1 * centroid.y());
@@ -360,7 +374,7 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
                    qc = proj.lift(c.x(), c.y());
         const bool sagitta_ok = unit_tol == HUGE_VAL || unit_sagitta(qa, qb, qc) <= unit_tol;
         if (sagitta_ok) {
-          const LiftGap gap = lift_gap(proj, a, b, c, qa, qb, qc);
+          const LiftGap gap = lift_gap(proj, a, b, c, qa, qb, qc, std::min(unit_tol, kPaperLiftGap));
           // A ball not much bigger than the tolerance (tau >= r/2) passes the sagitta with a
           // plane close to its centre, and the probes can miss the far side of what such a
           // face stands for: bound the whole of it by its cap. (Below that, the sagitta keeps
