@@ -13,8 +13,13 @@ namespace ballmesh::detail {
 namespace {
 
 // Rounds of finer arc sampling before a patch is given up on. Rounds touch only the arcs
-// whose chords crossed (near-tangent arcs need many), so they are cheap.
-constexpr int kMaxResampling = 24;
+// whose chords crossed and the patches on both sides of them, so they are cheap; but finer
+// arcs can make a neighbour's chords cross in turn, and on the coarse chords of paper mode
+// over interpolated medial axes such chains run for up to about a hundred rounds
+// (chuyiyao-test3: over 64). The work is bounded as well: all rounds together redo at most
+// kResamplingBudget times as many patches as the union has, plus a few thousand.
+constexpr int kMaxResampling = 256;
+constexpr std::size_t kResamplingBudget = 2, kResamplingSlack = 4096;
 // An arc of 65,536 segments has chords within about 1e-9 of its radius of the circle, the
 // contact rule's scale: arcs still crossing there will not come apart by sampling, and
 // giving up then bounds the time an unresolvable input takes.
@@ -211,6 +216,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   // is the same whatever the thread count.
   constexpr std::size_t kBlock = 1024, kGrain = 8;
   std::vector<PatchJob> jobs(std::min(kBlock, pending.size()));
+  std::size_t redone = 0;  // patches tessellated again, over all rounds
   for (int round = 0;; ++round) {
     failed.clear();
     refine.clear();
@@ -289,6 +295,12 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
         pending.push_back(k);
         if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k]); !st.ok()) return st;
       }
+    redone += pending.size();
+    if (redone > kResamplingBudget * s.loops.size() + kResamplingSlack)
+      return {StatusCode::Internal, "the arcs of ball " + std::to_string(s.loops[failed[0]].ball) +
+                                        " still cross after resampling (its budget of " +
+                                        std::to_string(kResamplingBudget * s.loops.size() + kResamplingSlack) +
+                                        " patches redone is spent)"};
   }
   if (stats.resampled_balls > 0) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
   for (const BallLoops& bl : s.loops) {
