@@ -58,7 +58,7 @@ Status write_file(const std::string& path, std::string_view bytes) noexcept {
   try {
     return detail::write_file_atomically(path, bytes);
   } catch (...) {
-    return {StatusCode::IoError, path + ": cannot write"};
+    return Status::failure(StatusCode::IoError, path, ": cannot write");
   }
 }
 

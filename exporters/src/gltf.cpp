@@ -459,11 +459,11 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
     }
     return Status::success();
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (const std::exception& e) {
-    return {StatusCode::Internal, path + ": " + e.what()};
+    return Status::failure(StatusCode::Internal, path, ": ", e.what());
   } catch (...) {
-    return {StatusCode::Internal, path + ": unexpected error"};
+    return Status::failure(StatusCode::Internal, path, ": unexpected error");
   }
 }
 

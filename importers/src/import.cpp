@@ -114,13 +114,21 @@ bool parse_format_name(std::string_view name, Format& out) noexcept {
   return false;
 }
 
+namespace {
+// Throws std::bad_alloc when memory runs out: import_balls reports that as such, not as an
+// unknown format.
+Format detect_or_throw(std::string_view name, std::string_view bytes) {
+  const Format ext = by_extension(name);
+  // Molecule files are told apart by extension first: their records look alike.
+  if (ext == Format::Pqr || ext == Format::Pdb) return ext;
+  const Format content = by_content(bytes);
+  return content != Format::Auto ? content : ext;
+}
+}  // namespace
+
 Format detect_format(std::string_view name, std::string_view bytes) noexcept {
   try {
-    const Format ext = by_extension(name);
-    // Molecule files are told apart by extension first: their records look alike.
-    if (ext == Format::Pqr || ext == Format::Pdb) return ext;
-    const Format content = by_content(bytes);
-    return content != Format::Auto ? content : ext;
+    return detect_or_throw(name, bytes);
   } catch (...) {
     return Format::Auto;
   }
@@ -133,7 +141,7 @@ Status import_balls(std::string_view bytes, const std::string& name, const Impor
     if (bytes.size() > options.max_bytes)
       return {StatusCode::ParseError, name + ": larger than the " + std::to_string(options.max_bytes) +
                                           "-byte limit"};
-    const Format format = options.format != Format::Auto ? options.format : detect_format(name, bytes);
+    const Format format = options.format != Format::Auto ? options.format : detect_or_throw(name, bytes);
     if (bytes.empty()) return {StatusCode::ParseError, name + ": the file is empty"};
     if (format == Format::Auto)
       return {StatusCode::ParseError,
@@ -162,16 +170,16 @@ Status import_balls(std::string_view bytes, const std::string& name, const Impor
     return Status::success();
   } catch (const detail::ParseFailure& f) {
     out.xyzr.clear();
-    return {StatusCode::ParseError, f.message};
+    return Status::failure(StatusCode::ParseError, f.message);
   } catch (const std::bad_alloc&) {
     out.xyzr.clear();
-    return {StatusCode::OutOfMemory, name + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, name, ": out of memory");
   } catch (const std::exception& e) {
     out.xyzr.clear();
-    return {StatusCode::ParseError, name + ": " + e.what()};
+    return Status::failure(StatusCode::ParseError, name, ": ", e.what());
   } catch (...) {
     out.xyzr.clear();
-    return {StatusCode::Internal, name + ": unexpected error while parsing"};
+    return Status::failure(StatusCode::Internal, name, ": unexpected error while parsing");
   }
 }
 
@@ -192,9 +200,9 @@ Status import_balls_file(const std::string& path, const ImportOptions& options, 
     if (!in) return {StatusCode::IoError, path + ": read error"};
     return import_balls(bytes, path, options, out, report);
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (...) {
-    return {StatusCode::IoError, path + ": cannot read"};
+    return Status::failure(StatusCode::IoError, path, ": cannot read");
   }
 }
 

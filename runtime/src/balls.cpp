@@ -49,7 +49,7 @@ Status validate_balls(const BallsView& view) noexcept {
     }
     return Status::success();
   } catch (...) {
-    return {StatusCode::OutOfMemory, "out of memory while validating balls"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory while validating balls");
   }
 }
 

@@ -191,13 +191,13 @@ Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& 
     return result;
   } catch (const std::bad_alloc&) {
     out.clear();
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     out.clear();
-    return {StatusCode::Internal, std::string("unexpected error: ") + e.what()};
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
   } catch (...) {
     out.clear();
-    return {StatusCode::Internal, "unexpected error"};
+    return Status::failure(StatusCode::Internal, "unexpected error");
   }
 }
 
@@ -217,9 +217,9 @@ Status union_topology(Context& context, const BallsView& balls, Topology& out,
     if (hidden_balls) *hidden_balls = complex.hidden_balls;
     return Status::success();
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (...) {
-    return {StatusCode::Internal, "unexpected error"};
+    return Status::failure(StatusCode::Internal, "unexpected error");
   }
 }
 

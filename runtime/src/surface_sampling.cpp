@@ -64,7 +64,7 @@ Status sample_surface(const Mesh& mesh, std::uint32_t count, std::uint64_t seed,
   } catch (const std::bad_alloc&) {
     out.positions.clear();
     out.triangle.clear();
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   }
 }
 

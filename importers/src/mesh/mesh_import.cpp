@@ -375,7 +375,7 @@ void parse_draco_gltf(std::string_view bytes, const std::string& name, Mesh& out
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(json_text.begin(), json_text.end());
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw ParseFailure{name + ": " + e.what()};
   }
   try {
@@ -539,9 +539,9 @@ Status import_from_file(const std::string& path, Out& out, FromBytes from_bytes)
     if (!opened) return {StatusCode::IoError, path + ": cannot open for reading"};
     return from_bytes(bytes, path, detail::lower_extension(path), out);
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (const std::exception& e) {
-    return {StatusCode::IoError, path + ": " + e.what()};
+    return Status::failure(StatusCode::IoError, path, ": ", e.what());
   }
 }
 
@@ -573,13 +573,13 @@ Status import_surface_bytes(std::string_view bytes, const std::string& path, con
     return Status::success();
   } catch (const ParseFailure& f) {
     out = {};
-    return {StatusCode::ParseError, f.message};
+    return Status::failure(StatusCode::ParseError, f.message);
   } catch (const std::bad_alloc&) {
     out = {};
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (const std::exception& e) {
     out = {};
-    return {StatusCode::ParseError, path + ": " + e.what()};
+    return Status::failure(StatusCode::ParseError, path, ": ", e.what());
   }
 }
 
@@ -606,13 +606,13 @@ Status import_mesh_bytes(std::string_view bytes, const std::string& path, const 
     return Status::success();
   } catch (const ParseFailure& f) {
     out.clear();
-    return {StatusCode::ParseError, f.message};
+    return Status::failure(StatusCode::ParseError, f.message);
   } catch (const std::bad_alloc&) {
     out.clear();
-    return {StatusCode::OutOfMemory, path + ": out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (const std::exception& e) {
     out.clear();
-    return {StatusCode::ParseError, path + ": " + e.what()};
+    return Status::failure(StatusCode::ParseError, path, ": ", e.what());
   }
 }
 

@@ -272,13 +272,13 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
     return Status::success();
   } catch (const Failure& f) {
     out.xyzr.clear();
-    return f.status;
+    return Status::failure(f.status.code, f.status.message);
   } catch (const std::bad_alloc&) {
     out.xyzr.clear();
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     out.xyzr.clear();
-    return {StatusCode::Internal, std::string("unexpected error: ") + e.what()};
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
   }
 }
 

@@ -26,6 +26,19 @@ struct Status {
 
   bool ok() const noexcept { return code == StatusCode::Ok; }
   static Status success() noexcept { return {}; }
+  // For catch handlers, which must not throw themselves: the code always, and the message
+  // (the parts appended: strings or C strings) when there is memory left to build it.
+  template <typename... Parts>
+  static Status failure(StatusCode code, const Parts&... parts) noexcept {
+    Status s;
+    s.code = code;
+    try {
+      (s.message.append(parts), ...);
+    } catch (...) {
+      s.message.clear();
+    }
+    return s;
+  }
 };
 
 // A short lower-case name for the code ("ok", "invalid argument", ...).

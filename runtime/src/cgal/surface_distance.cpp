@@ -92,10 +92,10 @@ Status surface_distance(Context& context, const Mesh& a, const Mesh& b, const Su
     return Status::success();
   } catch (const std::bad_alloc&) {
     report = {};
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     report = {};
-    return {StatusCode::Internal, std::string("unexpected error: ") + e.what()};
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
   }
 }
 

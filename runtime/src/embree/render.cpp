@@ -156,9 +156,9 @@ Status render_preview(Context& context, const BallsView& view, const Mesh* mesh,
     text(out, 8, 8, "balls", Vec3(0.1));
     return Status::success();
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (...) {
-    return {StatusCode::Internal, "unexpected error while rendering"};
+    return Status::failure(StatusCode::Internal, "unexpected error while rendering");
   }
 }
 

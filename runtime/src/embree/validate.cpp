@@ -426,11 +426,11 @@ Status validate_mesh(Context& context, const BallsView& balls, const Mesh& mesh,
     detail::Progress progress(context.hooks());
     return validate(balls, mesh, options, report, progress);
   } catch (const std::bad_alloc&) {
-    return {StatusCode::OutOfMemory, "out of memory"};
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
   } catch (const std::exception& e) {
-    return {StatusCode::Internal, std::string("unexpected error: ") + e.what()};
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
   } catch (...) {
-    return {StatusCode::Internal, "unexpected error"};
+    return Status::failure(StatusCode::Internal, "unexpected error");
   }
 }
 
