@@ -58,6 +58,12 @@ target_compile_definitions(test_gltf PRIVATE
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)
 
+# Fault injection: this binary's operator new fails on demand (no other test shares it).
+add_executable(test_fault_injection main.cpp runtime/test_fault_injection.cpp)
+target_link_libraries(test_fault_injection PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
+  Catch2::Catch2 Threads::Threads)
+catch_discover_tests(test_fault_injection PROPERTIES TIMEOUT 600)
+
 # find_package(ballmesh) from an installed tree, and ballmesh_add_asset() in a user project.
 add_test(NAME "installed ballmesh works with find_package and ballmesh_add_asset"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <iterator>
 #include <utility>
 
@@ -50,7 +51,20 @@ bool compute_poles(const std::vector<double>& points, DelaunayPoles& out) {
   // The Delaunay triangulation is unique (CGAL's symbolic perturbation settles cospherical
   // points), so the random order of its spatial sort does not change it; everything taken
   // from it below is ordered by sample indices, never by storage order.
-  Dt dt(input.begin(), input.end());
+  // As in the runtime's dual complex (runtime/src/cgal/dual_complex.cpp): CGAL 5.5 leaves a
+  // per-thread insertion table filled when an insertion throws (out of memory), so this
+  // thread's later triangulations are refused rather than trusted.
+  static thread_local bool insertion_interrupted = false;
+  if (insertion_interrupted)
+    throw std::runtime_error("an earlier out-of-memory inside CGAL's triangulation on this thread left CGAL 5.5's "
+                             "per-thread insertion table inconsistent; call from another thread");
+  Dt dt;
+  try {
+    dt.insert(input.begin(), input.end());
+  } catch (...) {
+    insertion_interrupted = true;
+    throw;
+  }
   if (dt.dimension() < 3) return false;
 
   std::vector<std::pair<std::array<std::uint32_t, 4>, Dt::Cell_handle>> order;

@@ -26,6 +26,14 @@
 namespace ballmesh::detail {
 namespace {
 
+// CGAL 5.5's Triangulation_data_structure_3::_insert_in_small_hole fills a per-thread table
+// (a function-local static thread_local) and empties it only when the insertion completes.
+// An exception in between (out of memory in create_cell, found by
+// tests/runtime/test_fault_injection.cpp) leaves it filled: later insertions on the thread
+// then fail CGAL assertions or could link cells wrongly. Such a thread's later builds are
+// refused, loudly, instead of trusting the table.
+thread_local bool t_insertion_interrupted = false;
+
 using namespace cgal;
 
 // Sorts vertices by (balls, apex) and arcs by (i, j, start), with i < j on every arc, so the
@@ -96,9 +104,18 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
                         kPhantom + k);
 
   if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+  if (t_insertion_interrupted)
+    return {StatusCode::Internal,
+            "an earlier out-of-memory inside CGAL's triangulation on this thread left CGAL 5.5's per-thread "
+            "insertion table inconsistent; build from another thread"};
   const auto t_insert = std::chrono::steady_clock::now();
   Rt rt;
-  rt.insert(points.begin(), points.end());
+  try {
+    rt.insert(points.begin(), points.end());
+  } catch (...) {
+    t_insertion_interrupted = true;
+    throw;
+  }
   out.seconds_triangulation =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_insert).count();
   std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// "No exception crosses the API", by fault injection: this test binary replaces the global
+// operator new with one that throws std::bad_alloc at the Nth allocation after it is armed.
+// Each public call runs once to count its allocations, then again with the failure placed
+// at spread points of that count. A noexcept API that let the exception out would end the
+// process (std::terminate); each call must instead return OutOfMemory (or succeed, when
+// the failure was on a path it recovers from, with a result that checks out).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <thread>
+
+#include <ballmesh/build.h>
+#include <ballmesh/exporters/gltf.h>
+#include <ballmesh/importers/import.h>
+#include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/mesh_topology.h>
+#include <ballmesh/validate.h>
+
+#include "configurations.h"
+#include "temp_dir.h"
+
+namespace {
+// Allocations left before the one that fails; negative: disarmed (or already failed).
+std::atomic<long> g_countdown{-1};
+
+void* allocate(std::size_t n) {
+  if (g_countdown.load(std::memory_order_relaxed) >= 0 && g_countdown.fetch_sub(1) == 0) throw std::bad_alloc();
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* allocate_aligned(std::size_t n, std::align_val_t a) {
+  if (g_countdown.load(std::memory_order_relaxed) >= 0 && g_countdown.fetch_sub(1) == 0) throw std::bad_alloc();
+  const std::size_t align = std::max(sizeof(void*), std::size_t(a));
+  void* p = nullptr;
+  if (posix_memalign(&p, align, n ? n : 1) == 0) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return allocate(n); }
+void* operator new[](std::size_t n) { return allocate(n); }
+void* operator new(std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace ballmesh;
+
+namespace {
+
+// Runs `call` on a thread of its own with allocations counted from `countdown`, and returns
+// its status; `consumed` gets how many allocations it made. (A fresh thread each time: CGAL
+// keeps per-thread state that an interrupted insertion leaves behind, tested below.)
+template <typename Call>
+Status on_new_thread(Call call, long countdown, long* consumed = nullptr) {
+  Status s;
+  std::thread worker([&] {
+    g_countdown = countdown;
+    s = call();
+    const long left = g_countdown.exchange(-1);
+    if (consumed) *consumed = countdown - left;
+  });
+  worker.join();
+  return s;
+}
+
+// Runs `call` unarmed to count its allocations, then with the failure at `points` places
+// spread over them, each checked by `check(status)`.
+template <typename Call, typename Check>
+long inject(const char* what, Call call, Check check, int points = 150) {
+  // Once first: what a process allocates only once (locales, lazily built tables) is not
+  // part of the count.
+  REQUIRE(on_new_thread(call, -1).ok());
+  long total = 0;
+  REQUIRE(on_new_thread(call, LONG_MAX / 2, &total).ok());
+  REQUIRE(total > 0);
+  for (int k = 0; k < points; ++k) {
+    const long at = (total * k) / points + (k % 7);  // spread, not only round positions
+    if (at >= total) continue;
+    long consumed = 0;
+    const Status s = on_new_thread(call, at, &consumed);
+    INFO(what << ": allocation " << at << " of " << total << " failed -> " << s.message);
+    CHECK(consumed == at + 1);  // the failure happened, in this call
+    check(s);
+  }
+  return total;
+}
+
+std::vector<double> sample_balls() {
+  for (const test::Configuration& c : test::core_configurations())
+    if (c.name == "hollow shell of balls") return c.xyzr;
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("build_mesh returns OutOfMemory, never throws, when any allocation fails", "[runtime][faults]") {
+  const std::vector<double> xyzr = sample_balls();
+  REQUIRE(!xyzr.empty());
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    BuildOptions options;
+    options.mode = mode;
+    Mesh mesh;
+    inject("build_mesh", [&] {
+      Context context;
+      return build_mesh(context, balls, options, mesh);
+    }, [&](const Status& s) {
+      if (s.ok()) CHECK(analyze_mesh_topology(mesh).closed_manifold());
+      else CHECK((s.code == StatusCode::OutOfMemory && mesh.triangle_count() == 0));
+    });
+    Topology topology;
+    inject("union_topology", [&] {
+      Context context;
+      return union_topology(context, balls, topology);
+    }, [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
+  }
+}
+
+TEST_CASE("validate_mesh, the importers and the glTF writer return OutOfMemory when any allocation fails", "[runtime][faults]") {
+  const std::vector<double> xyzr = sample_balls();
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Mesh mesh;
+  {
+    Context context;
+    REQUIRE(build_mesh(context, balls, {}, mesh).ok());
+  }
+  ValidationOptions vo;
+  vo.rays = vo.parity_lines = vo.inside_points = vo.surface_samples = 500;
+  ValidationReport report;
+  inject("validate_mesh", [&] {
+    Context context;
+    return validate_mesh(context, balls, mesh, vo, report);
+  }, [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); }, 80);
+
+  std::string text;
+  for (std::size_t i = 0; i < xyzr.size(); i += 4)
+    text += std::to_string(xyzr[i]) + " " + std::to_string(xyzr[i + 1]) + " " + std::to_string(xyzr[i + 2]) + " " +
+            std::to_string(xyzr[i + 3]) + "\n";
+  Balls read;
+  inject("import_balls", [&] { return importers::import_balls(text, "balls.xyzr", {}, read); },
+         [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
+
+  const std::string dir = test::TempDirs::make("faults");
+  REQUIRE(!dir.empty());
+  const std::string path = dir + "/mesh.glb";
+  exporters::GltfOptions go;
+  go.binary = true;
+  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Draco}) {
+    go.encoding = e;
+    inject("write_gltf", [&] { return exporters::write_gltf(path, mesh, balls, go); },
+           [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); }, 80);
+  }
+  // The file written last must still be a whole GLB that reads back.
+  Mesh back;
+  CHECK(importers::import_mesh_file(path, back).ok());
+  inject("import_mesh_file", [&] { return importers::import_mesh_file(path, back); },
+         [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
+}
+
+TEST_CASE("after an out-of-memory inside CGAL's triangulation a thread's later builds fail loudly, others build", "[runtime][faults]") {
+  // CGAL 5.5 leaves a per-thread insertion table filled when an insertion throws; a later
+  // insertion on that thread failed a CGAL assertion ("unexpected error") or could link cells
+  // wrongly. The library refuses such a thread's triangulations with a message saying why.
+  // Every allocation of union_topology (the triangulation without the patches) fails once,
+  // each on a thread of its own that then asks again.
+  const std::vector<double> xyzr = sample_balls();
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Topology topology;
+  auto topo = [&] {
+    Context context;
+    return union_topology(context, balls, topology);
+  };
+  REQUIRE(on_new_thread(topo, -1).ok());
+  long total = 0;
+  REQUIRE(on_new_thread(topo, LONG_MAX / 2, &total).ok());
+  int refused = 0;
+  for (long at = 0; at < total; ++at) {
+    Status first, second;
+    Mesh mesh;
+    std::thread worker([&] {
+      g_countdown = at;
+      first = topo();
+      g_countdown = -1;
+      Context context;
+      second = build_mesh(context, balls, {}, mesh);
+    });
+    worker.join();
+    INFO("allocation " << at << " failed -> " << first.message << "; then -> " << second.message);
+    // (A failure in a per-thread lazy initialisation that recovers leaves the call whole.)
+    CHECK((first.ok() || first.code == StatusCode::OutOfMemory));
+    if (second.ok()) {
+      CHECK(analyze_mesh_topology(mesh).closed_manifold());
+    } else {
+      CHECK(second.code == StatusCode::Internal);
+      CHECK(second.message.find("another thread") != std::string::npos);
+      ++refused;
+    }
+  }
+  CHECK(refused > 0);  // some failures did land inside an insertion
+  Mesh fresh;
+  CHECK(on_new_thread([&] {
+    Context context;
+    return build_mesh(context, balls, {}, fresh);
+  }, -1).ok());
+}
