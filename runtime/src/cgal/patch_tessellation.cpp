@@ -385,7 +385,7 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
             continue;
           }
           // Split where the face strays most from the sphere it stands for; a face whose cap
-          // is too tall splits at its circumcentre, the top of the cap, below.
+          // is too tall splits below, at its planar circumcentre or else its centroid.
           if (gap.gap > std::min(unit_tol, kPaperLiftGap)) {
             inserts.push_back({gap.worst, std::sqrt(CGAL::squared_radius(a, b, c)), false, gap.worst});
             continue;
