@@ -238,14 +238,14 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
                               const MergeScale& fill, double diagonal) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
-  // Only a shell with a sliver is filled: most meshes have none, and need no shells.
-  bool any_sliver = false;
-  for (std::size_t t = 0; t < nt && !any_sliver; ++t) {
+  // Only a shell with a sliver is filled: most shells have none and need no sums.
+  std::vector<std::uint32_t> slivers;
+  for (std::uint32_t t = 0; t < nt; ++t) {
     const std::uint32_t* f = &triangles[3 * t];
     const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
-    any_sliver = area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal);
+    if (area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal)) slivers.push_back(t);
   }
-  if (!any_sliver) return 0;
+  if (slivers.empty()) return 0;
   std::vector<std::uint32_t> root(nv);
   for (std::uint32_t v = 0; v < nv; ++v) root[v] = v;
   auto find = [&](std::uint32_t x) {
@@ -258,21 +258,28 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
       if (x != y) root[std::max(x, y)] = std::min(x, y);
     }
   struct Shell {
+    std::uint32_t root;
     double volume = 0, rmin = HUGE_VAL;
-    bool sliver = false;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
-  std::vector<Shell> shell(nv);
+  std::vector<std::uint32_t> slot(nv, kNone);  // a shell with a sliver, by its root vertex
+  std::vector<Shell> shells;
+  for (const std::uint32_t t : slivers) {
+    const std::uint32_t sh = find(triangles[3 * t]);
+    if (slot[sh] == kNone) {
+      slot[sh] = std::uint32_t(shells.size());
+      shells.push_back(Shell{sh});
+    }
+  }
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* f = &triangles[3 * t];
     const std::uint32_t sh = find(f[0]);
-    Shell& s = shell[sh];
+    if (slot[sh] == kNone) continue;
+    Shell& s = shells[slot[sh]];
     // From a vertex of the shell: a tiny void far from the origin keeps its volume's sign.
     const Vec3& o = positions[sh];
     s.volume += glm::dot(positions[f[0]] - o, glm::cross(positions[f[1]] - o, positions[f[2]] - o)) / 6.0;
     s.rmin = std::min(s.rmin, balls[triangle_ball[t]].r);
-    const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
-    s.sliver = s.sliver || area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal);
     for (int k = 0; k < 3; ++k) {
       s.lo = glm::min(s.lo, positions[f[k]]);
       s.hi = glm::max(s.hi, positions[f[k]]);
@@ -280,14 +287,11 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   }
   std::vector<std::uint8_t> drop(nv, 0);
   std::uint32_t filled = 0;
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (find(v) != v || shell[v].rmin == HUGE_VAL) continue;
-    const Shell& s = shell[v];
-    if (s.volume < 0 && s.sliver && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
-      drop[v] = 1;
+  for (const Shell& s : shells)
+    if (s.volume < 0 && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
+      drop[s.root] = 1;
       ++filled;
     }
-  }
   if (filled == 0) return 0;
   std::size_t w = 0;
   for (std::size_t t = 0; t < nt; ++t) {

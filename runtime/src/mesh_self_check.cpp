@@ -97,10 +97,15 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       for (int k = 0; k < 3; ++k)
         out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3], t};
   }
+  // A vertex has a handful of half-edges: insertion sort beats std::sort's set-up there.
   parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
     for (std::size_t v = v0; v < v1; ++v)
-      std::sort(out.begin() + start[v], out.begin() + start[v + 1],
-                [](const Out& x, const Out& y) { return x.to < y.to; });
+      for (std::uint32_t k = start[v] + 1; k < start[v + 1]; ++k) {
+        const Out x = out[k];
+        std::uint32_t j = k;
+        for (; j > start[v] && out[j - 1].to > x.to; --j) out[j] = out[j - 1];
+        out[j] = x;
+      }
   });
   // 3. Around every vertex: each edge once each way, and the link one cycle.
   std::vector<std::uint8_t> fault(nv, kFine);
