@@ -242,7 +242,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   std::vector<std::uint32_t> slivers;
   for (std::uint32_t t = 0; t < nt; ++t) {
     const std::uint32_t* f = &triangles[3 * t];
-    const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
+    const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
     if (area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal)) slivers.push_back(t);
   }
   if (slivers.empty()) return 0;
@@ -426,8 +426,7 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
         if (l2[k] < min2)
           candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), kNone});
       }
-      const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]],
-                                                        positions[f[2]] - positions[f[0]]));
+      const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
       // Only edges below a hundredth of the radius (and the merge cap): a flat "cap" of three
       // nearly collinear far-apart points is left for the self-check to report.
       const double max_edge = std::min(1e-2 * r, merge.cap);
@@ -508,7 +507,7 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
       if (dead[t]) continue;
       const std::uint32_t* f = &triangles[3 * t];
       const double r = balls[triangle_ball[t]].r;
-      const double area = 0.5 * glm::length(glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]));
+      const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
       const double longest = std::max({glm::length(positions[f[1]] - positions[f[0]]),
                                        glm::length(positions[f[2]] - positions[f[1]]),
                                        glm::length(positions[f[0]] - positions[f[2]])});

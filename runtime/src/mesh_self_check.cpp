@@ -56,17 +56,16 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
   // noting its first bad triangle; the first of those is reported, whatever the threads.
   constexpr std::size_t kGrain = 4096;
   const std::size_t blocks = (nt + kGrain - 1) / kGrain;
+  auto repeats_vertex = [&](const std::uint32_t* f) {
+    return f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2];
+  };
+  auto area = [&](const std::uint32_t* f) { return triangle_area(P[f[0]], P[f[1]], P[f[2]]); };
   std::vector<std::size_t> first_bad(blocks, nt);
   parallel_for(hooks, blocks, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b)
       for (std::size_t t = b * kGrain; t < std::min(nt, (b + 1) * kGrain); ++t) {
         const std::uint32_t* f = &T[3 * t];
-        bool bad = f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2];
-        if (!bad) {
-          const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
-          bad = !(area >= sliver_area_bound(balls[TB[t]].r, in.diagonal));
-        }
-        if (bad) {
+        if (repeats_vertex(f) || !(area(f) >= sliver_area_bound(balls[TB[t]].r, in.diagonal))) {
           first_bad[b] = t;
           break;
         }
@@ -75,10 +74,8 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
   for (const std::size_t t : first_bad) {
     if (t == nt) continue;
     const std::uint32_t* f = &T[3 * t];
-    if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-      return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
-    const double area = 0.5 * glm::length(glm::cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
-    return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area) + ", below " +
+    if (repeats_vertex(f)) return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
+    return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area(f)) + ", below " +
                 number(sliver_area_bound(balls[TB[t]].r, in.diagonal)) + ")");
   }
 
@@ -97,15 +94,10 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       for (int k = 0; k < 3; ++k)
         out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3], t};
   }
-  // A vertex has a handful of half-edges: insertion sort beats std::sort's set-up there.
   parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
     for (std::size_t v = v0; v < v1; ++v)
-      for (std::uint32_t k = start[v] + 1; k < start[v + 1]; ++k) {
-        const Out x = out[k];
-        std::uint32_t j = k;
-        for (; j > start[v] && out[j - 1].to > x.to; --j) out[j] = out[j - 1];
-        out[j] = x;
-      }
+      std::sort(out.begin() + start[v], out.begin() + start[v + 1],
+                [](const Out& x, const Out& y) { return x.to < y.to; });
   });
   // 3. Around every vertex: each edge once each way, and the link one cycle.
   std::vector<std::uint8_t> fault(nv, kFine);

@@ -15,8 +15,8 @@ namespace {
 // Rounds of finer arc sampling before a patch is given up on. Rounds touch only the arcs
 // whose chords crossed and the patches on both sides of them, so they are cheap; but finer
 // arcs can make a neighbour's chords cross in turn, and on the coarse chords of paper mode
-// over interpolated medial axes such chains run for up to about a hundred rounds
-// (chuyiyao-test3: over 64). The work is bounded as well: all rounds together redo at most
+// over interpolated medial axes such chains ran longer than 64 rounds (chuyiyao-test3
+// failed at 64 and built at 200). The work is bounded as well: all rounds together redo at most
 // kResamplingBudget times as many patches as the union has, plus a few thousand.
 constexpr int kMaxResampling = 256;
 constexpr std::size_t kResamplingBudget = 2, kResamplingSlack = 4096;

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <iterator>
+#include <stdexcept>
 #include <utility>
 
 namespace ballmesh::importers::polar {

@@ -19,6 +19,10 @@ struct Ball {
 
 inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
+inline double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * glm::length(glm::cross(b - a, c - a));
+}
+
 // The point of triangle (a, b, c) nearest to p.
 inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   // Ericson, Real-Time Collision Detection, 5.1.5.
