@@ -211,26 +211,47 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
 }  // namespace
 
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
-                                const MergeScale& merge, std::vector<std::uint8_t>* tiny_vertex) {
-  Pieces pieces = boundary_pieces(complex, balls, merge);
+                                const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex) {
   const std::size_t nv = complex.vertices.size();
-  std::vector<std::uint8_t> seen(nv, 0);
-  std::uint32_t tiny = 0;
+  std::vector<std::uint32_t> web(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) web[v] = v;
+  auto find = [&](std::uint32_t x) {
+    while (web[x] != x) x = web[x] = web[web[x]];
+    return x;
+  };
   for (const CircleArc& a : complex.arcs) {
     if (a.start < 0) continue;
-    const std::uint32_t root = pieces.find(std::uint32_t(a.start));
-    if (seen[root]) continue;
-    seen[root] = 1;
-    tiny += !pieces.has_long_arc[root];
+    const std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
+    if (x != y) web[std::max(x, y)] = std::min(x, y);
   }
+  struct Piece {
+    double rmax = 0;
+    Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
+  };
+  std::vector<Piece> piece(nv);  // by root vertex
+  std::vector<std::uint8_t> on_arc(nv, 0);
+  for (const CircleArc& a : complex.arcs) {
+    if (a.start < 0) continue;
+    const std::uint32_t root = find(std::uint32_t(a.start));
+    on_arc[root] = 1;
+    piece[root].rmax = std::max({piece[root].rmax, balls[a.i].r, balls[a.j].r});
+  }
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    Piece& p = piece[find(v)];
+    p.lo = glm::min(p.lo, complex.vertices[v].p);
+    p.hi = glm::max(p.hi, complex.vertices[v].p);
+  }
+  auto tiny = [&](std::uint32_t root) {
+    const Piece& p = piece[root];
+    return on_arc[root] && glm::length(p.hi - p.lo) < 2 * void_fill_width(fill, p.rmax);
+  };
+  std::uint32_t count = 0;
+  for (std::uint32_t v = 0; v < nv; ++v) count += find(v) == v && tiny(v);
   if (tiny_vertex) {
     tiny_vertex->assign(nv, 0);
-    for (std::uint32_t v = 0; v < nv; ++v) {
-      const std::uint32_t root = pieces.find(v);
-      (*tiny_vertex)[v] = seen[root] && !pieces.has_long_arc[root];
-    }
+    for (std::uint32_t v = 0; v < nv; ++v) (*tiny_vertex)[v] = tiny(find(v));
   }
-  return tiny;
+  return count;
 }
 
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
@@ -259,7 +280,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     }
   struct Shell {
     std::uint32_t root;
-    double volume = 0, rmin = HUGE_VAL;
+    double rmax = 0;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
   std::vector<std::uint32_t> slot(nv, kNone);  // a shell with a sliver, by its root vertex
@@ -276,10 +297,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     const std::uint32_t sh = find(f[0]);
     if (slot[sh] == kNone) continue;
     Shell& s = shells[slot[sh]];
-    // From a vertex of the shell: a tiny void far from the origin keeps its volume's sign.
-    const Vec3& o = positions[sh];
-    s.volume += glm::dot(positions[f[0]] - o, glm::cross(positions[f[1]] - o, positions[f[2]] - o)) / 6.0;
-    s.rmin = std::min(s.rmin, balls[triangle_ball[t]].r);
+    s.rmax = std::max(s.rmax, balls[triangle_ball[t]].r);
     for (int k = 0; k < 3; ++k) {
       s.lo = glm::min(s.lo, positions[f[k]]);
       s.hi = glm::max(s.hi, positions[f[k]]);
@@ -287,8 +305,16 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   }
   std::vector<std::uint8_t> drop(nv, 0);
   std::uint32_t filled = 0;
+  // A shell this small is a void, whatever the sign of its volume: a component's outer shell
+  // holds whole balls of every radius on it, so it is at least as wide as its largest ball,
+  // and the fill distance is at most a hundredth of that radius. The sign itself is rounding
+  // noise on such a shell: a tiny void where four spheres nearly meet at a point can come out
+  // flat to 1e-8 of its width (polar balls of noisy samples), its volume 1e-35 of either sign.
+  // The largest ball, not the smallest: a void among unit balls that a ball of r = 3e-4 also
+  // cuts is just as far below what the unit balls' patches resolve. Never wider than the cap
+  // (half the tolerance), which the floor of the distance could pass.
   for (const Shell& s : shells)
-    if (s.volume < 0 && glm::length(s.hi - s.lo) < fill.distance(s.rmin)) {
+    if (glm::length(s.hi - s.lo) < void_fill_width(fill, s.rmax)) {
       drop[s.root] = 1;
       ++filled;
     }

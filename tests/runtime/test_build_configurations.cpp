@@ -9,6 +9,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/validate.h>
 
 #include "configurations.h"
 #include "union_checks.h"
@@ -206,6 +207,43 @@ TEST_CASE("a void of slivers is filled and counted, a larger one is kept", "[run
       CHECK(topo.shells == size.shells);
       CHECK(topo.total_genus == 0);
     }
+  }
+}
+
+TEST_CASE("a void among unit balls that a tiny ball cuts is filled and the mesh passes the validator", "[runtime][build][degenerate]") {
+  // Stress seed 5641: eleven balls of r = 0.99982 with centres on the unit sphere close a void
+  // about 6e-4 across at the centre, and a ball of r = 3.2e-4 sits in it. The unit balls'
+  // patches on the void are slivers for their radius. The fill width was taken from the
+  // void's smallest ball (3.2e-6) and the void was kept: the build's check failed on a
+  // sliver. A shell that small is sub-resolution for the unit balls: it is filled.
+  const double r = 0.99982331292724391;
+  const std::vector<double> xyzr = {
+      0.53788740872857399,   -0.78727106862057528, 0.30146542097606721,  r,
+      -0.61964414371339527,  -0.07801194513681535, 0.78099633262753776,  r,
+      0.88432973203594945,   -0.26095211061814405, -0.3871239091055495,  r,
+      -0.76878944612868394,  0.30552848414137873,  0.56179634468321571,  r,
+      -0.070950081137417062, -0.7257678602731692,  0.68427121741389896,  r,
+      -0.72747809414664533,  0.67230774807761828,  -0.13703253048662023, r,
+      0.26754410718477611,   0.92309805979583148,  0.27624286906972384,  r,
+      -0.53341718696173224,  -0.84476674002819241, 0.042839929924925579, r,
+      0.41046855936158932,   -0.90247961208814365, -0.13056075804335354, r,
+      0.40392534310631845,   -0.5994083986699007,  0.69105273952168678,  r,
+      -0.47419743438213696,  0.076033802864607022, -0.87712921171703373, r,
+      0,                     0,                    0,                    0.00032318960472567013};
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    const Built b = build(xyzr, mode);
+    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.filled_voids >= 1);
+    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+    Context context;
+    ValidationOptions vo;
+    if (mode == MeshMode::Paper) vo.max_error = r;  // the paper bound: the largest radius
+    ValidationReport report;
+    REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
+    INFO(report.failures);
+    CHECK(report.passed);
   }
 }
 

@@ -67,3 +67,57 @@ TEST_CASE("a tiny patch whose arc point folds into a fin collapses to one closed
   CHECK(std::count(triangle_ball.begin(), triangle_ball.end(), 0u) == 0);
   CHECK(positions[0] == Vec3(-43.3176154, -0.173612468, 14.3341233));
 }
+
+TEST_CASE("a tiny void whose shell comes out flat is filled whatever its volume's sign", "[runtime][cleanup]") {
+  // Polar balls of the noisy fandisk (8k samples): where four polar balls nearly meet at a
+  // point, a void 2.7e-9 across whose four corners are flat to 1e-8 of that width. Its four
+  // triangles are slivers and its signed volume, +7e-35, is rounding noise: it was taken for
+  // an outer shell and kept, and the build's check failed on the sliver.
+  enum : std::uint32_t { A, B, C, D };
+  std::vector<Vec3> positions = {{-1.633515478848133, -0.55535866363883246, -1.3886890417495725},
+                                 {-1.6335154789497393, -0.55535866349215823, -1.3886890417757172},
+                                 {-1.6335154784086903, -0.55535866528810729, -1.3886890426087157},
+                                 {-1.6335154794704201, -0.5553586629339875, -1.3886890420950211}};
+  std::vector<std::uint32_t> triangles = {A, B, C, C, B, D, C, D, A, D, B, A};
+  std::vector<std::uint32_t> triangle_ball = {0, 0, 1, 2};
+  const std::vector<detail::Ball> balls = {
+      {Vec3(0), 0.065081440652053749}, {Vec3(0), 0.057487297872724302}, {Vec3(0), 0.3380542849112162}};
+  const std::uint32_t none = Mesh::no_ball;
+  std::vector<std::uint32_t> vertex_balls = {0, 1, 2, 0, 2, none, 0, 1, none, 1, 2, none};
+  const double diagonal = 10.0;  // of the fandisk's balls' order: the sliver bound is the radius's
+  double volume = 0;
+  for (std::size_t t = 0; t < 4; ++t) {
+    const Vec3 a = positions[triangles[3 * t]] - positions[A], b = positions[triangles[3 * t + 1]] - positions[A],
+               c = positions[triangles[3 * t + 2]] - positions[A];
+    volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+  }
+  REQUIRE(volume >= 0);  // the case: it looks like an outer shell
+  const std::uint32_t filled = detail::fill_tiny_voids(positions, triangles, triangle_ball, vertex_balls, balls,
+                                                       detail::void_fill_scale(0.5e-3 * diagonal), diagonal);
+  CHECK(filled == 1);
+  CHECK(triangles.empty());
+  CHECK(positions.empty());
+}
+
+TEST_CASE("a void wider than half the tolerance is never filled, whichever way it faces", "[runtime][cleanup]") {
+  // An octahedron 3.5 across, its triangles slivers for a ball of r = 1e6, at half the
+  // tolerance 0.5: the fill width is min(1e-2 r, 0.5) = 0.5 and nothing is filled. The floor
+  // of the distance (1e-5 r = 10) passed the cap before, and the void facing inwards was
+  // filled: the surface moved by 3.5, seven times half the tolerance.
+  std::vector<Vec3> positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::uint32_t> triangles = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  std::vector<std::uint32_t> triangle_ball(8, 0);
+  const std::vector<detail::Ball> balls = {{Vec3(0), 1e6}};
+  const std::uint32_t none = Mesh::no_ball;
+  std::vector<std::uint32_t> vertex_balls(18, none);
+  const double diagonal = 1e9;
+  for (const bool inward : {false, true}) {
+    std::vector<std::uint32_t> t = triangles;
+    if (inward)
+      for (std::size_t k = 0; k < t.size(); k += 3) std::swap(t[k + 1], t[k + 2]);
+    std::vector<Vec3> p = positions;
+    std::vector<std::uint32_t> tb = triangle_ball, vb = vertex_balls;
+    CHECK(detail::fill_tiny_voids(p, t, tb, vb, balls, detail::void_fill_scale(0.5), diagonal) == 0);
+    CHECK(t.size() == 24);
+  }
+}

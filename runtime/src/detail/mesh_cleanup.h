@@ -35,8 +35,8 @@ struct MergeScale {
 std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>& balls,
                                   const MergeScale& merge);
 
-// Voids with a sliver that fit in a box 1e-2 of their smallest ball's radius across (at most
-// half the tolerance) are filled: the clean-up cannot collapse a closed tetrahedron.
+// Voids with a sliver that fit in a box 1e-2 of their largest ball's radius across (and at
+// most half the tolerance) are filled: the clean-up cannot collapse a closed tetrahedron.
 inline MergeScale void_fill_scale(double cap) {
   MergeScale s;
   s.relative = 1e-2;
@@ -44,16 +44,24 @@ inline MergeScale void_fill_scale(double cap) {
   return s;
 }
 
-// The pieces of the boundary (boundary vertices joined by arcs) whose arcs are all shorter
-// than `merge`'s distance: with void_fill_scale, an upper bound on the voids fill_tiny_voids
-// fills.
+// How wide a shell fill_tiny_voids fills, for the largest radius among its balls.
+inline double void_fill_width(const MergeScale& fill, double largest_radius) {
+  return std::min(fill.distance(largest_radius), fill.cap);
+}
+
+// The pieces of the boundary (boundary vertices joined by arcs) that fit in a box twice the
+// fill width (void_fill_width, for the largest ball of their arcs) across: with
+// void_fill_scale, an upper bound on the voids fill_tiny_voids fills (the factor two covers
+// the vertices the merges move, by far less than the width, along a shell).
 // `tiny_vertex`, when given, flags the boundary vertices of those pieces.
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
-                                const MergeScale& merge, std::vector<std::uint8_t>* tiny_vertex = nullptr);
+                                const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex = nullptr);
 
-// After the clean-up: removes every shell that faces inwards (a void), has a sliver (for a
-// bounding box of this `diagonal`) and fits in a box whose diagonal is below `fill`'s
-// distance for its smallest ball (void_fill_scale). Such a void is below what the
+// After the clean-up: removes every shell that has a sliver (for a bounding box of this
+// `diagonal`) and fits in a box whose diagonal is below `fill`'s distance for its largest
+// ball and its cap (void_fill_scale): a shell that small can only be a void, whichever way
+// its nearly flat triangles make its volume's sign (the self-check's shell counts would catch
+// it otherwise). Such a void is below what the
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
 // less than that distance (at most half the tolerance). Returns the number of voids filled.
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
