@@ -11,6 +11,43 @@
 namespace ballmesh::detail {
 namespace {
 
+// The triangles around each vertex, for the clean-up's few edits: packed in one array (a
+// vector per vertex cost the clean-up more than all its rounds on the 100k blob, 200k small
+// allocations), a vertex's list moving to a vector of its own the first time it changes.
+class Incidence {
+ public:
+  struct Range {
+    const std::uint32_t *first, *last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+  };
+  Incidence(std::size_t vertex_count, const std::vector<std::uint32_t>& triangles)
+      : start_(vertex_count + 1, 0), own_(vertex_count, kNone) {
+    for (const std::uint32_t v : triangles) ++start_[v + 1];
+    for (std::size_t v = 0; v < vertex_count; ++v) start_[v + 1] += start_[v];
+    packed_.resize(triangles.size());
+    std::vector<std::uint32_t> at(start_.begin(), start_.end() - 1);
+    for (std::size_t k = 0; k < triangles.size(); ++k) packed_[at[triangles[k]]++] = std::uint32_t(k / 3);
+  }
+  Range operator[](std::uint32_t v) const {
+    if (own_[v] != kNone) return {changed_[own_[v]].data(), changed_[own_[v]].data() + changed_[own_[v]].size()};
+    return {packed_.data() + start_[v], packed_.data() + start_[v + 1]};
+  }
+  void push_back(std::uint32_t v, std::uint32_t t) { list(v).push_back(t); }
+  void clear(std::uint32_t v) { list(v).clear(); }
+
+ private:
+  std::vector<std::uint32_t>& list(std::uint32_t v) {
+    if (own_[v] == kNone) {
+      own_[v] = std::uint32_t(changed_.size());
+      changed_.emplace_back(packed_.begin() + start_[v], packed_.begin() + start_[v + 1]);
+    }
+    return changed_[own_[v]];
+  }
+  std::vector<std::uint32_t> start_, packed_, own_;
+  std::vector<std::vector<std::uint32_t>> changed_;
+};
+
 int ball_count(const std::vector<std::uint32_t>& vertex_balls, std::uint32_t v) {
   int k = 0;
   for (int j = 0; j < 3; ++j) k += vertex_balls[3 * v + j] != kNone;
@@ -77,7 +114,7 @@ Pieces boundary_pieces(const DualComplex& complex, const std::vector<Ball>& ball
 // merged vertex. Returns false (changing nothing) otherwise.
 bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, const std::vector<Vec3>& positions,
                        const std::vector<std::uint32_t>& vertex_balls,
-                       std::vector<std::vector<std::uint32_t>>& incident, std::vector<std::uint8_t>& dead,
+                       Incidence& incident, std::vector<std::uint8_t>& dead,
                        std::vector<std::uint8_t>& merged_away, double reach) {
   std::uint32_t corner[3] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
   std::uint32_t keep = corner[0];
@@ -194,15 +231,15 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
     }
     for (int k = 0; k < 3; ++k) triangles[3 * l.tri + k] = l.v[k];
     if (std::find(incident[keep].begin(), incident[keep].end(), l.tri) == incident[keep].end())
-      incident[keep].push_back(l.tri);
+      incident.push_back(keep, l.tri);
   }
   for (const std::uint32_t c : corner)
     if (c != keep) {
-      incident[c].clear();
+      incident.clear(c);
       merged_away[c] = 1;
     }
   for (const std::uint32_t w : orphans) {
-    incident[w].clear();
+    incident.clear(w);
     merged_away[w] = 1;
   }
   return true;
@@ -400,9 +437,7 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
                    const MergeScale& merge, double diagonal, CleanupStats& stats) {
   stats = CleanupStats{};
   const std::size_t tcount = triangles.size() / 3;
-  std::vector<std::vector<std::uint32_t>> incident(positions.size());
-  for (std::uint32_t t = 0; t < tcount; ++t)
-    for (int k = 0; k < 3; ++k) incident[triangles[3 * t + k]].push_back(t);
+  Incidence incident(positions.size(), triangles);
   std::vector<std::uint8_t> dead(tcount, 0);
   std::vector<std::uint8_t> merged_away(positions.size(), 0);
 
@@ -520,9 +555,9 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
         if (dead[t]) continue;
         for (int k = 0; k < 3; ++k)
           if (triangles[3 * t + k] == b) triangles[3 * t + k] = a;
-        incident[a].push_back(t);
+        incident.push_back(a, t);
       }
-      incident[b].clear();
+      incident.clear(b);
       merged_away[b] = 1;
       ++stats.merged_vertices;
     }
