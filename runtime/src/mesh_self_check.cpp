@@ -2,6 +2,7 @@
 #include "detail/mesh_self_check.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -99,21 +100,30 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       std::sort(out.begin() + start[v], out.begin() + start[v + 1],
                 [](const Out& x, const Out& y) { return x.to < y.to; });
   });
-  // 3. Around every vertex: each edge once each way, and the link one cycle.
+  // 3. Around every vertex: each edge once each way, and the link one cycle. A vertex's
+  // half-edges are few (six or so): a scan finds one faster than a binary search.
   std::vector<std::uint8_t> fault(nv, kFine);
   auto find_out = [&](std::uint32_t from, std::uint32_t to) -> const Out* {
-    const auto first = out.begin() + start[from], last = out.begin() + start[from + 1];
-    const auto it = std::lower_bound(first, last, to, [](const Out& x, std::uint32_t y) { return x.to < y; });
-    return it != last && it->to == to ? &*it : nullptr;
+    for (std::uint32_t k = start[from]; k < start[from + 1]; ++k)
+      if (out[k].to == to) return &out[k];
+    return nullptr;
   };
+  // Each edge's twin is looked up from its lower end only, and the twins found are counted:
+  // all half-edges have one when twice that count is their number (a half-edge has at most
+  // one twin, as no two run the same way).
+  std::atomic<std::uint64_t> twins{0};
   parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
+    std::uint64_t found = 0;
     for (std::size_t v = v0; v < v1; ++v) {
       const std::uint32_t s = start[v], e = start[v + 1];
       if (s == e) continue;
       std::uint8_t f = kFine;
       for (std::uint32_t k = s; k < e && f == kFine; ++k) {
         if (k + 1 < e && out[k].to == out[k + 1].to) f = kDuplicateEdge;
-        else if (!find_out(out[k].to, std::uint32_t(v))) f = kOpenEdge;
+        else if (out[k].to > v) {
+          if (find_out(out[k].to, std::uint32_t(v))) ++found;
+          else f = kOpenEdge;
+        }
       }
       if (f == kFine) {
         // Walk the link: from b to the link vertex c of (v, b, c), which must start the next
@@ -132,7 +142,16 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       }
       fault[v] = f;
     }
+    twins += found;
   });
+  if (2 * twins.load() != T.size()) {
+    // Some edge runs one way only from its upper end: find its vertices (only on failure).
+    parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
+      for (std::size_t v = v0; v < v1; ++v)
+        for (std::uint32_t k = start[v]; k < start[v + 1] && fault[v] == kFine; ++k)
+          if (out[k].to < v && !find_out(out[k].to, std::uint32_t(v))) fault[v] = kOpenEdge;
+    });
+  }
   for (std::size_t v = 0; v < nv; ++v)
     if (fault[v] != kFine)
       return fail(std::string("the mesh is not a closed oriented manifold: ") + fault_text(fault[v]) +
