@@ -152,6 +152,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   check.topology = complex.topology;
   check.topology.voids -= stats.filled_voids;
   check.diagonal = diagonal;
+  check.scratch = &s.check;
   const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
   stats.seconds_check = seconds_since(t_check);
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};

@@ -85,19 +85,20 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
   std::vector<std::uint32_t> start(nv + 1, 0);
   for (const std::uint32_t v : T) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  struct Out {
-    std::uint32_t to, link, tri;
-  };
-  std::vector<Out> out(T.size());
+  using Out = SelfCheckScratch::HalfEdge;
+  SelfCheckScratch local;
+  std::vector<Out>& half_edges = in.scratch ? in.scratch->out : local.out;
+  half_edges.resize(T.size());  // every slot is written below
+  Out* const out = half_edges.data();
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::uint32_t t = 0; t < nt; ++t)
       for (int k = 0; k < 3; ++k)
-        out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3], t};
+        out[fill[T[3 * t + k]]++] = {T[3 * t + (k + 1) % 3], T[3 * t + (k + 2) % 3]};
   }
   parallel_for(hooks, nv, kGrain, [&](std::size_t v0, std::size_t v1) {
     for (std::size_t v = v0; v < v1; ++v)
-      std::sort(out.begin() + start[v], out.begin() + start[v + 1],
+      std::sort(out + start[v], out + start[v + 1],
                 [](const Out& x, const Out& y) { return x.to < y.to; });
   });
   // 3. Around every vertex: each edge once each way, and the link one cycle. A vertex's
@@ -135,7 +136,7 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
             f = kOpenEdge;
             break;
           }
-          at = std::uint32_t(next - out.data());
+          at = std::uint32_t(next - out);
           ++steps;
         } while (at != s && steps <= e - s);
         if (f == kFine && steps != e - s) f = kPinched;
@@ -153,9 +154,12 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     });
   }
   for (std::size_t v = 0; v < nv; ++v)
-    if (fault[v] != kFine)
+    if (fault[v] != kFine) {
+      std::size_t t = 0;  // a triangle at v, to name its ball
+      while (T[3 * t] != v && T[3 * t + 1] != v && T[3 * t + 2] != v) ++t;
       return fail(std::string("the mesh is not a closed oriented manifold: ") + fault_text(fault[v]) +
-                  " on " + ball_name(TB[out[start[v]].tri]));
+                  " on " + ball_name(TB[t]));
+    }
 
   // 4. Shells: components over edges, each one's signed volume and Euler characteristic
   // (closed: E = 3F/2, so chi = V - F/2).

@@ -55,7 +55,7 @@ struct BuildStats {
   std::uint32_t arcs = 0;            // circle arcs between boundary vertices (full circles too)
   std::uint32_t merged_vertices = 0; // vertices removed by the degeneracy clean-up
   std::uint32_t resampled_balls = 0; // patches whose arcs had to be sampled finer and redone
-  // Voids with a sliver and less than 1e-2 of their smallest ball's radius across (and less
+  // Voids with a sliver and less than 1e-2 of their largest ball's radius across (and less
   // than half the tolerance) are filled: their triangles cannot be made bigger. The mesh then has
   // topology.voids - filled_voids inner shells.
   std::uint32_t filled_voids = 0;

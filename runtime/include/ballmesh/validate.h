@@ -70,8 +70,9 @@ struct ValidationReport {
   bool closed_manifold = false;
   std::uint32_t mesh_shells = 0, mesh_genus = 0;
   Topology union_topology;
-  // Voids so small that build_mesh may fill them (less than 1e-2 of a radius and half the
-  // threshold across): the mesh may have up to this many fewer shells.
+  // Voids so small that build_mesh may fill them (pieces of the union's boundary less than
+  // twice 1e-2 of their largest radius, and than the threshold, across): the mesh may have up
+  // to this many fewer shells.
   std::uint32_t fillable_voids = 0;
 
   bool passed = false;

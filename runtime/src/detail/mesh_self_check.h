@@ -22,6 +22,15 @@ inline double sliver_area_bound(double radius, double diagonal) {
   return kSliverArea * s * s;
 }
 
+// The check's half-edges, kept by the Context between builds: on the 1M blob they are 53 MB,
+// which the allocator maps afresh (and the kernel faults in page by page) every time.
+struct SelfCheckScratch {
+  struct HalfEdge {
+    std::uint32_t to, link;  // for triangle (a, b, c): a -> b, with c the link vertex
+  };
+  std::vector<HalfEdge> out;
+};
+
 struct SelfCheckInput {
   const std::vector<Vec3>* positions = nullptr;
   const std::vector<std::uint32_t>* triangles = nullptr;
@@ -29,6 +38,7 @@ struct SelfCheckInput {
   const std::vector<Ball>* balls = nullptr;
   Topology topology;  // the dual complex's Betti numbers
   double diagonal = 0;
+  SelfCheckScratch* scratch = nullptr;  // reused when given
 };
 
 struct SelfCheckResult {

@@ -8,6 +8,7 @@
 
 #include "detail/boundary_loops.h"
 #include "detail/dual_complex.h"
+#include "detail/mesh_self_check.h"
 #include "detail/patch_tessellation.h"
 
 namespace ballmesh {
@@ -21,6 +22,7 @@ struct Context::Scratch {
   detail::ArcPoints arc_points;
   std::vector<detail::BallLoops> loops;
   detail::BoundaryBalls boundary_balls;
+  detail::SelfCheckScratch check;
 };
 
 }  // namespace ballmesh
