@@ -2,6 +2,7 @@
 #include "detail/patch_stage.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "detail/arc_sampling.h"
@@ -27,20 +28,43 @@ constexpr std::uint32_t kMaxArcSegments = 1u << 16;
 
 // The pole for ball i's projection: towards the neighbour whose cap on S_i is largest
 // (that cap's centre is covered by the neighbour, and deepest inside it).
+//
+// A pair that nearly touches, each the other's largest cap, would be meshed as mirror images:
+// both projections centred on the one tiny contact circle, the same arc points, the same
+// refinement, so each ring of points round the circle on S_i lands next to the same ring on
+// S_j, where the two sheets are closer than 1e-9 of their radii (stress seeds 764, 2759,
+// 7904, 9157: vertices 4e-10 to 6e-9 apart; no Draco bit count keeps them apart). The ball
+// of the higher index tilts its pole by half the cap's angle (still inside the cap, still
+// covered): its stereographic image of the contact circle is then no longer centred, its
+// arc points lie differently spaced on it, and its rings no longer mirror the other's.
+constexpr double kNearTangentCapSine = 1e-2;
 Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, const BallLoops& bl) {
   const Ball& bi = balls[bl.ball];
   double best_cos = 2.0;
+  std::uint32_t best_neighbour = 0;
   Vec3 pole(0, 0, 1);
   for (const std::uint32_t a : bl.arcs) {
     const CircleArc& arc = complex.arcs[a];
-    const Ball& bj = balls[arc.i == bl.ball ? arc.j : arc.i];
+    const std::uint32_t j = arc.i == bl.ball ? arc.j : arc.i;
+    const Ball& bj = balls[j];
     const Vec3 d = bj.c - bi.c;
     const double len = glm::length(d);
     const double cos_cap = (bi.r * bi.r + len * len - bj.r * bj.r) / (2.0 * bi.r * len);
     if (cos_cap < best_cos) {
       best_cos = cos_cap;
+      best_neighbour = j;
       pole = d / len;
     }
+  }
+  const double sin_cap = best_cos < 1.0 ? std::sqrt(1.0 - best_cos * best_cos) : 0.0;
+  if (best_cos > 0 && sin_cap > 0 && sin_cap < kNearTangentCapSine && best_neighbour < bl.ball) {
+    // A direction across the axis: from the coordinate axis least along it.
+    const Vec3 a = std::fabs(pole.x) <= std::fabs(pole.y) && std::fabs(pole.x) <= std::fabs(pole.z) ? Vec3(1, 0, 0)
+                   : std::fabs(pole.y) <= std::fabs(pole.z)                                           ? Vec3(0, 1, 0)
+                                                                                                      : Vec3(0, 0, 1);
+    const Vec3 across = glm::normalize(glm::cross(pole, a));
+    const double tilt = 0.5 * std::asin(sin_cap);
+    pole = glm::normalize(std::cos(tilt) * pole + std::sin(tilt) * across);
   }
   return pole;
 }

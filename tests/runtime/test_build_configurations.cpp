@@ -247,6 +247,24 @@ TEST_CASE("a void among unit balls that a tiny ball cuts is filled and the mesh 
   }
 }
 
+TEST_CASE("a near-tangent pair is not meshed as mirror images across its contact circle", "[runtime][build][degenerate]") {
+  // Stress seed 2759: two balls overlapping by 2.6e-9, whose contact circle (radius 1e-5
+  // after the contact rule's shrink) is each one's only cap. Both projections were centred
+  // on it and both patches refined in the same rings round it, so vertices of the two
+  // spheres lay 6.2e-10 apart where the sheets meet at 1.6e-5 rad: a welder by distance
+  // joins them, and Draco at 30 bits merged 18. One pole is now tilted within the cap.
+  const std::vector<double> xyzr = {0, 0, 0, 1.2313963979318165, 2.4890940663149932, 0, 0, 1.2576976709499343};
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    const Built b = build(xyzr, mode);
+    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.topology.components == 1);
+    CHECK(test::min_vertex_distance(b.mesh) >= 1e-9 * b.stats.diagonal);
+    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+  }
+}
+
 TEST_CASE("a ball not much bigger than the tolerance is within it over all of its exposed sphere", "[runtime][build][configurations]") {
   // Stress seed 6229: four equal balls through cospherical points and a small ball at their
   // centre (r = 0.056, 1.6 tau at 1e-2), exposed all round but for four tiny caps. Its patch
