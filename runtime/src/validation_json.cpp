@@ -76,6 +76,7 @@ std::string validation_report_json(const ValidationReport& r) {
   num("inside_disagree", double(r.inside_disagree));
   num("mesh_to_union_max", r.mesh_to_union_max);
   num("union_to_mesh_max", r.union_to_mesh_max);
+  num("vertex_offset_max", r.vertex_offset_max);
   key("union_to_mesh_worst_ball");
   if (r.union_to_mesh_worst_ball == 0xFFFFFFFFu) o += "null";
   else number(o, double(r.union_to_mesh_worst_ball));

@@ -464,7 +464,8 @@ int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
         << " mesh only, " << r.rays_union_only << " union only, " << r.rays_grazing << " grazing)\n"
         << "deviation:   max " << r.deviation_max << ", p99 " << r.deviation_p99 << ", RMS " << r.deviation_rms
         << " (threshold " << r.threshold << ")\n"
-        << "distance:    mesh to union " << r.mesh_to_union_max << ", union to mesh " << r.union_to_mesh_max << "\n"
+        << "distance:    mesh to union " << r.mesh_to_union_max << ", union to mesh " << r.union_to_mesh_max
+        << "; vertices off the boundary by at most " << r.vertex_offset_max << "\n"
         << "parity:      " << r.parity_odd << " of " << r.parity_lines << " lines odd; " << r.inside_disagree
         << " of " << r.inside_points << " points disagree\n"
         << "volume:      mesh " << r.mesh_volume << ", union " << r.union_volume << " +- " << r.union_volume_stderr << "\n"

@@ -2,7 +2,8 @@
 // ballmesh_corpus: meshes a corpus of unions in both modes and checks each mesh the way a
 // user needs it: it builds, passes the project's validator at its default threshold (paper
 // mode: the largest radius, the bound of its coarse faces), has the union's topology with
-// every shell facing the right way, no sliver, and vertices on the balls' spheres.
+// every shell facing the right way, no sliver, and vertices on their balls' spheres and on
+// the union's boundary (within 1e-9 of the diagonal; "offset" prints both).
 //
 //   ballmesh_corpus [--data DIR] [--suite files|polar|random|all]... [--random-sizes N,N]
 //                   [--seeds S,S] [--modes tolerance,paper] [--threads T] [--list]
@@ -50,7 +51,7 @@ struct Outcome {
   std::string why;
   std::size_t triangles = 0;
   std::uint32_t filled_voids = 0;
-  double build_seconds = 0, check_seconds = 0, offset = 0;
+  double build_seconds = 0, check_seconds = 0, offset = 0, boundary_offset = 0;
 };
 
 // The sliver bound of build.h, computed here on its own.
@@ -114,6 +115,9 @@ Outcome check(Context& context, const Balls& balls, MeshMode mode) {
       const double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
       o.offset = std::max(o.offset, std::fabs(d - c[3]) / stats.diagonal);
     }
+  // The contact rule moves the surface by 1e-9 of a radius; merged points stay on their own
+  // spheres: 1e-9 of the diagonal bounds both with the rounding.
+  if (o.offset > 1e-9) fail("a vertex " + std::to_string(o.offset) + " of the diagonal off its sphere");
 
   ValidationOptions vo;
   if (mode == MeshMode::Paper) {
@@ -127,6 +131,11 @@ Outcome check(Context& context, const Balls& balls, MeshMode mode) {
   o.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   if (!vs.ok()) fail(std::string("validate: ") + vs.message);
   else if (!report.passed) fail("validation: " + report.failures);
+  // Off the union's boundary (not inside another ball either): the same bound.
+  if (vs.ok() && report.vertex_offset_max > 1e-9 * stats.diagonal)
+    fail("a vertex " + std::to_string(report.vertex_offset_max / stats.diagonal) +
+         " of the diagonal off the union's boundary");
+  o.boundary_offset = report.vertex_offset_max / stats.diagonal;
   o.why = why;
   o.passed = why.empty();
   return o;
@@ -226,9 +235,9 @@ int main(int argc, char** argv) {
       const Outcome o = check(context, balls, mode);
       const bool is_known = known.count(c.name + " | " + m) != 0;
       const char* verdict = o.passed ? (is_known ? "FIXED" : "ok  ") : (is_known ? "KNOWN" : "FAIL");
-      std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e%s%s%s\n",
+      std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e/%.1e%s%s%s\n",
                   verdict, c.name.c_str(), m.c_str(), balls.size(), o.triangles,
-                  o.build_seconds, o.check_seconds, o.offset,
+                  o.build_seconds, o.check_seconds, o.offset, o.boundary_offset,
                   o.filled_voids ? ("  filled " + std::to_string(o.filled_voids) + " tiny voids").c_str() : "",
                   o.passed ? "" : "  ", o.why.c_str());
       std::fflush(stdout);

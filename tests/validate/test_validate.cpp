@@ -104,6 +104,22 @@ TEST_CASE("the validator catches planted defects", "[validate][defects]") {
     CHECK(r.mesh_to_union_max > tol);
     CHECK(r.mesh_to_union_max + r.deviation_max > 0.005 * diag);
   }
+  SECTION("a vertex moved 1e-7 of the diagonal along its sphere's normal is reported, not failed") {
+    // build_mesh's vertices are within 1e-9 of the diagonal of the boundary; the report says
+    // how far a mesh's are (a float file is about 1e-7 off), the verdict stays the threshold's.
+    const ValidationReport before = check(ring.xyzr, b.mesh, tol);
+    CHECK(before.vertex_offset_max <= 1e-9 * b.stats.diagonal);
+    Mesh m = b.mesh;
+    const double diag = b.stats.diagonal;
+    std::size_t v = 0;
+    for (std::size_t i = 0; i < m.vertex_count(); ++i)
+      if (m.positions[3 * i] > m.positions[3 * v]) v = i;
+    m.positions[3 * v] += 1e-7 * diag;  // the largest x: the sphere's normal there is +x
+    const ValidationReport r = check(ring.xyzr, m, tol);
+    CHECK(r.passed);
+    CHECK(r.vertex_offset_max > 0.9e-7 * diag);
+    CHECK(r.vertex_offset_max < 1.1e-7 * diag);
+  }
   SECTION("a removed triangle") {
     Mesh m = b.mesh;
     m.triangles.erase(m.triangles.begin(), m.triangles.begin() + 3);

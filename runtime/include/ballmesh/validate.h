@@ -57,6 +57,11 @@ struct ValidationReport {
   // Two-sided distance from samples: mesh points to the union's boundary, and exposed
   // sphere points (inside no other ball) to the mesh.
   double mesh_to_union_max = 0, union_to_mesh_max = 0;
+  // The mesh's vertices against the union's boundary: the largest |signed distance| of one
+  // (outside: its distance; inside: its depth in the deepest ball). build_mesh puts every
+  // vertex within 1e-9 of the diagonal; a mesh stored in floats is 1e-7 off. Reported only:
+  // the pass/fail verdict is the threshold's.
+  double vertex_offset_max = 0;
   // The ball whose exposed point is farthest from the mesh (UINT32_MAX when none was), and
   // how many balls and boundary points the per-ball stage looked at.
   std::uint32_t union_to_mesh_worst_ball = 0xFFFFFFFFu;

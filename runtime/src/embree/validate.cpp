@@ -111,6 +111,17 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   if (Status st = detail::embree::build_scenes(balls, P, mesh.triangles, dev); !st.ok()) return st;
 
   const ContextHooks& hooks = progress.hooks();
+  {
+    // Vertices against the boundary, by blocks; the maximum does not depend on the threads.
+    constexpr std::size_t kVertexBlock = 4096;
+    std::vector<double> block_max((nv + kVertexBlock - 1) / kVertexBlock, 0.0);
+    detail::parallel_for(hooks, block_max.size(), 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b)
+        for (std::size_t v = b * kVertexBlock; v < std::min(nv, (b + 1) * kVertexBlock); ++v)
+          block_max[b] = std::max(block_max[b], std::fabs(grid.signed_distance(P[v])));
+    });
+    for (const double x : block_max) r.vertex_offset_max = std::max(r.vertex_offset_max, x);
+  }
   const double radius = 0.6 * diag + 1e-300;
   const double eps = 1e-7 * diag;
   // Distance of a mesh point (on triangle t) to the union's boundary: exact outside, an upper
