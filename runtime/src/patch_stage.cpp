@@ -34,9 +34,12 @@ constexpr std::uint32_t kMaxArcSegments = 1u << 16;
 // refinement, so each ring of points round the circle on S_i lands next to the same ring on
 // S_j, where the two sheets are closer than 1e-9 of their radii (stress seeds 764, 2759,
 // 7904, 9157: vertices 4e-10 to 6e-9 apart; no Draco bit count keeps them apart). The ball
-// of the higher index tilts its pole by half the cap's angle (still inside the cap, still
-// covered): its stereographic image of the contact circle is then no longer centred, its
-// arc points lie differently spaced on it, and its rings no longer mirror the other's.
+// of the higher index tilts its pole by a twentieth of the cap's angle (still inside the
+// cap, still covered): its stereographic image of the contact circle is then off-centre,
+// its arc points lie differently spaced on it, and its rings no longer mirror the other's.
+// Only a little: tilted by half the angle, the plane's origin (the far side of the ball) fell
+// outside the polygon of a coarse arc's few points, and the far side was left out (soak
+// seed 7039, ball 16210).
 constexpr double kNearTangentCapSine = 1e-2;
 Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, const BallLoops& bl) {
   const Ball& bi = balls[bl.ball];
@@ -63,7 +66,7 @@ Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, con
                    : std::fabs(pole.y) <= std::fabs(pole.z)                                           ? Vec3(0, 1, 0)
                                                                                                       : Vec3(0, 0, 1);
     const Vec3 across = glm::normalize(glm::cross(pole, a));
-    const double tilt = 0.5 * std::asin(sin_cap);
+    const double tilt = 0.05 * std::asin(sin_cap);
     pole = glm::normalize(std::cos(tilt) * pole + std::sin(tilt) * across);
   }
   return pole;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <ballmesh/build.h>
 #include <ballmesh/mesh_topology.h>
@@ -263,6 +264,31 @@ TEST_CASE("a near-tangent pair is not meshed as mirror images across its contact
     const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
     CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
   }
+}
+
+TEST_CASE("a small ball barely touching a big one keeps its far side when its pole is tilted", "[runtime][build][degenerate]") {
+  // The soak's random union of 20,000 balls, log-uniform radii, seed 7039 (as the corpus makes
+  // it): ball 16210 (r = 0.145) has one cap, from ball 13379, with a sine of 0.0073, so its
+  // pole is tilted. Tilted by half the cap's angle, the origin of its projection fell outside
+  // the polygon of its few arc points' images and the far side of the ball was left out:
+  // "union point 0.277 from the mesh (on ball 16210)", the build successful. The tilt is now
+  // a twentieth of the cap's angle, and the image of the circle stays round the origin.
+  std::mt19937_64 rng(7039);
+  const double side = 30.0;
+  std::uniform_real_distribution<double> pos(0, side), log_radius(std::log(0.05), std::log(2.0));
+  std::vector<double> xyzr;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = pos(rng), y = pos(rng), z = pos(rng);
+    xyzr.insert(xyzr.end(), {x, y, z, std::exp(log_radius(rng))});
+  }
+  const Built b = build(xyzr, MeshMode::Tolerance);
+  INFO(b.status.message);
+  REQUIRE(b.status.ok());
+  Context context;
+  ValidationReport report;
+  REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, {}, report).ok());
+  INFO(report.failures);
+  CHECK(report.passed);
 }
 
 TEST_CASE("a ball not much bigger than the tolerance is within it over all of its exposed sphere", "[runtime][build][configurations]") {
