@@ -250,43 +250,42 @@ bool collapse_triangle(std::uint32_t t, std::vector<std::uint32_t>& triangles, c
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
                                 const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex) {
   const std::size_t nv = complex.vertices.size();
-  std::vector<std::uint32_t> web(nv);
-  for (std::uint32_t v = 0; v < nv; ++v) web[v] = v;
-  auto find = [&](std::uint32_t x) {
-    while (web[x] != x) x = web[x] = web[web[x]];
-    return x;
-  };
-  for (const CircleArc& a : complex.arcs) {
-    if (a.start < 0) continue;
-    const std::uint32_t x = find(std::uint32_t(a.start)), y = find(std::uint32_t(a.end));
-    if (x != y) web[std::max(x, y)] = std::min(x, y);
-  }
+  Pieces pieces = boundary_pieces(complex, balls, fill);
+  // A slot per piece on an arc (a handful per shell), not a box per vertex.
   struct Piece {
     double rmax = 0;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
-  std::vector<Piece> piece(nv);  // by root vertex
-  std::vector<std::uint8_t> on_arc(nv, 0);
+  std::vector<std::uint32_t> slot(nv, kNone);  // by root vertex
+  std::vector<Piece> piece;
   for (const CircleArc& a : complex.arcs) {
     if (a.start < 0) continue;
-    const std::uint32_t root = find(std::uint32_t(a.start));
-    on_arc[root] = 1;
-    piece[root].rmax = std::max({piece[root].rmax, balls[a.i].r, balls[a.j].r});
+    const std::uint32_t root = pieces.find(std::uint32_t(a.start));
+    if (slot[root] == kNone) {
+      slot[root] = std::uint32_t(piece.size());
+      piece.emplace_back();
+    }
+    Piece& p = piece[slot[root]];
+    p.rmax = std::max({p.rmax, balls[a.i].r, balls[a.j].r});
   }
   for (std::uint32_t v = 0; v < nv; ++v) {
-    Piece& p = piece[find(v)];
-    p.lo = glm::min(p.lo, complex.vertices[v].p);
-    p.hi = glm::max(p.hi, complex.vertices[v].p);
+    const std::uint32_t k = slot[pieces.find(v)];
+    if (k == kNone) continue;
+    piece[k].lo = glm::min(piece[k].lo, complex.vertices[v].p);
+    piece[k].hi = glm::max(piece[k].hi, complex.vertices[v].p);
   }
-  auto tiny = [&](std::uint32_t root) {
-    const Piece& p = piece[root];
-    return on_arc[root] && glm::length(p.hi - p.lo) < 2 * void_fill_width(fill, p.rmax);
-  };
+  std::vector<std::uint8_t> tiny(piece.size(), 0);
   std::uint32_t count = 0;
-  for (std::uint32_t v = 0; v < nv; ++v) count += find(v) == v && tiny(v);
+  for (std::size_t k = 0; k < piece.size(); ++k) {
+    tiny[k] = glm::length(piece[k].hi - piece[k].lo) < 2 * void_fill_width(fill, piece[k].rmax);
+    count += tiny[k];
+  }
   if (tiny_vertex) {
     tiny_vertex->assign(nv, 0);
-    for (std::uint32_t v = 0; v < nv; ++v) (*tiny_vertex)[v] = tiny(find(v));
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      const std::uint32_t k = slot[pieces.find(v)];
+      (*tiny_vertex)[v] = k != kNone && tiny[k];
+    }
   }
   return count;
 }

@@ -40,7 +40,7 @@ constexpr std::uint32_t kMaxArcSegments = 1u << 16;
 // Only a little: tilted by half the angle, the plane's origin (the far side of the ball) fell
 // outside the polygon of a coarse arc's few points, and the far side was left out (soak
 // seed 7039, ball 16210).
-constexpr double kNearTangentCapSine = 1e-2;
+constexpr double kNearTangentCapSine = 1e-2, kNearTangentTilt = 0.05;  // of the cap's angle
 Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, const BallLoops& bl) {
   const Ball& bi = balls[bl.ball];
   double best_cos = 2.0;
@@ -66,7 +66,7 @@ Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, con
                    : std::fabs(pole.y) <= std::fabs(pole.z)                                           ? Vec3(0, 1, 0)
                                                                                                       : Vec3(0, 0, 1);
     const Vec3 across = glm::normalize(glm::cross(pole, a));
-    const double tilt = 0.05 * std::asin(sin_cap);
+    const double tilt = kNearTangentTilt * std::asin(sin_cap);
     pole = glm::normalize(std::cos(tilt) * pole + std::sin(tilt) * across);
   }
   return pole;
