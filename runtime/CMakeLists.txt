@@ -20,6 +20,8 @@ add_library(ballmesh_runtime
   src/contact_rule.cpp
   src/surface_sampling.cpp
   src/cgal/surface_distance.cpp
+  src/cgal/self_intersections.cpp
+  src/skinning/skin_weights.cpp
   src/embree/validate.cpp
   src/embree/render.cpp
   src/embree/scenes.cpp

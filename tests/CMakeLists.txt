@@ -1,9 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 include(Catch)
 
-add_library(ballmesh_test_support STATIC support/union_checks.cpp support/configurations.cpp support/surfaces.cpp)
+add_library(ballmesh_test_support STATIC support/union_checks.cpp support/configurations.cpp support/surfaces.cpp
+  support/test_rigs.cpp)
 target_include_directories(ballmesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(ballmesh_test_support PUBLIC ballmesh::runtime CGAL::CGAL)
+target_link_libraries(ballmesh_test_support PUBLIC ballmesh::runtime CGAL::CGAL glm::glm)
+
+# The rigs of the skinning tests as files (for the command-line and JavaScript tests).
+add_executable(make_test_rigs rigs/make_test_rigs.cpp)
+target_link_libraries(make_test_rigs PRIVATE ballmesh_test_support)
 
 add_executable(test_runtime
   main.cpp
@@ -57,6 +62,17 @@ target_compile_definitions(test_gltf PRIVATE
   BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm"
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)
+
+# Balls on a skeleton (issue 15): rigs, skin weights, skinned glTF, posing.
+add_executable(test_skinning main.cpp skinning/test_rig_import.cpp skinning/test_skin_weights.cpp
+  skinning/test_skinned_gltf.cpp)
+target_link_libraries(test_skinning PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
+  TinyGLTF::TinyGLTF Catch2::Catch2)
+target_compile_definitions(test_skinning PRIVATE
+  BALLMESH_NODE="${BALLMESH_NODE_EXECUTABLE}"
+  BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"
+  BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm")
+catch_discover_tests(test_skinning PROPERTIES TIMEOUT 600)
 
 # Fault injection: this binary's operator new fails on demand (no other test shares it).
 add_executable(test_fault_injection main.cpp runtime/test_fault_injection.cpp)

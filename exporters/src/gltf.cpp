@@ -2,6 +2,7 @@
 // glTF 2.0 writer on tinygltf (JSON and GLB container) and libdraco (Draco payloads; tinygltf
 // never encodes Draco). See ../shared/research/specs.md §1 for the extension rules.
 #include <ballmesh/exporters/gltf.h>
+#include <ballmesh/exporters/skinned_gltf.h>
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
@@ -27,55 +28,18 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.h"
+#include "gltf_buffers.h"
+#include "rig_nodes.h"
 #include "stored_mesh_check.h"
 #include "vertex_streams.h"
 
 namespace ballmesh::exporters {
 namespace {
 
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-// One buffer, its views 4-byte aligned.
-class BufferBuilder {
- public:
-  explicit BufferBuilder(tinygltf::Model& model) : model_(model) {}
-  int add_view(const void* bytes, std::size_t size, int stride, int target) {
-    while (data_.size() % 4) data_.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data_.size();
-    view.byteLength = size;
-    view.byteStride = stride;
-    view.target = target;
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    data_.insert(data_.end(), p, p + size);
-    model_.bufferViews.push_back(view);
-    return int(model_.bufferViews.size() - 1);
-  }
-  std::vector<unsigned char> take() {
-    while (data_.size() % 4) data_.push_back(0);
-    return std::move(data_);
-  }
-
- private:
-  tinygltf::Model& model_;
-  std::vector<unsigned char> data_;
-};
-
-int add_accessor(tinygltf::Model& model, int view, int component, int type, std::size_t count,
-                 bool normalized, std::vector<double> min = {}, std::vector<double> max = {}) {
-  tinygltf::Accessor a;
-  a.bufferView = view;
-  a.byteOffset = 0;
-  a.componentType = component;
-  a.type = type;
-  a.count = count;
-  a.normalized = normalized;
-  a.minValues = std::move(min);
-  a.maxValues = std::move(max);
-  model.accessors.push_back(a);
-  return int(model.accessors.size() - 1);
-}
+using detail::add_accessor;
+using detail::BufferBuilder;
+using detail::kArrayBuffer;
+using detail::kElementArrayBuffer;
 
 void float_bounds(const std::vector<float>& xyz, std::vector<double>& lo, std::vector<double>& hi) {
   lo.assign(3, HUGE_VAL);
@@ -97,8 +61,69 @@ std::vector<unsigned char> strided(const std::vector<T>& values) {
 }
 
 struct Ids {
-  int position = -1, normal = -1, ball = -1, indices = -1;
+  int position = -1, normal = -1, ball = -1, indices = -1, joints = -1, weights = -1;
 };
+
+// JOINTS_0 and WEIGHTS_0 per stored vertex (a split vertex keeps its mesh vertex's weights).
+struct SkinStreams {
+  std::vector<std::uint16_t> joints;  // 4 per vertex
+  std::vector<float> weights;         // 4 per vertex
+  bool wide = false;                  // a joint past 255: unsigned short joints
+  bool empty() const { return weights.empty(); }
+};
+
+SkinStreams skin_streams(const detail::VertexStreams& vs, const SkinWeights* w) {
+  SkinStreams out;
+  if (!w) return out;
+  out.joints.resize(4 * vs.vertex_count());
+  out.weights.resize(4 * vs.vertex_count());
+  for (std::size_t i = 0; i < vs.vertex_count(); ++i)
+    for (int k = 0; k < 4; ++k) {
+      out.joints[4 * i + std::size_t(k)] = w->joints[4 * std::size_t(vs.source[i]) + std::size_t(k)];
+      out.weights[4 * i + std::size_t(k)] = w->weights[4 * std::size_t(vs.source[i]) + std::size_t(k)];
+    }
+  for (const std::uint16_t j : out.joints) out.wide = out.wide || j > 255;
+  return out;
+}
+
+// Normalized unsigned shorts whose four sum to exactly 65535, as glTF requires of normalized
+// weights: the heaviest slot takes the rounding.
+std::vector<std::uint16_t> quantized_weights(const std::vector<float>& w) {
+  std::vector<std::uint16_t> q(w.size());
+  for (std::size_t v = 0; v < w.size(); v += 4) {
+    long sum = 0;
+    for (int k = 0; k < 4; ++k) sum += q[v + std::size_t(k)] = std::uint16_t(std::lround(double(w[v + std::size_t(k)]) * 65535.0));
+    q[v] = std::uint16_t(long(q[v]) + 65535 - sum);
+  }
+  return q;
+}
+
+void add_skin_plain(tinygltf::Model& model, BufferBuilder& buf, const SkinStreams& skin, bool quantized, Ids& ids) {
+  const std::size_t n = skin.weights.size() / 4;
+  std::vector<std::uint16_t> joints = skin.joints;
+  std::vector<std::uint16_t> q;
+  if (quantized) {
+    q = quantized_weights(skin.weights);
+    // A weight that rounds to nothing leaves its slot unused: joint 0, as glTF wants.
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q[i] == 0) joints[i] = 0;
+  }
+  if (skin.wide) {
+    ids.joints = add_accessor(model, buf.add_view(joints.data(), joints.size() * 2, 8, kArrayBuffer),
+                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n, false);
+  } else {
+    const std::vector<std::uint8_t> j8(joints.begin(), joints.end());
+    ids.joints = add_accessor(model, buf.add_view(j8.data(), j8.size(), 4, kArrayBuffer),
+                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, n, false);
+  }
+  if (quantized) {
+    ids.weights = add_accessor(model, buf.add_view(q.data(), q.size() * 2, 8, kArrayBuffer),
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n, true);
+  } else {
+    ids.weights = add_accessor(model, buf.add_view(skin.weights.data(), skin.weights.size() * 4, 16, kArrayBuffer),
+                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, false);
+  }
+}
 
 // The _BALL attribute's storage: unsigned short when every index fits, else float (exact to
 // 2^24). UNSIGNED_INT is reserved for indices in glTF.
@@ -108,7 +133,7 @@ bool balls_fit_short(const detail::VertexStreams& vs) {
   return true;
 }
 
-Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs,
+Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs, const SkinStreams& skin,
                  const MeshTopologyReport& topology, const GltfOptions& o, Ids& ids, double& bound) {
   std::vector<double> lo, hi;
   const std::size_t n = vs.vertex_count();
@@ -170,6 +195,7 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, false);
     }
   }
+  if (!skin.empty()) add_skin_plain(model, buf, skin, o.encoding == Encoding::Quantized, ids);
   if (n <= 65535) {
     std::vector<std::uint16_t> idx(vs.indices.begin(), vs.indices.end());
     ids.indices = add_accessor(model, buf.add_view(idx.data(), idx.size() * 2, 0, kElementArrayBuffer),
@@ -189,7 +215,7 @@ int bits_for(double range, double error) {
   return std::clamp(int(std::ceil(std::log2(steps + 1.0))), 8, 30);
 }
 
-Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs,
+Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs, const SkinStreams& skin,
                  const GltfOptions& o, double max_error, tinygltf::Primitive& prim, Ids& ids,
                  double& bound, std::size_t& points) {
   const std::size_t nt = vs.indices.size() / 3;
@@ -204,6 +230,11 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
                                          short_balls ? draco::DT_UINT16 : draco::DT_FLOAT32);
   std::vector<std::uint16_t> ball16(vs.balls.begin(), vs.balls.end());
   std::vector<float> ballf(vs.balls.begin(), vs.balls.end());
+  // Skinning as generic attributes, stored losslessly (Draco quantizes only what it is told).
+  const int jnt = skin.empty() ? -1
+                  : builder.AddAttribute(draco::GeometryAttribute::GENERIC, 4, skin.wide ? draco::DT_UINT16 : draco::DT_UINT8);
+  const int wgt = skin.empty() ? -1 : builder.AddAttribute(draco::GeometryAttribute::GENERIC, 4, draco::DT_FLOAT32);
+  const std::vector<std::uint8_t> joints8(skin.joints.begin(), skin.joints.end());
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* f = &vs.indices[3 * t];
     const draco::FaceIndex face{std::uint32_t(t)};
@@ -212,6 +243,13 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
     if (nrm >= 0)
       builder.SetAttributeValuesForFace(nrm, face, &vs.normals[3 * f[0]], &vs.normals[3 * f[1]],
                                         &vs.normals[3 * f[2]]);
+    if (jnt >= 0) {
+      if (skin.wide)
+        builder.SetAttributeValuesForFace(jnt, face, &skin.joints[4 * f[0]], &skin.joints[4 * f[1]], &skin.joints[4 * f[2]]);
+      else
+        builder.SetAttributeValuesForFace(jnt, face, &joints8[4 * f[0]], &joints8[4 * f[1]], &joints8[4 * f[2]]);
+      builder.SetAttributeValuesForFace(wgt, face, &skin.weights[4 * f[0]], &skin.weights[4 * f[1]], &skin.weights[4 * f[2]]);
+    }
     if (bal >= 0) {
       if (short_balls)
         builder.SetAttributeValuesForFace(bal, face, &ball16[f[0]], &ball16[f[1]], &ball16[f[2]]);
@@ -285,6 +323,11 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
     ids.ball = add_accessor(model, -1,
                             short_balls ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_FLOAT,
                             TINYGLTF_TYPE_SCALAR, points, false);
+  if (jnt >= 0) {
+    ids.joints = add_accessor(model, -1, skin.wide ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                              TINYGLTF_TYPE_VEC4, points, false);
+    ids.weights = add_accessor(model, -1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, points, false);
+  }
   ids.indices = add_accessor(model, -1,
                              points <= 65535 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                              TINYGLTF_TYPE_SCALAR, 3 * std::size_t(decoded->num_faces()), false);
@@ -294,6 +337,10 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
   attributes["POSITION"] = tinygltf::Value(int(mesh->attribute(pos)->unique_id()));
   if (nrm >= 0) attributes["NORMAL"] = tinygltf::Value(int(mesh->attribute(nrm)->unique_id()));
   if (bal >= 0) attributes["_BALL"] = tinygltf::Value(int(mesh->attribute(bal)->unique_id()));
+  if (jnt >= 0) {
+    attributes["JOINTS_0"] = tinygltf::Value(int(mesh->attribute(jnt)->unique_id()));
+    attributes["WEIGHTS_0"] = tinygltf::Value(int(mesh->attribute(wgt)->unique_id()));
+  }
   tinygltf::Value::Object ext;
   ext["bufferView"] = tinygltf::Value(view);
   ext["attributes"] = tinygltf::Value(attributes);
@@ -314,10 +361,15 @@ std::string stem(const std::string& name) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-}  // namespace
+// What a skinned file adds to the mesh.
+struct Skinning {
+  const SkinWeights* weights = nullptr;
+  const importers::Rig* rig = nullptr;
+  bool keep_colliders = false;
+};
 
-Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls,
-                  const GltfOptions& o, GltfReport* report) noexcept {
+Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& balls, const GltfOptions& o,
+                  const Skinning* skinning, GltfReport* report) noexcept {
   try {
     if (o.draco_position_bits < 0 || o.draco_position_bits > 30 || o.draco_normal_bits < 1 ||
         o.draco_normal_bits > 30 || o.draco_speed < 0 || o.draco_speed > 10)
@@ -331,6 +383,15 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
       if (o.ball_attribute && b >= (1u << 24))
         return {StatusCode::Unsupported, "_BALL stores ball indices below 16,777,216 only"};
     const double max_error = o.max_position_error > 0 ? o.max_position_error : 1e-4 * vs.diagonal;
+    if (skinning && skinning->weights->vertex_count() != mesh.vertex_count())
+      return {StatusCode::InvalidArgument, "the skin weights are for " + std::to_string(skinning->weights->vertex_count()) +
+                                               " vertices, the mesh has " + std::to_string(mesh.vertex_count())};
+    if (skinning)
+      for (const std::uint16_t j : skinning->weights->joints)
+        if (j >= skinning->rig->joints.size())
+          return {StatusCode::InvalidArgument, "a skin weight names joint " + std::to_string(j) + " of a rig with " +
+                                                   std::to_string(skinning->rig->joints.size())};
+    const SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
 
     tinygltf::Model model;
     BufferBuilder buf(model);
@@ -341,7 +402,7 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
     std::size_t stored_vertices = vs.vertex_count();
     const std::size_t mesh_triangles = vs.indices.size() / 3;
     if (o.encoding == Encoding::Draco) {
-      if (Status st = add_draco(model, buf, vs, o, max_error, prim, ids, bound, stored_vertices); !st.ok())
+      if (Status st = add_draco(model, buf, vs, skin, o, max_error, prim, ids, bound, stored_vertices); !st.ok())
         return st;
       model.extensionsUsed.push_back("KHR_draco_mesh_compression");
       model.extensionsRequired.push_back("KHR_draco_mesh_compression");
@@ -349,7 +410,7 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
       // The mesh's shells and genus, which a quantized file must keep.
       const MeshTopologyReport topology =
           o.encoding == Encoding::Quantized ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
-      if (Status st = add_plain(model, buf, vs, topology, o, ids, bound); !st.ok()) return st;
+      if (Status st = add_plain(model, buf, vs, skin, topology, o, ids, bound); !st.ok()) return st;
       if (o.encoding == Encoding::Quantized) {
         model.extensionsUsed.push_back("KHR_mesh_quantization");
         model.extensionsRequired.push_back("KHR_mesh_quantization");
@@ -358,26 +419,35 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
     prim.attributes["POSITION"] = ids.position;
     if (ids.normal >= 0) prim.attributes["NORMAL"] = ids.normal;
     if (ids.ball >= 0) prim.attributes["_BALL"] = ids.ball;
+    if (ids.joints >= 0) {
+      prim.attributes["JOINTS_0"] = ids.joints;
+      prim.attributes["WEIGHTS_0"] = ids.weights;
+    }
     prim.indices = ids.indices;
 
     tinygltf::Mesh gmesh;
     gmesh.name = "union of balls";
     gmesh.primitives.push_back(prim);
     model.meshes.push_back(gmesh);
-    tinygltf::Node node;  // named: a default node would serialise as null
-    node.name = "ballmesh";
-    node.mesh = 0;
-    node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
-    if (o.encoding == Encoding::Quantized) {
-      const double s = vs.half_extent > 0 ? vs.half_extent : 1.0;
-      node.scale = {s, s, s};
+    // Stored positions are (world - origin) / scale: float relative to the box centre,
+    // normalized int16 of the half extent.
+    const double scale = o.encoding == Encoding::Quantized ? (vs.half_extent > 0 ? vs.half_extent : 1.0) : 1.0;
+    if (skinning) {
+      // A skinned mesh's node transform is ignored: the skin's inverse bind matrices place it.
+      detail::add_rig(model, buf, *skinning->rig, balls, vs.origin, scale, skinning->keep_colliders);
+    } else {
+      tinygltf::Node node;  // named: a default node would serialise as null
+      node.name = "ballmesh";
+      node.mesh = 0;
+      node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
+      if (o.encoding == Encoding::Quantized) node.scale = {scale, scale, scale};
+      model.nodes.push_back(node);
+      tinygltf::Scene scene;
+      scene.name = "ballmesh";
+      scene.nodes.push_back(0);
+      model.scenes.push_back(scene);
+      model.defaultScene = 0;
     }
-    model.nodes.push_back(node);
-    tinygltf::Scene scene;
-    scene.name = "ballmesh";
-    scene.nodes.push_back(0);
-    model.scenes.push_back(scene);
-    model.defaultScene = 0;
 
     tinygltf::Buffer buffer;
     buffer.data = buf.take();
@@ -465,6 +535,23 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
   } catch (...) {
     return Status::failure(StatusCode::Internal, path, ": unexpected error");
   }
+}
+
+}  // namespace
+
+Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls, const GltfOptions& options,
+                  GltfReport* report) noexcept {
+  return write_impl(path, mesh, balls, options, nullptr, report);
+}
+
+Status write_skinned_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls, const SkinWeights& weights,
+                          const importers::Rig& rig, const GltfOptions& options, bool keep_colliders,
+                          GltfReport* report) noexcept {
+  if (rig.empty()) return {StatusCode::InvalidArgument, path + ": a skinned glTF needs a rig with joints"};
+  if (keep_colliders && rig.ball_nodes.size() != balls.count)
+    return {StatusCode::InvalidArgument, path + ": --keep-colliders needs the rig's balls, the ones meshed"};
+  const Skinning skinning{&weights, &rig, keep_colliders};
+  return write_impl(path, mesh, balls, options, &skinning, report);
 }
 
 }  // namespace ballmesh::exporters

@@ -100,6 +100,7 @@ Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode
     for (int k = 0; k < 3; ++k)
       out.positions[3 * i + k] = float(mesh.positions[3 * source[i] + k] - out.origin[k]);
   out.balls = ball;
+  out.source = source;
 
   if (normals == NormalMode::Exact) {
     out.normals.resize(3 * n);

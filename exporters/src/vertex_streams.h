@@ -19,6 +19,7 @@ struct VertexStreams {
   std::vector<float> positions;  // 3 per vertex
   std::vector<float> normals;    // 3 per vertex, unit length; empty for NormalMode::None
   std::vector<std::uint32_t> balls;    // per vertex
+  std::vector<std::uint32_t> source;   // per vertex: the mesh vertex it stores
   std::vector<std::uint32_t> indices;  // 3 per triangle
   std::size_t vertex_count() const { return positions.size() / 3; }
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Format detection and the import_balls() boundary: no exception leaves this file.
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/rig.h>
 
 #include <algorithm>
 #include <cctype>
@@ -52,7 +53,8 @@ Format by_content(std::string_view bytes) {
   const std::string_view head = detail::trim(bytes.substr(0, 1 << 16));
   if (!head.empty() && head.front() == '{') {
     if (head.find("\"asset\"") != std::string_view::npos) return Format::Gltf;
-    if (head.find("\"balls\"") != std::string_view::npos) return Format::Json;
+    if (head.find("\"balls\"") != std::string_view::npos || head.find("\"joints\"") != std::string_view::npos)
+      return Format::Json;
     return Format::Auto;
   }
   const auto lines = first_lines(bytes, 3);
@@ -134,9 +136,17 @@ Format detect_format(std::string_view name, std::string_view bytes) noexcept {
   }
 }
 
-Status import_balls(std::string_view bytes, const std::string& name, const ImportOptions& options,
-                    Balls& out, ImportReport* report) noexcept {
+namespace {
+
+void clear(Balls& out, Rig* rig) noexcept {
   out.xyzr.clear();
+  out.joints.clear();
+  if (rig) rig->clear();
+}
+
+Status import_impl(std::string_view bytes, const std::string& name, const ImportOptions& options, Balls& out,
+                   ImportReport* report, Rig* rig) noexcept {
+  clear(out, rig);
   try {
     if (bytes.size() > options.max_bytes)
       return {StatusCode::ParseError, name + ": larger than the " + std::to_string(options.max_bytes) +
@@ -148,7 +158,7 @@ Status import_balls(std::string_view bytes, const std::string& name, const Impor
               name + ": unknown ball format (expected xyzr, csv, pqr, pdb, sph, sofa-sph, ma, gltf or json)"};
     ImportReport local;
     local.format = format;
-    const detail::Source src{bytes, name, options};
+    const detail::Source src{bytes, name, options, rig};
     switch (format) {
       case Format::Xyzr: detail::parse_xyzr(src, out, local); break;
       case Format::Csv: detail::parse_csv(src, out, local); break;
@@ -162,30 +172,31 @@ Status import_balls(std::string_view bytes, const std::string& name, const Impor
       case Format::Auto: break;
     }
     if (out.size() == 0) {
-      out.xyzr.clear();
+      clear(out, rig);
       return {StatusCode::ParseError, name + ": no balls in the file"};
     }
+    if (!rig) out.joints.clear();
     local.balls = out.size();
     if (report) *report = std::move(local);
     return Status::success();
   } catch (const detail::ParseFailure& f) {
-    out.xyzr.clear();
+    clear(out, rig);
     return Status::failure(StatusCode::ParseError, f.message);
   } catch (const std::bad_alloc&) {
-    out.xyzr.clear();
+    clear(out, rig);
     return Status::failure(StatusCode::OutOfMemory, name, ": out of memory");
   } catch (const std::exception& e) {
-    out.xyzr.clear();
+    clear(out, rig);
     return Status::failure(StatusCode::ParseError, name, ": ", e.what());
   } catch (...) {
-    out.xyzr.clear();
+    clear(out, rig);
     return Status::failure(StatusCode::Internal, name, ": unexpected error while parsing");
   }
 }
 
-Status import_balls_file(const std::string& path, const ImportOptions& options, Balls& out,
-                         ImportReport* report) noexcept {
-  out.xyzr.clear();
+Status import_file_impl(const std::string& path, const ImportOptions& options, Balls& out, ImportReport* report,
+                        Rig* rig) noexcept {
+  clear(out, rig);
   try {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) return {StatusCode::IoError, path + ": cannot open for reading"};
@@ -198,12 +209,34 @@ Status import_balls_file(const std::string& path, const ImportOptions& options, 
     in.seekg(0);
     in.read(bytes.data(), size);
     if (!in) return {StatusCode::IoError, path + ": read error"};
-    return import_balls(bytes, path, options, out, report);
+    return import_impl(bytes, path, options, out, report, rig);
   } catch (const std::bad_alloc&) {
     return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
   } catch (...) {
     return Status::failure(StatusCode::IoError, path, ": cannot read");
   }
+}
+
+}  // namespace
+
+Status import_balls(std::string_view bytes, const std::string& name, const ImportOptions& options, Balls& out,
+                    ImportReport* report) noexcept {
+  return import_impl(bytes, name, options, out, report, nullptr);
+}
+
+Status import_balls_file(const std::string& path, const ImportOptions& options, Balls& out,
+                         ImportReport* report) noexcept {
+  return import_file_impl(path, options, out, report, nullptr);
+}
+
+Status import_rigged_balls(std::string_view bytes, const std::string& name, const ImportOptions& options, Balls& out,
+                           Rig& rig, ImportReport* report) noexcept {
+  return import_impl(bytes, name, options, out, report, &rig);
+}
+
+Status import_rigged_balls_file(const std::string& path, const ImportOptions& options, Balls& out, Rig& rig,
+                                ImportReport* report) noexcept {
+  return import_file_impl(path, options, out, report, &rig);
 }
 
 }  // namespace ballmesh::importers

@@ -22,6 +22,13 @@ void read_ball(const BallsView& view, std::size_t i, double out[4]) noexcept {
   }
 }
 
+std::uint32_t read_joint(const BallsView& view, std::size_t i) noexcept {
+  const std::size_t stride = view.joint_stride_bytes ? view.joint_stride_bytes : sizeof(std::uint32_t);
+  std::uint32_t j;
+  std::memcpy(&j, static_cast<const unsigned char*>(view.joints) + i * stride, sizeof j);
+  return j;
+}
+
 Status validate_balls(const BallsView& view) noexcept {
   try {
     if (view.count == 0) return {StatusCode::InvalidArgument, "no balls given"};

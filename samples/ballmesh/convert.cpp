@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The ballmesh tool's commands: convert (one file or a folder), validate, render, info.
 #include "convert.h"
+#include "animation_check.h"
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -21,8 +22,10 @@
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/png.h>
+#include <ballmesh/exporters/skinned_gltf.h>
 #include <ballmesh/exporters/xyzr.h>
 #include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/importers/rig.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/render.h>
 #include <ballmesh/surface.h>
@@ -88,9 +91,10 @@ struct SurfaceResult {
   SurfaceDistanceReport distance;
 };
 
-// Reads the balls (or makes them from a surface) and applies --up and --scale.
+// Reads the balls (or makes them from a surface) and applies --up and --scale. `rig`, when
+// given, receives the balls' skeleton (empty when they have none).
 int load(const std::string& input, const ConvertSettings& s, Balls& balls, importers::ImportReport& report,
-         SurfaceResult& surface, std::ostream& err) {
+         SurfaceResult& surface, std::ostream& err, importers::Rig* rig = nullptr) {
   if (s.from_surface) {
     importers::SurfaceInput in;
     if (Status st = importers::import_surface_file(input, in); !st.ok()) {
@@ -109,9 +113,16 @@ int load(const std::string& input, const ConvertSettings& s, Balls& balls, impor
       surface.mesh.triangles = std::move(in.triangles);
       for (std::size_t i = 0; i < surface.mesh.vertex_count(); ++i) place(&surface.mesh.positions[3 * i], s);
     }
-  } else if (Status st = importers::import_balls_file(input, s.import, balls, &report); !st.ok()) {
+  } else if (Status st = rig ? importers::import_rigged_balls_file(input, s.import, balls, *rig, &report)
+                             : importers::import_balls_file(input, s.import, balls, &report);
+             !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";
     return kExitInput;
+  }
+  if (rig && !rig->empty() && (s.up != "y" || s.scale != 1)) {
+    err << "ballmesh: error: " << input << ": --up and --scale would move the balls off their skeleton: "
+        << "convert the rig in its own frame, or add --static for the bind-pose mesh\n";
+    return kExitUsage;
   }
   for (std::size_t i = 0; i < balls.size(); ++i) {
     place(&balls.xyzr[4 * i], s);
@@ -129,6 +140,9 @@ struct Result {
   bool validated = false;
   ValidationReport validation;
   SurfaceResult surface;
+  bool skinned = false;
+  std::size_t joints = 0, animations = 0;
+  SkinWeightStats weights;
 };
 
 // One conversion; messages go to `err`.
@@ -137,7 +151,16 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   Result r;
   const std::string out_ext = lower_extension(output);
   Balls balls;
-  if ((r.code = load(input, s, balls, r.report, r.surface, err))) return r;
+  importers::Rig rig;
+  const bool may_skin = !s.static_mesh && !s.from_surface && (out_ext == "glb" || out_ext == "gltf");
+  if ((r.code = load(input, s, balls, r.report, r.surface, err, may_skin ? &rig : nullptr))) return r;
+  r.skinned = !rig.empty();
+  if (s.keep_colliders && !r.skinned) {
+    err << "ballmesh: error: " << input << ": --keep-colliders writes the balls on their joints; these balls have "
+        << (may_skin ? "no skeleton" : "none in this output (it takes a skinned .glb or .gltf)") << "\n";
+    r.code = kExitUsage;
+    return r;
+  }
   if (!s.balls_out.empty()) {
     if (Status st = exporters::write_xyzr(s.balls_out, balls.view()); !st.ok()) {
       err << "ballmesh: error: " << st.message << "\n";
@@ -192,7 +215,19 @@ Result convert_one(const std::string& input, const std::string& output, const Co
     // diagonal) unless asked otherwise.
     if (g.max_position_error == 0)
       g.max_position_error = r.stats.tolerance_used > 0 ? 0.1 * r.stats.tolerance_used : 1e-4 * r.stats.diagonal;
-    saved = exporters::write_gltf(output, mesh, balls.view(), g, &r.gltf);
+    if (r.skinned) {
+      SkinWeights weights;
+      if (Status st = compute_skin_weights(context, balls.view(), mesh, s.skin, weights, &r.weights); !st.ok()) {
+        err << "ballmesh: error: " << input << ": skin weights: " << st.message << "\n";
+        r.code = kExitBuild;
+        return r;
+      }
+      r.joints = rig.joints.size();
+      r.animations = rig.animations.size();
+      saved = exporters::write_skinned_gltf(output, mesh, balls.view(), weights, rig, g, s.keep_colliders, &r.gltf);
+    } else {
+      saved = exporters::write_gltf(output, mesh, balls.view(), g, &r.gltf);
+    }
   } else if (out_ext == "obj") {
     saved = exporters::write_obj(output, mesh);
   } else {
@@ -233,6 +268,10 @@ std::string result_json(const std::string& input, const std::string& output, con
   o += ", \"patches\": " + std::to_string(r.stats.patches) + ", \"vertices\": " + std::to_string(r.vertices) +
        ", \"triangles\": " + std::to_string(r.triangles);
   o += ", \"tolerance\": " + num(r.stats.tolerance_used) + ", \"seconds\": " + num(r.stats.seconds_total);
+  if (r.skinned)
+    o += ", \"skin\": {\"joints\": " + std::to_string(r.joints) + ", \"animations\": " + std::to_string(r.animations) +
+         ", \"blended_vertices\": " + std::to_string(r.weights.blended_vertices) + ", \"truncated_vertices\": " +
+         std::to_string(r.weights.truncated_vertices) + ", \"seconds\": " + num(r.weights.seconds) + "}";
   if (r.gltf.bytes) o += ", \"bytes\": " + std::to_string(r.gltf.bytes) + ", \"position_error_bound\": " + num(r.gltf.position_error_bound);
   if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
   return o + "}";
@@ -268,6 +307,11 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
       << "vertices:   " << r.vertices << "\n"
       << "triangles:  " << r.triangles << "\n"
       << "build time: " << r.stats.seconds_total << " s\n";
+  if (r.skinned)
+    out << "skin:       " << r.joints << " joints, " << r.animations << " animation(s), " << r.weights.blended_vertices
+        << " vertices blended" << (r.weights.truncated_vertices ? ", " + std::to_string(r.weights.truncated_vertices) +
+                                                                     " cut to four joints" : std::string())
+        << " (" << r.weights.seconds << " s)\n";
   if (r.gltf.bytes)
     out << "file bytes: " << r.gltf.bytes << " (" << r.gltf.vertices << " stored vertices, position error <= "
         << r.gltf.position_error_bound << ")\n";
@@ -417,14 +461,16 @@ int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
 
 int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
   Balls balls;
-  if (Status st = importers::import_balls_file(s.balls, s.import, balls); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
   Mesh mesh;
-  if (Status st = importers::import_mesh_file(s.mesh, mesh); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
+  if (!s.animations) {
+    if (Status st = importers::import_balls_file(s.balls, s.import, balls); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    if (Status st = importers::import_mesh_file(s.mesh, mesh); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
   }
   ValidationOptions o;
   o.max_error = s.max_error;
@@ -443,6 +489,7 @@ int validate(const ValidateSettings& s, std::ostream& out, std::ostream& err) {
     const double tolerance = recorded("tolerance");
     if (tolerance > 0) o.max_error = tolerance + recorded("position_error_bound");
   }
+  if (s.animations) return validate_animations(s, o.max_error, out, err);
   ContextHooks hooks;
   TbbParallel parallel{s.threads};
   use_tbb(hooks, parallel);

@@ -9,6 +9,7 @@
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/polar_balls.h>
+#include <ballmesh/skinning.h>
 
 namespace ballmesh::cli {
 
@@ -47,6 +48,11 @@ struct ConvertSettings {
   std::string output_format = "glb";  // for a batch (OUTPUT is a folder)
   int jobs = 1;               // batch: files converted at once
   int threads = 0;            // threads per build and validation; 0: all cores, 1: this one
+  // Balls on a skeleton (a glTF with skins or animations, a JSON or CSV rig) and a glTF
+  // output give a skinned file, unless static_mesh: the bind-pose mesh alone.
+  bool static_mesh = false;
+  SkinWeightOptions skin;
+  bool keep_colliders = false;  // skinned: the balls also as sphere colliders on their joints
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics
@@ -68,6 +74,12 @@ struct ValidateSettings {
   double max_error = 0;  // 0: the tolerance recorded in a ballmesh glTF, else 1e-3 diagonal
   bool json = false;
   int threads = 0;       // 0: all cores, 1: this thread only
+  // BALLS is a rig and MESH a skinned glTF: pose both at every key time of every animation
+  // and `samples` times between keys, and validate each frame (a report: the exit code is
+  // kExitInvalid only when fail_above > 0 and a frame deviates more).
+  bool animations = false;
+  int samples = 3;
+  double fail_above = 0;
 };
 // `ballmesh validate`: exits kExitInvalid when the mesh fails.
 int validate(const ValidateSettings& settings, std::ostream& out, std::ostream& err);

@@ -128,6 +128,17 @@ int main(int argc, char** argv) {
   convert->add_option("--threads", settings.threads,
                       "threads per build and validation (default 0: all cores; 1: no threads); same output")
       ->check(CLI::Range(0, 1024));
+  convert->add_flag("--static", settings.static_mesh,
+                    "balls on a skeleton: write the bind-pose mesh alone, not a skinned glTF");
+  std::string blend_rule = "smooth";
+  convert->add_option("--blend", blend_rule,
+                      "skinned: how weights blend near arcs between joints: smooth (default), linear, rigid")
+      ->check(CLI::IsMember({"smooth", "linear", "rigid"}));
+  convert->add_option("--blend-width", settings.skin.width,
+                      "skinned: the blend zone's reach as a fraction of each ball's radius (default 1)")
+      ->check(CLI::Range(1e-6, 4.0));
+  convert->add_flag("--keep-colliders", settings.keep_colliders,
+                    "skinned: also write the balls as sphere colliders on their joints (KHR_implicit_shapes)");
   convert->add_flag("--json", settings.json, "print a JSON summary instead of text");
   convert->add_flag("-q,--quiet", settings.quiet, "print nothing on success");
 
@@ -149,6 +160,15 @@ int main(int argc, char** argv) {
                        "threshold in input units (default: the tolerance a ballmesh glTF records, else 1e-3 of the diagonal)")
       ->check(CLI::PositiveNumber);
   validate->add_flag("--json", vs.json, "print the report as JSON");
+  auto* anim = validate->add_flag("--animations", vs.animations,
+                    "BALLS is a rig, MESH its skinned glTF: validate every animation frame by frame");
+  validate->add_option("--samples", vs.samples, "--animations: times checked between consecutive keys (default 3)")
+      ->check(CLI::Range(0, 1000))
+      ->needs(anim);
+  validate->add_option("--fail-above", vs.fail_above,
+                       "--animations: exit 5 when a frame deviates more than this (default: report only)")
+      ->check(CLI::PositiveNumber)
+      ->needs(anim);
   validate->add_option("--threads", vs.threads, "threads (default 0: all cores; 1: no threads); same report")
       ->check(CLI::Range(0, 1024));
 
@@ -205,6 +225,9 @@ int main(int argc, char** argv) {
   settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
                           : normals == "none" ? exporters::NormalMode::None
                                               : exporters::NormalMode::Exact;
+  settings.skin.rule = blend_rule == "linear" ? BlendRule::Linear
+                       : blend_rule == "rigid" ? BlendRule::Rigid
+                                               : BlendRule::Smooth;
   settings.gltf.encoding = draco      ? exporters::Encoding::Draco
                            : quantize ? exporters::Encoding::Quantized
                                       : exporters::Encoding::Float;

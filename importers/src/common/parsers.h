@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/rig.h>
 
 namespace ballmesh::importers::detail {
 
@@ -13,6 +14,7 @@ struct Source {
   std::string_view bytes;
   const std::string& name;
   const ImportOptions& options;
+  Rig* rig = nullptr;  // the rig is wanted (glTF, JSON and CSV fill it when the file has one)
 };
 
 void parse_xyzr(const Source& src, Balls& out, ImportReport& report);

@@ -3,7 +3,9 @@
 // (referenced by KHR_physics_rigid_bodies colliders, "geometry": {"shape": i}, or the older
 // "collider": {"shape": i}) or OMI_physics_shape (referenced by OMI_physics_body colliders).
 // Node transforms are applied down the scene graph; a sphere under a non-uniform scale is an
-// error (it would be an ellipsoid), not a silent approximation.
+// error (it would be an ellipsoid), not a silent approximation, except for the rounding that
+// exporters leave on joint scales (kUniformScaleTolerance). With skins or animations the
+// balls also get their rig: each hangs on its nearest joint ancestor.
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -11,13 +13,11 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "common/parsers.h"
 #include "common/text.h"
+#include "gltf/gltf_data.h"
 
 namespace ballmesh::importers::detail {
 namespace {
@@ -67,48 +67,73 @@ int collider_shape(const tinygltf::Node& node, const char* body_extension) {
   return -1;
 }
 
-glm::dmat4 local_matrix(const tinygltf::Node& n) {
-  if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());  // column-major, as glTF
-  glm::dmat4 m(1.0);
-  if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
-  if (n.rotation.size() == 4)
-    m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
-  if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
-  return m;
+std::string node_label(const Rig& rig, std::size_t i) {
+  const std::string& n = rig.nodes[i].name;
+  return "node " + std::to_string(i) + (n.empty() ? "" : " ('" + n + "')");
+}
+
+// The joints balls can hang on: every skin's joints; with no skin, the animated nodes and
+// their ancestors (the bones that carry them: a limb's upper bone, still while the lower
+// one bends, is a joint too).
+std::vector<std::uint8_t> joint_candidates(const Rig& rig) {
+  std::vector<std::uint8_t> is_joint(rig.nodes.size(), 0);
+  bool any = false;
+  for (const Skin& skin : rig.skins)
+    for (const std::uint32_t j : skin.joints) is_joint[j] = 1, any = true;
+  if (!any)
+    for (const Animation& a : rig.animations)
+      for (const AnimationChannel& c : a.channels)
+        for (std::int64_t p = c.node; p >= 0 && !is_joint[std::size_t(p)]; p = rig.nodes[std::size_t(p)].parent)
+          is_joint[std::size_t(p)] = 1;
+  return is_joint;
+}
+
+// Which joints the rig's skin lists: a file skin holding every joint a ball hangs on, else
+// those joints and their joint ancestors in node order.
+void choose_joints(const std::vector<std::uint32_t>& ball_joint_nodes, const std::vector<std::uint8_t>& is_joint,
+                   Rig& rig) {
+  for (std::size_t s = 0; s < rig.skins.size(); ++s) {
+    const auto& joints = rig.skins[s].joints;
+    const bool holds_all = std::all_of(ball_joint_nodes.begin(), ball_joint_nodes.end(), [&](std::uint32_t n) {
+      return std::find(joints.begin(), joints.end(), n) != joints.end();
+    });
+    if (holds_all) {
+      rig.joints = joints;
+      rig.skin = std::int32_t(s);
+      return;
+    }
+  }
+  std::vector<std::uint8_t> keep(rig.nodes.size(), 0);
+  for (const std::uint32_t n : ball_joint_nodes)
+    for (std::int64_t p = n; p >= 0; p = rig.nodes[std::size_t(p)].parent)
+      if (is_joint[std::size_t(p)]) keep[std::size_t(p)] = 1;
+  rig.joints.clear();
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (keep[i]) rig.joints.push_back(std::uint32_t(i));
+  rig.skin = -1;
 }
 
 }  // namespace
 
 void parse_gltf_spheres(const Source& src, Balls& out, ImportReport& report) {
-  tinygltf::TinyGLTF loader;
+  Rig* rig_out = src.rig;
   tinygltf::Model model;
-  std::string err, warn;
-  const auto slash = src.name.find_last_of('/');
-  const std::string base = slash == std::string::npos ? "." : src.name.substr(0, slash);
-  const auto* bytes = reinterpret_cast<const unsigned char*>(src.bytes.data());
-  const bool glb = src.bytes.size() >= 4 && src.bytes.substr(0, 4) == "glTF";
-  const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(src.bytes.size()), base)
-                      : loader.LoadASCIIFromString(&model, &err, &warn, src.bytes.data(),
-                                                   unsigned(src.bytes.size()), base);
-  if (!ok) throw ParseFailure{src.name + ": not a readable glTF file: " + err};
+  load_gltf_model(src.bytes, src.name, model);
   const std::vector<Shape> khr = read_shapes(model, "KHR_implicit_shapes", src.name);
   const std::vector<Shape> omi = read_shapes(model, "OMI_physics_shape", src.name);
+  Rig rig;
+  read_rig_structure(model, src.name, rig);
+  std::vector<double> rest;
+  if (Status st = pose_nodes(rig, -1, 0.0, rest); !st.ok()) throw ParseFailure{src.name + ": " + st.message};
+  const std::vector<std::uint8_t> is_joint = joint_candidates(rig);
 
+  // Colliders in scene order (depth first, children in order), as the balls' order.
   Skips skips;
-  std::vector<std::uint8_t> visiting(model.nodes.size(), 0);
-  std::size_t visited = 0;
-  auto visit = [&](auto&& self, int index, const glm::dmat4& parent) -> void {
-    if (index < 0 || std::size_t(index) >= model.nodes.size())
-      throw ParseFailure{src.name + ": a node index out of range (" + std::to_string(index) + ")"};
-    if (visiting[std::size_t(index)])
-      throw ParseFailure{src.name + ": node " + std::to_string(index) + " is its own ancestor"};
-    if (++visited > 4 * model.nodes.size() + 16)
-      throw ParseFailure{src.name + ": the node hierarchy is not a tree"};
-    visiting[std::size_t(index)] = 1;
-    const tinygltf::Node& node = model.nodes[std::size_t(index)];
-    const glm::dmat4 world = parent * local_matrix(node);
-    const std::string where = src.name + ": node " + std::to_string(index) +
-                              (node.name.empty() ? "" : " ('" + node.name + "')") + ": ";
+  std::vector<std::uint32_t> collider_nodes;
+  std::vector<double> collider_radius;
+  auto visit = [&](auto&& self, std::uint32_t index) -> void {
+    const tinygltf::Node& node = model.nodes[index];
+    const std::string where = src.name + ": " + node_label(rig, index) + ": ";
     for (const auto& [ext, shapes] : {std::pair<const char*, const std::vector<Shape>*>{"KHR_physics_rigid_bodies", &khr},
                                       {"OMI_physics_body", &omi}}) {
       const int s = collider_shape(node, ext);
@@ -120,37 +145,83 @@ void parse_gltf_spheres(const Source& src, Balls& out, ImportReport& report) {
         skips.add(shape.type + " collider");
         continue;
       }
-      const double sx = glm::length(glm::dvec3(world[0])), sy = glm::length(glm::dvec3(world[1])),
-                   sz = glm::length(glm::dvec3(world[2]));
-      const double big = std::max({sx, sy, sz});
-      if (!(big > 0) || std::fabs(sx - sy) > 1e-6 * big || std::fabs(sx - sz) > 1e-6 * big)
-        throw ParseFailure{where + "a sphere collider under a non-uniform scale (" + std::to_string(sx) + ", " +
-                           std::to_string(sy) + ", " + std::to_string(sz) + ") would be an ellipsoid"};
-      const double b[4] = {world[3][0], world[3][1], world[3][2], shape.radius * sx};
-      for (int k = 0; k < 4; ++k)
-        if (!std::isfinite(b[k])) throw ParseFailure{where + "the collider's transform is not finite"};
-      out.xyzr.insert(out.xyzr.end(), b, b + 4);
+      collider_nodes.push_back(index);
+      collider_radius.push_back(shape.radius);
     }
-    for (const int child : node.children) self(self, child, world);
-    visiting[std::size_t(index)] = 0;
+    for (const std::uint32_t child : rig.nodes[index].children) self(self, child);
   };
-  std::vector<int> roots;
-  if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) {
-    roots = model.scenes[std::size_t(model.defaultScene)].nodes;
-  } else if (!model.scenes.empty()) {
-    for (const auto& scene : model.scenes) roots.insert(roots.end(), scene.nodes.begin(), scene.nodes.end());
-  } else {
-    std::vector<std::uint8_t> is_child(model.nodes.size(), 0);
-    for (const auto& n : model.nodes)
-      for (const int c : n.children)
-        if (c >= 0 && std::size_t(c) < is_child.size()) is_child[std::size_t(c)] = 1;
-    for (std::size_t i = 0; i < model.nodes.size(); ++i)
-      if (!is_child[i]) roots.push_back(int(i));
-  }
-  for (const int r : roots) visit(visit, r, glm::dmat4(1.0));
-  if (out.size() == 0)
+  for (const std::uint32_t r : rig.roots) visit(visit, r);
+  if (collider_nodes.empty())
     throw ParseFailure{src.name + ": no sphere colliders (KHR_implicit_shapes or OMI_physics_shape) in the scene"};
+
+  // Each ball's joint: its nearest joint ancestor (itself included).
+  std::vector<std::int64_t> ball_joint_node(collider_nodes.size(), -1);
+  std::size_t with_joint = 0;
+  for (std::size_t b = 0; b < collider_nodes.size(); ++b) {
+    for (std::int64_t p = collider_nodes[b]; p >= 0; p = rig.nodes[std::size_t(p)].parent)
+      if (is_joint[std::size_t(p)]) {
+        ball_joint_node[b] = p;
+        break;
+      }
+    with_joint += ball_joint_node[b] >= 0;
+  }
+  if (with_joint && with_joint < collider_nodes.size()) {
+    const std::size_t b = std::size_t(std::find(ball_joint_node.begin(), ball_joint_node.end(), -1) - ball_joint_node.begin());
+    const std::size_t other = std::size_t(std::find_if(ball_joint_node.begin(), ball_joint_node.end(),
+                                                       [](std::int64_t j) { return j >= 0; }) - ball_joint_node.begin());
+    throw ParseFailure{src.name + ": " + node_label(rig, collider_nodes[b]) +
+                       ": a sphere collider under no joint, while others hang on joints (" +
+                       node_label(rig, collider_nodes[other]) + " on " + node_label(rig, std::size_t(ball_joint_node[other])) +
+                       "): parent it to a joint, or remove the skin and animations for a static mesh"};
+  }
+
+  for (std::size_t b = 0; b < collider_nodes.size(); ++b) {
+    const std::uint32_t index = collider_nodes[b];
+    const std::string where = src.name + ": " + node_label(rig, index) + ": ";
+    const glm::dmat4 world = to_mat4(&rest[16 * std::size_t(index)]);
+    double s[3];
+    axis_scales(world, s);
+    const double big = std::max({s[0], s[1], s[2]}), small = std::min({s[0], s[1], s[2]});
+    if (!(small > 0) || big - small > kUniformScaleTolerance * big) {
+      // Name the ancestor that brings the non-uniform scale in.
+      std::string culprit;
+      for (std::int64_t p = index; p >= 0; p = rig.nodes[std::size_t(p)].parent) {
+        const RigNode& n = rig.nodes[std::size_t(p)];
+        const double hi = std::max({n.scale[0], n.scale[1], n.scale[2]}), lo = std::min({n.scale[0], n.scale[1], n.scale[2]});
+        if (!n.has_matrix && hi - lo > kUniformScaleTolerance * hi) {
+          culprit = " (" + std::string(is_joint[std::size_t(p)] ? "joint " : "") + node_label(rig, std::size_t(p)) +
+                    " scales by " + std::to_string(n.scale[0]) + ", " + std::to_string(n.scale[1]) + ", " +
+                    std::to_string(n.scale[2]) + ")";
+          break;
+        }
+      }
+      throw ParseFailure{where + "a sphere collider under a non-uniform scale (" + std::to_string(s[0]) + ", " +
+                         std::to_string(s[1]) + ", " + std::to_string(s[2]) + ") would be an ellipsoid" + culprit +
+                         "; scales within a relative 1e-4 are taken as rounding"};
+    }
+    const double ball[4] = {world[3][0], world[3][1], world[3][2], collider_radius[b] * mean_scale(s)};
+    for (int k = 0; k < 4; ++k)
+      if (!std::isfinite(ball[k])) throw ParseFailure{where + "the collider's transform is not finite"};
+    out.xyzr.insert(out.xyzr.end(), ball, ball + 4);
+  }
   skips.write(report);
+  if (!rig_out || !with_joint) return;
+
+  std::vector<std::uint32_t> used;
+  for (const std::int64_t j : ball_joint_node) used.push_back(std::uint32_t(j));
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  choose_joints(used, is_joint, rig);
+  out.joints.resize(collider_nodes.size());
+  for (std::size_t b = 0; b < collider_nodes.size(); ++b) {
+    out.joints[b] = std::uint32_t(std::find(rig.joints.begin(), rig.joints.end(), std::uint32_t(ball_joint_node[b])) -
+                                  rig.joints.begin());
+    rig.ball_nodes.push_back(collider_nodes[b]);
+    rig.ball_local.insert(rig.ball_local.end(), {0.0, 0.0, 0.0, collider_radius[b]});
+  }
+  if (rig.skin < 0 && !rig.skins.empty())
+    report.notes.push_back("the balls hang on joints of several skins: one skin is made of them");
+  *rig_out = std::move(rig);
 }
 
 }  // namespace ballmesh::importers::detail

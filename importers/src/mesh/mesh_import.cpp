@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/importers/skinned_mesh.h>
 
 #include <draco/compression/decode.h>
 #include <nlohmann/json.hpp>
@@ -22,12 +23,15 @@
 #include <glm/mat4x4.hpp>
 
 #include "common/text.h"
+#include "gltf/gltf_data.h"
 
 namespace ballmesh::importers {
 namespace {
 
 using detail::Lines;
 using detail::ParseFailure;
+using detail::accessor_values;
+using detail::local_matrix;
 using detail::split;
 using detail::to_double;
 using detail::to_size;
@@ -293,46 +297,6 @@ void parse_xyz(std::string_view text, const std::string& name, Mesh& out, std::v
   }
 }
 
-glm::dmat4 local_matrix(const tinygltf::Node& n) {
-  if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
-  glm::dmat4 m(1.0);
-  if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
-  if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
-  if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
-  return m;
-}
-
-double component(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t v; std::memcpy(&v, p, 1); return normalized ? v / 255.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-    default: return 0;
-  }
-}
-
-std::vector<double> accessor_values(const tinygltf::Model& m, int index, const std::string& name) {
-  if (index < 0 || std::size_t(index) >= m.accessors.size()) throw ParseFailure{name + ": an accessor index out of range"};
-  const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
-  if (a.bufferView < 0 || std::size_t(a.bufferView) >= m.bufferViews.size()) throw ParseFailure{name + ": accessor without data"};
-  const tinygltf::BufferView& v = m.bufferViews[std::size_t(a.bufferView)];
-  const auto& buf = m.buffers.at(std::size_t(v.buffer)).data;
-  const int comps = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
-  const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
-  if (comps <= 0 || size <= 0) throw ParseFailure{name + ": unsupported accessor type"};
-  const std::size_t stride = v.byteStride ? v.byteStride : std::size_t(comps * size);
-  const std::size_t start = v.byteOffset + a.byteOffset;
-  if (a.count && start + (a.count - 1) * stride + std::size_t(comps * size) > buf.size()) throw ParseFailure{name + ": accessor outside its buffer"};
-  std::vector<double> out;
-  out.reserve(a.count * std::size_t(comps));
-  for (std::size_t i = 0; i < a.count; ++i)
-    for (int c = 0; c < comps; ++c) out.push_back(component(buf.data() + start + i * stride + std::size_t(c * size), a.componentType, a.normalized));
-  return out;
-}
-
 // glTF splits vertices to give them several normals: weld equal positions back.
 void weld(Mesh& out) {
   std::map<std::array<double, 3>, std::uint32_t> index;
@@ -460,7 +424,23 @@ void parse_draco_gltf(std::string_view bytes, const std::string& name, Mesh& out
   }
 }
 
+// A skinned mesh is placed by its skin, not by its node: at the rest pose, as a glTF viewer
+// shows a file without playing its animations.
+bool parse_skinned_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
+  if (bytes.find("\"skin\"") == std::string_view::npos) return false;
+  SkinnedMesh skinned;
+  if (Status st = import_skinned_mesh(bytes, name, skinned); !st.ok()) {
+    if (st.message.find("no node has a skinned mesh") != std::string::npos) return false;
+    throw ParseFailure{st.message};
+  }
+  std::vector<double> rest;
+  if (Status st = pose_nodes(skinned.rig, -1, 0.0, rest); !st.ok()) throw ParseFailure{name + ": " + st.message};
+  if (Status st = skinned_mesh_at(skinned, rest, out); !st.ok()) throw ParseFailure{name + ": " + st.message};
+  return true;
+}
+
 void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
+  if (parse_skinned_gltf(bytes, name, out)) return;
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string err, warn;

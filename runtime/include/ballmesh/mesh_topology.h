@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
 
 namespace ballmesh {
 
@@ -32,6 +33,13 @@ struct MeshTopologyReport {
 
 // Analyses `mesh`. Never fails; indices out of range count as degenerate triangles.
 MeshTopologyReport analyze_mesh_topology(const Mesh& mesh) noexcept;
+
+// Pairs of triangles that intersect other than at the edge or vertex they share (CGAL's
+// Polygon_mesh_processing::self_intersections, exact predicates): 0 for a mesh that does not
+// cut through itself. Counting stops at `limit`. A mesh that is not a closed, oriented
+// manifold is InvalidArgument (ask analyze_mesh_topology first).
+[[nodiscard]] Status count_self_intersections(const Mesh& mesh, std::uint64_t& pairs,
+                                              std::uint64_t limit = 1'000'000) noexcept;
 
 // Signed volume of the whole mesh (sum over triangles of the tetrahedra to the origin).
 double mesh_signed_volume(const Mesh& mesh) noexcept;

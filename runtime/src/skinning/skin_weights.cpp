@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Skin weights from the balls a vertex lies on and the balls within the blend zone around it
+// (ballmesh/skinning.h gives the rule), and linear blend skinning.
+#include <ballmesh/skinning.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <string>
+
+#include "detail/ball_grid.h"
+#include "detail/parallel.h"
+
+namespace ballmesh {
+namespace {
+
+struct Influence {
+  std::uint32_t joint;
+  double weight;
+};
+
+double falloff(BlendRule rule, double s) {
+  if (s <= 0) return 0;
+  if (s >= 1) return 1;
+  return rule == BlendRule::Linear ? s : s * s * (3 - 2 * s);
+}
+
+// Keeps the joint's largest count.
+void add(std::vector<Influence>& list, std::uint32_t joint, double w) {
+  for (Influence& in : list)
+    if (in.joint == joint) {
+      in.weight = std::max(in.weight, w);
+      return;
+    }
+  list.push_back({joint, w});
+}
+
+}  // namespace
+
+Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh& mesh,
+                            const SkinWeightOptions& options, SkinWeights& out,
+                            SkinWeightStats* stats) noexcept {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.joints.clear();
+  out.weights.clear();
+  try {
+    if (Status st = validate_balls(balls); !st.ok()) return st;
+    if (!balls.joints) return {StatusCode::InvalidArgument, "skin weights need the joint of each ball (BallsView::joints)"};
+    if (options.rule != BlendRule::Rigid && !(options.width > 0 && options.width <= 4))
+      return {StatusCode::InvalidArgument, "the blend width must be > 0 and <= 4 (a fraction of each ball's radius)"};
+    const std::size_t nv = mesh.vertex_count();
+    if (mesh.vertex_balls.size() != 3 * nv)
+      return {StatusCode::InvalidArgument, "skin weights need the mesh's vertex balls (a mesh from build_mesh)"};
+    std::vector<detail::Ball> ball(balls.count);
+    std::vector<std::uint32_t> joint(balls.count);
+    double rmax = 0;
+    std::vector<std::uint8_t> seen;
+    for (std::size_t i = 0; i < balls.count; ++i) {
+      double b[4];
+      read_ball(balls, i, b);
+      ball[i] = {detail::Vec3(b[0], b[1], b[2]), b[3]};
+      rmax = std::max(rmax, b[3]);
+      joint[i] = read_joint(balls, i);
+      if (joint[i] > 65535)
+        return {StatusCode::InvalidArgument, "ball " + std::to_string(i) + " has joint " + std::to_string(joint[i]) +
+                                                 " (joints must be below 65536)"};
+      if (joint[i] >= seen.size()) seen.resize(joint[i] + 1, 0);
+      seen[joint[i]] = 1;
+    }
+    for (const std::uint32_t b : mesh.vertex_balls)
+      if (b != Mesh::no_ball && b >= balls.count)
+        return {StatusCode::InvalidArgument, "a vertex lies on ball " + std::to_string(b) + ", which is not among the " +
+                                                 std::to_string(balls.count) + " balls given"};
+    const bool blend = options.rule != BlendRule::Rigid;
+    const detail::BallGrid grid(ball);
+    out.joints.assign(4 * nv, 0);
+    out.weights.assign(4 * nv, 0.0f);
+    std::vector<std::uint8_t> truncated(nv, 0);
+    detail::parallel_for(context.hooks(), nv, 512, [&](std::size_t begin, std::size_t end) {
+      std::vector<Influence> list;
+      for (std::size_t v = begin; v < end; ++v) {
+        list.clear();
+        const detail::Vec3 p(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]);
+        const std::uint32_t* own = &mesh.vertex_balls[3 * v];
+        for (int k = 0; k < 3; ++k)
+          if (own[k] != Mesh::no_ball) add(list, joint[own[k]], 1.0);
+        if (blend)
+          grid.for_within(p, options.width * rmax, [&](std::uint32_t b) {
+            if (b == own[0] || b == own[1] || b == own[2]) return;
+            const double d = std::max(0.0, glm::length(p - ball[b].c) - ball[b].r);
+            const double w = falloff(options.rule, 1.0 - d / (options.width * ball[b].r));
+            if (w > 0) add(list, joint[b], w);
+          });
+        // Heaviest first, ties by joint: the same order however the grid listed the balls.
+        std::sort(list.begin(), list.end(), [](const Influence& a, const Influence& b) {
+          return a.weight != b.weight ? a.weight > b.weight : a.joint < b.joint;
+        });
+        if (list.size() > 4) {
+          truncated[v] = 1;
+          list.resize(4);
+        }
+        double sum = 0;
+        for (const Influence& in : list) sum += in.weight;
+        float rest = 1.0f;
+        for (std::size_t k = list.size(); k-- > 1;) {
+          const float w = float(list[k].weight / sum);
+          out.weights[4 * v + k] = w;
+          rest -= w;
+        }
+        // The heaviest takes what the others leave, so the float sum is 1 to rounding.
+        if (!list.empty()) out.weights[4 * v] = rest;
+        for (std::size_t k = 0; k < list.size(); ++k) out.joints[4 * v + k] = std::uint16_t(list[k].joint);
+        // That can leave it an ulp below the next (equal weights): put the slots in order again.
+        for (std::size_t k = 1; k < list.size(); ++k)
+          for (std::size_t l = k; l > 0 && out.weights[4 * v + l] > out.weights[4 * v + l - 1]; --l) {
+            std::swap(out.weights[4 * v + l], out.weights[4 * v + l - 1]);
+            std::swap(out.joints[4 * v + l], out.joints[4 * v + l - 1]);
+          }
+      }
+    });
+    if (stats) {
+      *stats = SkinWeightStats{};
+      stats->joints = std::uint32_t(std::count(seen.begin(), seen.end(), std::uint8_t(1)));
+      for (std::size_t v = 0; v < nv; ++v) {
+        stats->blended_vertices += out.weights[4 * v + 1] > 0;
+        stats->truncated_vertices += truncated[v];
+      }
+      stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return Status::success();
+  } catch (const std::bad_alloc&) {
+    out.joints.clear();
+    out.weights.clear();
+    return Status::failure(StatusCode::OutOfMemory, "out of memory while computing skin weights");
+  } catch (...) {
+    out.joints.clear();
+    out.weights.clear();
+    return Status::failure(StatusCode::Internal, "unexpected error while computing skin weights");
+  }
+}
+
+Status skin_positions(const std::vector<double>& positions, const SkinWeights& weights, const double* matrices,
+                      std::size_t matrix_count, std::vector<double>& out) noexcept {
+  try {
+    const std::size_t nv = positions.size() / 3;
+    if (weights.weights.size() != 4 * nv || weights.joints.size() != 4 * nv)
+      return {StatusCode::InvalidArgument, "skin_positions needs four joints and weights per vertex"};
+    for (const std::uint16_t j : weights.joints)
+      if (j >= matrix_count)
+        return {StatusCode::InvalidArgument, "joint " + std::to_string(j) + " has no matrix (" +
+                                                 std::to_string(matrix_count) + " given)"};
+    out.assign(3 * nv, 0.0);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double* p = &positions[3 * v];
+      double q[3] = {0, 0, 0};
+      for (int k = 0; k < 4; ++k) {
+        const double w = weights.weights[4 * v + std::size_t(k)];
+        if (w == 0) continue;
+        const double* m = matrices + 16 * std::size_t(weights.joints[4 * v + std::size_t(k)]);
+        for (int r = 0; r < 3; ++r) q[r] += w * (m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+      }
+      std::copy(q, q + 3, &out[3 * v]);
+    }
+    return Status::success();
+  } catch (...) {
+    return Status::failure(StatusCode::OutOfMemory, "out of memory while skinning");
+  }
+}
+
+}  // namespace ballmesh
