@@ -3,6 +3,8 @@
 # Install, build, and run the whole test suite through ctest.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+# The Blender round trip test needs Blender (the build does not).
+bash "$here/scripts/install-blender.sh"
 bash "$here/scripts/build.sh"
 cd "$here/build"
 ctest --output-on-failure -j "$(nproc)" --timeout 900

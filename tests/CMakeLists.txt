@@ -19,6 +19,7 @@ add_executable(test_runtime
   runtime/test_build_self_check.cpp
   runtime/test_mesh_cleanup.cpp
   runtime/test_union_oracle.cpp
+  runtime/test_ball_grid.cpp
   runtime/test_mesh_topology.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2 Threads::Threads glm::glm)
@@ -73,6 +74,24 @@ target_compile_definitions(test_skinning PRIVATE
   BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"
   BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm")
 catch_discover_tests(test_skinning PROPERTIES TIMEOUT 600)
+
+# A character made by Blender itself, skinned by ballmesh and imported back by Blender
+# (Debian's blender, installed by scripts/install-blender.sh, which scripts/test.sh runs).
+find_program(BALLMESH_BLENDER blender)
+if(BALLMESH_BLENDER)
+  add_test(NAME "a character made by Blender becomes a skinned glTF that Blender imports back"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run.sh $<TARGET_FILE:ballmesh>
+            "${BALLMESH_NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm"
+            ${CMAKE_CURRENT_BINARY_DIR}/blender)
+  set(v "validated.*errors 0 warnings 0 .*bind pose 1 of 1 within the threshold; 'walk' worst")
+  set_tests_properties("a character made by Blender becomes a skinned glTF that Blender imports back" PROPERTIES
+    PASS_REGULAR_EXPRESSION "convert float: ${v}.*import_check: armature with 11 bones, skinned mesh .* 1 action.*convert quantize: ${v}.*import_check: armature with 11 bones, skinned mesh .* 1 action.*convert draco: ${v}.*import_check: "
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
+    TIMEOUT 600)
+else()
+  add_test(NAME "a character made by Blender becomes a skinned glTF that Blender imports back"
+    COMMAND sh -c "echo 'blender is missing: run scripts/install-blender.sh (scripts/test.sh does)'; exit 1")
+endif()
 
 # Fault injection: this binary's operator new fails on demand (no other test shares it).
 add_executable(test_fault_injection main.cpp runtime/test_fault_injection.cpp)

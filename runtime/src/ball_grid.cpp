@@ -110,14 +110,24 @@ double BallGrid::exit_distance(const Vec3& p, const Vec3& d, double limit) const
   return std::min(reach, limit);
 }
 
-bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b) const {
+bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b, double depth) const {
   bool covered = false;
   for_within(q, 0, [&](std::uint32_t k) {
-    covered = k != a && k != b && glm::length(q - balls_[k].c) < balls_[k].r * (1 - 1e-12);
+    covered = k != a && k != b && glm::length(q - balls_[k].c) < balls_[k].r * (1 - depth);
     return !covered;
   });
   return covered;
 }
+
+namespace {
+
+// For the inside bound, a point is covered by a ball only deeper than 1e-6 of its radius: a
+// ball a float rounding away from another (the colliders of two bones meeting at a joint,
+// 1e-8 apart) covers every point of its twin's circles by about that much, and would leave
+// no boundary point near. The bound may come out that much short.
+constexpr double kTwinDepth = 1e-6;
+
+}  // namespace
 
 double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const {
   // Along the normal, looked at up to a few ball diameters: still inside there means no
@@ -139,10 +149,26 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     if (ball >= balls_.size()) return best;
   }
   const Ball& bi = balls_[ball];
-  for_within(p, 0, [&](std::uint32_t j) {
+  // Out along the ball's own radius: a chord's sag leaves that way, while a triangle's normal
+  // may lean (a thin triangle along an arc) and run much farther inside first.
+  const Vec3 radial = p - bi.c;
+  if (const double len = glm::length(radial); len > 0) {
+    const double out = exit_distance(p, radial / len, reach);
+    if (out < reach) best = std::min(best, out);
+  }
+  // The circles where the ball meets the others, and the nearest points of the other
+  // spheres: each such point that no ball covers is on the boundary. Balls within the bound
+  // found so far (the grid's margin), not only those containing p: near an arc the radius
+  // runs into the neighbour while the arc itself is close.
+  const double margin = std::isfinite(best) ? best : 0.0;
+  for_within(p, margin, [&](std::uint32_t j) {
     if (j == ball) return;
     const Ball& bj = balls_[j];
     if (glm::length(p - bj.c) >= bj.r + best) return;
+    if (const Vec3 out = p - bj.c; glm::dot(out, out) > 0) {
+      const Vec3 q = bj.c + (bj.r / glm::length(out)) * out;
+      if (glm::length(p - q) < best && !covered_except(q, j, j, kTwinDepth)) best = glm::length(p - q);
+    }
     const Vec3 a = bj.c - bi.c;
     const double aa = glm::dot(a, a);
     if (aa == 0) return;
@@ -154,7 +180,7 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     const double fl = glm::length(flat);
     if (fl == 0) return;
     const Vec3 q = z + (std::sqrt(rho2) / fl) * flat;
-    if (!covered_except(q, ball, j)) best = std::min(best, glm::length(p - q));
+    if (!covered_except(q, ball, j, kTwinDepth)) best = std::min(best, glm::length(p - q));
   });
   if (best == HUGE_VAL) {
     // No bound near: look farther along the normal, then the other way.

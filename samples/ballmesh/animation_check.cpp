@@ -4,8 +4,10 @@
 // its own skeleton and animation (as a glTF client does), and the Embree validator between
 // the two. A frame's deviation is the larger of the validator's ray deviation (first hits,
 // exact) and the sampled two-sided distance to the exact mesh of the posed union (built at
-// each frame; exact to within its tolerance): where the skin folds the mesh into the union,
-// the validator's own inside distances are only upper bounds.
+// each frame at a tenth of the threshold, so the figure is the true distance to within that):
+// where the skin folds the mesh into the union, the validator's own inside distances are only
+// upper bounds. A frame is within the threshold when that deviation is; the validator's own
+// verdict (topology, rays, parity) is counted beside it.
 #include "animation_check.h"
 
 #include <algorithm>
@@ -39,6 +41,7 @@ struct Frame {
   double deviation = 0;  // the larger of the ray deviation and the distance to the exact mesh
   double p99 = 0;        // of the ray deviation
   bool passed = false;   // the validator's verdict at the threshold
+  bool within = false;   // deviation <= threshold
   std::string failures;
   std::size_t exact_triangles = 0;
   double exact_seconds = 0;
@@ -85,6 +88,9 @@ int validate_animations(const ValidateSettings& s, double threshold, std::ostrea
   Context context(hooks);
   ValidationOptions o;
   o.max_error = threshold;
+  BuildOptions exact_options;
+  if (threshold > 0) exact_options.tolerance = 0.1 * threshold;
+  else exact_options.relative_tolerance = 1e-4;
 
   // The bind pose, then every animation.
   std::vector<AnimationResult> results;
@@ -106,14 +112,15 @@ int validate_animations(const ValidateSettings& s, double threshold, std::ostrea
       if (st.ok()) st = validate_mesh(context, posed.view(), mesh, o, r);
       Mesh exact;
       BuildStats stats;
-      if (st.ok()) st = build_mesh(context, posed.view(), BuildOptions{}, exact, &stats);
+      if (st.ok()) st = build_mesh(context, posed.view(), exact_options, exact, &stats);
       SurfaceDistanceReport distance;
       if (st.ok()) st = surface_distance(context, mesh, exact, SurfaceDistanceOptions{}, distance);
       if (!st.ok()) {
         err << "ballmesh: error: " << res.name << " at " << t << " s: " << st.message << "\n";
         return kExitInput;
       }
-      res.frames.push_back({t, std::max(r.deviation_max, distance.max()), r.deviation_p99, r.passed, r.failures,
+      const double deviation = std::max(r.deviation_max, distance.max());
+      res.frames.push_back({t, deviation, r.deviation_p99, r.passed, deviation <= r.threshold, r.failures,
                             exact.triangle_count(), stats.seconds_total});
       res.diagonal = std::max(res.diagonal, r.diagonal);
     }
@@ -142,15 +149,17 @@ int validate_animations(const ValidateSettings& s, double threshold, std::ostrea
     const AnimationResult& r = results[k];
     const Frame& w = r.frames[r.worst];
     double p99 = 0;
-    std::size_t passed = 0;
+    std::size_t passed = 0, within = 0;
     for (const Frame& f : r.frames) {
       p99 = std::max(p99, f.p99);
       passed += f.passed;
+      within += f.within;
     }
     over = over || (s.fail_above > 0 && w.deviation > s.fail_above);
     if (s.json) {
       out << (k ? ", " : "") << "{\"name\": \"" << r.name << "\", \"bind_pose\": " << (k == 0 ? "true" : "false")
-          << ", \"frames\": " << r.frames.size() << ", \"frames_passed\": " << passed << ", \"worst_time\": " << num(w.time)
+          << ", \"frames\": " << r.frames.size() << ", \"frames_within_threshold\": " << within
+          << ", \"frames_validator_passed\": " << passed << ", \"worst_time\": " << num(w.time)
           << ", \"worst_deviation\": " << num(w.deviation) << ", \"worst_relative\": " << num(w.deviation / r.diagonal)
           << ", \"p99_deviation\": " << num(p99) << ", \"p99_relative\": " << num(p99 / r.diagonal)
           << ", \"self_intersections_at_worst\": " << r.self_intersections << ", \"exact_triangles_at_worst\": "
@@ -160,14 +169,14 @@ int validate_animations(const ValidateSettings& s, double threshold, std::ostrea
         out << (f ? ", " : "") << "[" << num(r.frames[f].time) << ", " << num(r.frames[f].deviation) << "]";
       out << "]}";
     } else {
-      out << (k == 0 ? "bind pose:  " : "animation:  '" + r.name + "', ") << r.frames.size() << " frame(s), " << passed
-          << " within the threshold " << threshold << "\n"
+      out << (k == 0 ? "bind pose:  " : "animation:  '" + r.name + "', ") << r.frames.size() << " frame(s), " << within
+          << " within the threshold " << threshold << " (the validator passes " << passed << ")\n"
           << "            worst " << w.deviation << " (" << w.deviation / r.diagonal << " of the diagonal) at "
           << w.time << " s; p99 " << p99 << " (" << p99 / r.diagonal << ")\n"
           << "            at the worst frame: " << r.self_intersections << " self-intersecting triangle pair(s); the "
           << "exact mesh there has " << r.exact_triangles << " triangles, built in " << r.exact_seconds << " s\n"
           << "            validation " << r.seconds_per_frame << " s per frame\n";
-      if (!w.passed) out << "            worst frame fails: " << w.failures << "\n";
+      if (!w.passed) out << "            the validator at the worst frame: " << w.failures << "\n";
     }
   }
   if (s.json) out << "]}\n";

@@ -133,3 +133,30 @@ add_test(NAME "cli surface options without --from-surface are a usage error"
 ballmesh_cli_test("cli convert --from-surface names a bad point line" 0
   "bad.xyz:2: expected a finite number, got 'zero'.*exit-2-no-output"
   "rm -f ${out}/never.ply; printf '0 0 0\\n1 0 zero\\n' > ${out}/bad.xyz; ${bm} convert ${out}/bad.xyz ${out}/never.ply --from-surface 2>&1; test $? -eq 2 && test ! -e ${out}/never.ply && echo exit-2-no-output")
+
+# Balls on a skeleton (issue 15): the test rigs (tests/support/test_rigs.h) through the tool.
+# Each test writes the rigs into its own folder: ctest runs them at once.
+function(ballmesh_rig_test name exit_code regex script)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  set(dir ${out}/rigs-${id})
+  string(REPLACE "RIGS" "${dir}" script "${script}")
+  ballmesh_cli_test("${name}" ${exit_code} "${regex}" "mkdir -p ${dir} && $<TARGET_FILE:make_test_rigs> ${dir} && ${script}")
+endfunction()
+set(threejs "${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/threejs_load.mjs ${CMAKE_BINARY_DIR}/npm")
+foreach(rig limb finger humanoid)
+  ballmesh_rig_test("cli convert writes a skinned GLB of the ${rig} rig in every encoding, valid and loaded by three.js" 0
+    "skin: +[0-9]+ joints, 1 animation.*validation: passed.*errors 0 warnings 0 .*three.js: SkinnedMesh with [0-9]+ bones.*quantize.*errors 0 warnings 0 .*three.js: SkinnedMesh.*draco.*errors 0 warnings 0 .*three.js: SkinnedMesh"
+    "rm -f RIGS/${rig}-*.glb && ${bm} convert RIGS/${rig}.glb RIGS/${rig}-float.glb --validate && ${gltf_validator} RIGS/${rig}-float.glb | head -1 && ${threejs} RIGS/${rig}-float.glb && echo quantize && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-quantize.glb --quantize --normals smooth && ${gltf_validator} RIGS/${rig}-quantize.glb | head -1 && ${threejs} RIGS/${rig}-quantize.glb && echo draco && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-draco.glb --draco --keep-colliders && ${gltf_validator} RIGS/${rig}-draco.glb | head -1 && ${threejs} RIGS/${rig}-draco.glb")
+endforeach()
+
+ballmesh_rig_test("cli validate --animations reports every animation frame by frame" 0
+  "\"name\": \"bind pose\", \"bind_pose\": true, \"frames\": 1, \"frames_within_threshold\": 1.*\"name\": \"walk\", \"bind_pose\": false, \"frames\": 17, .*\"worst_deviation\": [0-9.e-]+.*\"self_intersections_at_worst\": [0-9]+.*\"exact_triangles_at_worst\": [1-9][0-9]*"
+  "${bm} convert -q RIGS/humanoid.glb RIGS/h.glb && ${bm} validate RIGS/humanoid.glb RIGS/h.glb --animations --samples 1 --json")
+
+ballmesh_rig_test("cli convert --static writes the bind-pose mesh alone, the same mesh" 0
+  "static-ok.*same-positions"
+  "${bm} convert -q RIGS/limb.glb RIGS/limb-static.glb --static && ! grep -q JOINTS_0 RIGS/limb-static.glb && echo static-ok && ${bm} convert -q RIGS/limb.glb RIGS/limb-static.ply --static && ${bm} convert -q RIGS/limb.glb RIGS/limb-plain.ply && cmp RIGS/limb-static.ply RIGS/limb-plain.ply && echo same-positions")
+
+ballmesh_rig_test("cli convert refuses --up and --scale on a rig, and --keep-colliders without one" 0
+  "would move the balls off their skeleton.*exit-1.*writes the balls on their joints.*exit-1-again"
+  "${bm} convert RIGS/limb.glb RIGS/x.glb --up z 2>&1; test $? -eq 1 && echo exit-1; ${bm} convert ${sample} RIGS/x.glb --keep-colliders 2>&1; test $? -eq 1 && echo exit-1-again")

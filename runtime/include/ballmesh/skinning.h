@@ -6,10 +6,13 @@
 // boundary vertex. Its joints are those balls' joints, and, so that a bent joint neither
 // tears nor folds abruptly, the joints of other balls within a blend zone of it:
 //   ball b (joint j) counts with f(1 - d_b / (width · r_b)), d_b = |p - c_b| - r_b >= 0,
-// its distance from the vertex (0 for the balls the vertex lies on). A joint takes the largest
-// count of its balls; the four largest are kept and normalised to sum 1. Every count is a
-// continuous function of the vertex position, so the weights vary smoothly over the surface
-// and agree across arcs. The zone of ball b reaches width · r_b out from its sphere.
+// its distance from the vertex (0 for the balls the vertex lies on), when b's joint is one of
+// the vertex's or in contact with one of them (a ball of each overlaps: two thighs side by
+// side are near but not joined, and must not drag each other along). A joint takes the largest
+// count of its balls; the four largest are kept and normalised to sum 1. Each count is a
+// continuous function of the vertex position, so the weights vary smoothly over a patch and
+// agree across arcs (up to the contact rule where the vertex's joints change, and the cut to
+// four). The zone of ball b reaches width · r_b out from its sphere.
 #pragma once
 
 #include <cstddef>

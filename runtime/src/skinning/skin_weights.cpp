@@ -74,6 +74,22 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
                                                  std::to_string(balls.count) + " balls given"};
     const bool blend = options.rule != BlendRule::Rigid;
     const detail::BallGrid grid(ball);
+    // Joints blend only with joints whose balls meet theirs: two thighs side by side, or a
+    // finger beside the next, are close but not joined, and moving apart they must not drag
+    // each other's surface along.
+    std::vector<std::uint64_t> contacts;
+    if (blend) {
+      for (std::size_t i = 0; i < ball.size(); ++i)
+        grid.for_within(ball[i].c, ball[i].r, [&](std::uint32_t b) {
+          if (joint[b] == joint[i] || glm::length(ball[b].c - ball[i].c) >= ball[b].r + ball[i].r) return;
+          contacts.push_back(std::uint64_t(joint[i]) << 32 | joint[b]);
+        });
+      std::sort(contacts.begin(), contacts.end());
+      contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
+    }
+    auto in_contact = [&](std::uint32_t a, std::uint32_t b) {
+      return a == b || std::binary_search(contacts.begin(), contacts.end(), std::uint64_t(a) << 32 | b);
+    };
     out.joints.assign(4 * nv, 0);
     out.weights.assign(4 * nv, 0.0f);
     std::vector<std::uint8_t> truncated(nv, 0);
@@ -88,6 +104,9 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
         if (blend)
           grid.for_within(p, options.width * rmax, [&](std::uint32_t b) {
             if (b == own[0] || b == own[1] || b == own[2]) return;
+            bool joined = false;
+            for (int k = 0; k < 3; ++k) joined = joined || (own[k] != Mesh::no_ball && in_contact(joint[own[k]], joint[b]));
+            if (!joined) return;
             const double d = std::max(0.0, glm::length(p - ball[b].c) - ball[b].r);
             const double w = falloff(options.rule, 1.0 - d / (options.width * ball[b].r));
             if (w > 0) add(list, joint[b], w);

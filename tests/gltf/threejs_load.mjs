@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Loads a skinned glTF with three.js's GLTFLoader under Node, as a web engine would, and
+// prints what it made: a SkinnedMesh with its skeleton and animations, and how far the
+// animation moves the skinned vertices (three.js's own skinning, getVertexPosition).
+// Draco primitives are decoded with Google's draco3d decoder through a small adapter in the
+// shape GLTFLoader expects of a DRACOLoader (whose worker pool does not run in Node).
+// Usage: node threejs_load.mjs NPM_PREFIX FILE. Exit code 0 when the checks hold.
+import fs from 'fs';
+import path from 'path';
+import { pathToFileURL } from 'url';
+
+const [prefix, file] = process.argv.slice(2);
+const load = (p) => import(pathToFileURL(path.join(prefix, 'node_modules', p)).href);
+const THREE = await load('three/build/three.module.js');
+const { GLTFLoader } = await load('three/examples/jsm/loaders/GLTFLoader.js');
+const draco3d = (await load('draco3d/draco3d.js')).default;
+
+// decodeDracoFile(buffer, callback, attributeIDs, attributeTypes): attributeIDs maps three.js
+// attribute names to the Draco unique ids the glTF extension gives, attributeTypes to typed
+// array names.
+function dracoAdapter(decoderModule) {
+  return {
+    preload() { return this; },
+    decodeDracoFile(buffer, callback, attributeIDs, attributeTypes, colorSpace, onError) {
+      const draco = decoderModule;
+      const decoder = new draco.Decoder();
+      const mesh = new draco.Mesh();
+      try {
+        const array = new Int8Array(buffer);
+        const status = decoder.DecodeArrayToMesh(array, array.byteLength, mesh);
+        if (!status.ok() || mesh.ptr === 0) throw new Error('draco: ' + status.error_msg());
+        const geometry = new THREE.BufferGeometry();
+        const points = mesh.num_points();
+        for (const name in attributeIDs) {
+          const attribute = decoder.GetAttributeByUniqueId(mesh, attributeIDs[name]);
+          const Type = globalThis[attributeTypes[name]];
+          const n = attribute.num_components();
+          const bytes = points * n * Type.BYTES_PER_ELEMENT;
+          const dataType = { Float32Array: draco.DT_FLOAT32, Uint8Array: draco.DT_UINT8, Uint16Array: draco.DT_UINT16,
+            Int8Array: draco.DT_INT8, Int16Array: draco.DT_INT16, Uint32Array: draco.DT_UINT32 }[attributeTypes[name]];
+          const ptr = draco._malloc(bytes);
+          decoder.GetAttributeDataArrayForAllPoints(mesh, attribute, dataType, bytes, ptr);
+          const values = new Type(draco.HEAPF32.buffer, ptr, points * n).slice();
+          draco._free(ptr);
+          geometry.setAttribute(name, new THREE.BufferAttribute(values, n));
+        }
+        const faces = mesh.num_faces();
+        const ptr = draco._malloc(faces * 12);
+        decoder.GetTrianglesUInt32Array(mesh, faces * 12, ptr);
+        geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(draco.HEAPF32.buffer, ptr, faces * 3).slice(), 1));
+        draco._free(ptr);
+        callback(geometry);
+      } catch (e) {
+        onError(e);
+      } finally {
+        draco.destroy(mesh);
+        draco.destroy(decoder);
+      }
+    },
+  };
+}
+
+const fail = (why) => { console.log(`three.js: FAILED: ${why}`); process.exit(1); };
+const bytes = fs.readFileSync(file);
+const loader = new GLTFLoader();
+if (bytes.includes('KHR_draco_mesh_compression')) loader.setDRACOLoader(dracoAdapter(await draco3d.createDecoderModule({})));
+const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+const gltf = await new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject)).catch((e) => fail(e.message || e));
+
+const skinned = [];
+gltf.scene.traverse((o) => { if (o.isSkinnedMesh) skinned.push(o); });
+if (skinned.length !== 1) fail(`${skinned.length} SkinnedMesh objects`);
+const mesh = skinned[0];
+const geometry = mesh.geometry;
+for (const a of ['position', 'skinIndex', 'skinWeight'])
+  if (!geometry.attributes[a]) fail(`no ${a} attribute`);
+if (!gltf.animations.length) fail('no animations');
+
+// Rest pose, then the middle of the first animation: three.js skins the vertices itself.
+gltf.scene.updateMatrixWorld(true);
+const n = geometry.attributes.position.count;
+const rest = [];
+const v = new THREE.Vector3();
+for (let i = 0; i < n; i++) rest.push(mesh.getVertexPosition(i, v).clone());
+const clip = gltf.animations[0];
+const mixer = new THREE.AnimationMixer(gltf.scene);
+mixer.clipAction(clip).play();
+mixer.setTime(clip.duration / 2);
+gltf.scene.updateMatrixWorld(true);
+mesh.skeleton.update();
+let moved = 0;
+for (let i = 0; i < n; i++) moved = Math.max(moved, mesh.getVertexPosition(i, v).distanceTo(rest[i]));
+console.log(`three.js: SkinnedMesh with ${mesh.skeleton.bones.length} bones, ${n} vertices, ` +
+  `${gltf.animations.length} animation(s) ('${clip.name}', ${clip.tracks.length} tracks, ${clip.duration.toFixed(3)} s); ` +
+  `at ${(clip.duration / 2).toFixed(3)} s vertices moved up to ${moved.toFixed(4)}`);
+if (!(moved > 0)) fail('the animation does not move the skinned mesh');
