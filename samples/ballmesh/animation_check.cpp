@@ -19,6 +19,8 @@
 #include <vector>
 
 #include <ballmesh/build.h>
+#include <ballmesh/exporters/png.h>
+#include <ballmesh/render.h>
 #include <ballmesh/importers/rig.h>
 #include <ballmesh/importers/skinned_mesh.h>
 #include <ballmesh/mesh_topology.h>
@@ -43,8 +45,6 @@ struct Frame {
   bool passed = false;   // the validator's verdict at the threshold
   bool within = false;   // deviation <= threshold
   std::string failures;
-  std::size_t exact_triangles = 0;
-  double exact_seconds = 0;
 };
 
 struct AnimationResult {
@@ -58,87 +58,117 @@ struct AnimationResult {
 };
 
 
+// A rig file and its skinned file, read and checked to belong together.
+struct Loaded {
+  Balls balls;
+  importers::Rig rig;
+  importers::SkinnedMesh skinned;
+};
+
+int load(const std::string& balls_path, const importers::ImportOptions& import, const std::string& mesh_path,
+         Loaded& l, std::ostream& err) {
+  if (Status st = importers::import_rigged_balls_file(balls_path, import, l.balls, l.rig); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  if (l.rig.empty()) {
+    err << "ballmesh: error: " << balls_path << ": --animations needs balls on a skeleton (a glTF with skins or "
+        << "animations, or a JSON rig)\n";
+    return kExitUsage;
+  }
+  if (Status st = importers::import_skinned_mesh_file(mesh_path, l.skinned); !st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitInput;
+  }
+  if (l.skinned.rig.animations.size() != l.rig.animations.size()) {
+    err << "ballmesh: error: " << mesh_path << ": " << l.skinned.rig.animations.size() << " animation(s), the rig has "
+        << l.rig.animations.size() << ": was it made from " << balls_path << "?\n";
+    return kExitInput;
+  }
+  return kExitOk;
+}
+
+// The balls as the rig file moves them and the mesh as the skinned file's skin moves it, at
+// time t of animation a (-1: the rest pose).
+Status pose_frame(const Loaded& l, int a, double t, Balls& posed, Mesh& mesh) {
+  std::vector<double> world;
+  Status st = importers::pose_nodes(l.rig, a, t, world);
+  if (st.ok()) st = importers::pose_balls(l.rig, world, posed);
+  if (st.ok()) st = importers::pose_nodes(l.skinned.rig, a, t, world);
+  if (st.ok()) st = importers::skinned_mesh_at(l.skinned, world, mesh);
+  return st;
+}
+
+// Every checked frame of animation a; the worst one's self-intersections, and the exact mesh
+// of the posed union there at the threshold (the mesh a rebuild per frame would give).
+Status check_animation(const Loaded& l, int a, int samples, double threshold, Context& context, AnimationResult& res) {
+  ValidationOptions o;
+  o.max_error = threshold;
+  BuildOptions fine, comparable;
+  if (threshold > 0) {
+    fine.tolerance = 0.1 * threshold;
+    comparable.tolerance = threshold;
+  } else {
+    fine.relative_tolerance = 1e-4;
+  }
+  res.name = a < 0 ? "bind pose" : l.rig.animations[std::size_t(a)].name;
+  const std::vector<double> times =
+      a < 0 ? std::vector<double>{0.0} : importers::animation_check_times(l.rig.animations[std::size_t(a)], samples);
+  Balls posed;
+  Mesh mesh;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const double t : times) {
+    Status st = pose_frame(l, a, t, posed, mesh);
+    ValidationReport r;
+    if (st.ok()) st = validate_mesh(context, posed.view(), mesh, o, r);
+    Mesh exact;
+    if (st.ok()) st = build_mesh(context, posed.view(), fine, exact);
+    SurfaceDistanceReport distance;
+    if (st.ok()) st = surface_distance(context, mesh, exact, SurfaceDistanceOptions{}, distance);
+    if (!st.ok()) return Status::failure(st.code, res.name, " at ", std::to_string(t), " s: ", st.message);
+    const double deviation = std::max(r.deviation_max, distance.max());
+    res.frames.push_back({t, deviation, r.deviation_p99, r.passed, deviation <= r.threshold, r.failures});
+    res.diagonal = std::max(res.diagonal, r.diagonal);
+  }
+  res.seconds_per_frame = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(times.size());
+  for (std::size_t k = 0; k < res.frames.size(); ++k)
+    if (res.frames[k].deviation > res.frames[res.worst].deviation) res.worst = k;
+  const double tw = res.frames[res.worst].time;
+  Status st = pose_frame(l, a, tw, posed, mesh);
+  if (st.ok()) st = count_self_intersections(mesh, res.self_intersections);
+  Mesh exact;
+  BuildStats stats;
+  if (st.ok()) st = build_mesh(context, posed.view(), comparable, exact, &stats);
+  if (!st.ok()) return Status::failure(st.code, res.name, " at ", std::to_string(tw), " s: ", st.message);
+  res.exact_triangles = exact.triangle_count();
+  res.exact_seconds = stats.seconds_total;
+  return Status::success();
+}
+
+Context make_context(int threads, TbbParallel& parallel) {
+  ContextHooks hooks;
+  parallel.threads = threads;
+  use_tbb(hooks, parallel);
+  return Context(hooks);
+}
+
 }  // namespace
 
 int validate_animations(const ValidateSettings& s, double threshold, std::ostream& out, std::ostream& err) {
-  Balls balls;
-  importers::Rig rig;
-  if (Status st = importers::import_rigged_balls_file(s.balls, s.import, balls, rig); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
-  if (rig.empty()) {
-    err << "ballmesh: error: " << s.balls << ": --animations needs balls on a skeleton (a glTF with skins or animations, "
-        << "or a JSON rig)\n";
-    return kExitUsage;
-  }
-  importers::SkinnedMesh skinned;
-  if (Status st = importers::import_skinned_mesh_file(s.mesh, skinned); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
-  if (skinned.rig.animations.size() != rig.animations.size()) {
-    err << "ballmesh: error: " << s.mesh << ": " << skinned.rig.animations.size() << " animation(s), the rig has "
-        << rig.animations.size() << ": was it made from " << s.balls << "?\n";
-    return kExitInput;
-  }
-  ContextHooks hooks;
-  TbbParallel parallel{s.threads};
-  use_tbb(hooks, parallel);
-  Context context(hooks);
-  ValidationOptions o;
-  o.max_error = threshold;
-  BuildOptions exact_options;
-  if (threshold > 0) exact_options.tolerance = 0.1 * threshold;
-  else exact_options.relative_tolerance = 1e-4;
-
+  Loaded l;
+  if (const int code = load(s.balls, s.import, s.mesh, l, err)) return code;
+  const Balls& balls = l.balls;
+  const importers::SkinnedMesh& skinned = l.skinned;
+  TbbParallel parallel;
+  Context context = make_context(s.threads, parallel);
   // The bind pose, then every animation.
   std::vector<AnimationResult> results;
-  for (int a = -1; a < int(rig.animations.size()); ++a) {
+  for (int a = -1; a < int(l.rig.animations.size()); ++a) {
     AnimationResult res;
-    res.name = a < 0 ? "bind pose" : rig.animations[std::size_t(a)].name;
-    const std::vector<double> times =
-        a < 0 ? std::vector<double>{0.0} : importers::animation_check_times(rig.animations[std::size_t(a)], s.samples);
-    Balls posed;
-    Mesh mesh;
-    std::vector<double> world_balls, world_mesh;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (const double t : times) {
-      Status st = importers::pose_nodes(rig, a, t, world_balls);
-      if (st.ok()) st = importers::pose_balls(rig, world_balls, posed);
-      if (st.ok()) st = importers::pose_nodes(skinned.rig, a, t, world_mesh);
-      if (st.ok()) st = importers::skinned_mesh_at(skinned, world_mesh, mesh);
-      ValidationReport r;
-      if (st.ok()) st = validate_mesh(context, posed.view(), mesh, o, r);
-      Mesh exact;
-      BuildStats stats;
-      if (st.ok()) st = build_mesh(context, posed.view(), exact_options, exact, &stats);
-      SurfaceDistanceReport distance;
-      if (st.ok()) st = surface_distance(context, mesh, exact, SurfaceDistanceOptions{}, distance);
-      if (!st.ok()) {
-        err << "ballmesh: error: " << res.name << " at " << t << " s: " << st.message << "\n";
-        return kExitInput;
-      }
-      const double deviation = std::max(r.deviation_max, distance.max());
-      res.frames.push_back({t, deviation, r.deviation_p99, r.passed, deviation <= r.threshold, r.failures,
-                            exact.triangle_count(), stats.seconds_total});
-      res.diagonal = std::max(res.diagonal, r.diagonal);
-    }
-    res.seconds_per_frame =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(times.size());
-    for (std::size_t k = 0; k < res.frames.size(); ++k)
-      if (res.frames[k].deviation > res.frames[res.worst].deviation) res.worst = k;
-    // The worst frame again: the skinned mesh's self-intersections there.
-    const double tw = res.frames[res.worst].time;
-    Status st = importers::pose_nodes(skinned.rig, a, tw, world_mesh);
-    if (st.ok()) st = importers::skinned_mesh_at(skinned, world_mesh, mesh);
-    if (st.ok()) st = count_self_intersections(mesh, res.self_intersections);
-    if (!st.ok()) {
-      err << "ballmesh: error: " << res.name << " at " << tw << " s: " << st.message << "\n";
+    if (Status st = check_animation(l, a, s.samples, threshold, context, res); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
       return kExitInput;
     }
-    res.exact_triangles = res.frames[res.worst].exact_triangles;
-    res.exact_seconds = res.frames[res.worst].exact_seconds;
     results.push_back(std::move(res));
   }
 
@@ -181,6 +211,47 @@ int validate_animations(const ValidateSettings& s, double threshold, std::ostrea
   }
   if (s.json) out << "]}\n";
   return over ? kExitInvalid : kExitOk;
+}
+
+int render_worst_frame(const RenderSettings& s, std::ostream& out, std::ostream& err) {
+  Loaded l;
+  if (const int code = load(s.input, {}, s.mesh, l, err)) return code;
+  TbbParallel parallel;
+  Context context = make_context(0, parallel);
+  // The threshold a ballmesh file records does not change which frame is worst.
+  double worst = -1, time = 0;
+  int which = -1;
+  std::string name;
+  for (int a = 0; a < int(l.rig.animations.size()); ++a) {
+    AnimationResult res;
+    if (Status st = check_animation(l, a, s.samples, 0, context, res); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    if (res.frames[res.worst].deviation > worst) {
+      worst = res.frames[res.worst].deviation;
+      time = res.frames[res.worst].time;
+      which = a;
+      name = res.name;
+    }
+  }
+  if (which < 0) {
+    err << "ballmesh: error: " << s.input << ": the rig has no animation to render\n";
+    return kExitInput;
+  }
+  Balls posed;
+  Mesh mesh;
+  Image image;
+  Status st = pose_frame(l, which, time, posed, mesh);
+  if (st.ok()) st = render_preview(context, posed.view(), &mesh, RenderOptions{}, image);
+  if (st.ok()) st = exporters::write_png(s.output, image);
+  if (!st.ok()) {
+    err << "ballmesh: error: " << st.message << "\n";
+    return kExitOutput;
+  }
+  out << "worst frame: '" << name << "' at " << time << " s, deviation " << worst << "\n"
+      << "wrote " << s.output << " (" << image.width << "x" << image.height << ")\n";
+  return kExitOk;
 }
 
 }  // namespace ballmesh::cli

@@ -430,6 +430,13 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
 }
 
 int render(const RenderSettings& s, std::ostream& out, std::ostream& err) {
+  if (s.animations) {
+    if (s.mesh.empty()) {
+      err << "ballmesh: error: render --animations takes RIG SKINNED.glb OUT.png\n";
+      return kExitUsage;
+    }
+    return render_worst_frame(s, out, err);
+  }
   Balls balls;
   if (Status st = importers::import_balls_file(s.input, {}, balls); !st.ok()) {
     err << "ballmesh: error: " << st.message << "\n";

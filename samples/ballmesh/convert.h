@@ -63,6 +63,9 @@ struct RenderSettings {
   std::string input, output;  // balls file, PNG
   std::string mesh;           // optional mesh file; built from the balls when empty
   BuildOptions build;
+  // INPUT is a rig and MESH its skinned glTF: draw the worst frame of its animations.
+  bool animations = false;
+  int samples = 3;
 };
 
 // `ballmesh render`: the three-panel preview of the balls and a mesh (built when not given).

@@ -180,10 +180,16 @@ int main(int argc, char** argv) {
   render->footer(std::string("Three panels: the balls, the mesh, the mesh coloured by its distance to the union.\n"
                              "Without MESH the mesh is built from the balls.\n\n"
                              "Examples:\n  ballmesh render balls.xyzr preview.png\n"
-                             "  ballmesh render balls.xyzr mesh.glb preview.png\n\n") +
+                             "  ballmesh render balls.xyzr mesh.glb preview.png\n"
+                             "  ballmesh render rig.glb skinned.glb worst.png --animations\n\n") +
                  kExitCodes);
   render->add_option("files", render_files, "BALLS [MESH] OUT.png")->required()->expected(2, 3);
   render->add_flag("--paper", render_paper, "build the mesh in paper mode");
+  auto* ranim = render->add_flag("--animations", rs.animations,
+                                 "BALLS is a rig, MESH its skinned glTF: draw the worst frame of its animations");
+  render->add_option("--samples", rs.samples, "--animations: times checked between consecutive keys (default 3)")
+      ->check(CLI::Range(0, 1000))
+      ->needs(ranim);
 
   // info
   cli::InfoSettings is;

@@ -3,6 +3,7 @@
 // the mesh as GLB. GLFW, OpenGL 3.3 core and Dear ImGui.
 //
 //   ballmesh_viewer [BALLS] [--screenshot OUT.png [--size WxH] [--no-ui] [--show balls|mesh|both]]
+//                   [--animation N --time T]
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -42,6 +43,9 @@ struct App {
   float log_tolerance = -3;  // relative tolerance 10^x of the diagonal
   int normals = 0, encoding = 0;  // export: exact/smooth/none, float/quantize/draco
   int uploaded = -1;
+  bool playing = false;
+  int animation = -1;  // -1: the rest pose
+  float time = 0;
 };
 
 void frame_camera(App& app) {
@@ -63,11 +67,11 @@ void frame_camera(App& app) {
 
 void sync_scene(App& app, GlRenderer& renderer) {
   if (app.uploaded == app.state.generation()) return;
-  renderer.upload(app.state.balls(), app.state.mesh(), app.state.report().triangle_deviation);
+  renderer.upload(app.state.shown_balls(), app.state.shown_mesh(), app.state.shown_deviation());
   // The bar's top: the largest deviation, at least the tolerance (so a good mesh looks blue
   // to green rather than stretched to red by its own maximum).
   double top = app.state.stats().tolerance_used;
-  for (const float d : app.state.report().triangle_deviation) top = std::max(top, double(d));
+  for (const float d : app.state.shown_deviation()) top = std::max(top, double(d));
   app.draw.deviation_scale = top > 0 ? top : 1e-3 * app.state.stats().diagonal;
   app.uploaded = app.state.generation();
 }
@@ -115,7 +119,27 @@ void panel(App& app) {
   ImGui::RadioButton("smooth normals", &n, 1);
   app.draw.smooth_normals = n == 1;
   ImGui::Checkbox("colour by deviation from the union", &app.draw.deviation_colours);
-  if (app.draw.deviation_colours && st.validated()) colour_bar(app.draw.deviation_scale);
+  if (app.draw.deviation_colours && (st.validated() || st.animation() >= 0)) colour_bar(app.draw.deviation_scale);
+
+  if (st.animated()) {
+    section("Animation (skinned mesh, posed balls)");
+    const auto& anims = st.rig().animations;
+    std::string names = std::string("rest pose") + '\0';
+    for (const auto& a : anims) names += (a.name.empty() ? std::string("(unnamed)") : a.name) + '\0';
+    int choice = app.animation + 1;
+    bool pose = ImGui::Combo("animation", &choice, names.c_str());
+    app.animation = choice - 1;
+    if (app.animation >= 0) {
+      const auto& a = anims[std::size_t(app.animation)];
+      pose |= ImGui::SliderFloat("time (s)", &app.time, float(a.start), float(a.end), "%.3f");
+      ImGui::Checkbox("play", &app.playing);
+      ImGui::SameLine();
+      ImGui::Text("frame in %.1f ms", 1e3 * st.pose_seconds());
+    } else {
+      app.playing = false;
+    }
+    if (pose) st.set_pose(app.animation, app.time);
+  }
 
   section("Mesher");
   int mode = st.build.mode == MeshMode::Paper ? 1 : 0;
@@ -205,6 +229,11 @@ int main(int argc, char** argv) {
   cli.add_flag("--no-ui", no_ui, "screenshot without the control panel");
   cli.add_option("--show", show, "what to draw at start: mesh (default), balls or both")
       ->check(CLI::IsMember({"mesh", "balls", "both"}));
+  int start_animation = -1;
+  double start_time = 0;
+  cli.add_option("--animation", start_animation, "balls on an animated skeleton: pose this animation (0 = the first)")
+      ->check(CLI::NonNegativeNumber);
+  cli.add_option("--time", start_time, "with --animation: at this time, in seconds");
   CLI11_PARSE(cli, argc, argv);
   int width = 1280, height = 800;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64 || width > 8192 || height > 8192) {
@@ -247,6 +276,14 @@ int main(int argc, char** argv) {
     if (!input.empty()) {
       if (app.state.open(input)) frame_camera(app);
       else std::fprintf(stderr, "ballmesh_viewer: error: %s\n", app.state.message().c_str());
+      if (start_animation >= 0) {
+        app.animation = start_animation;
+        app.time = float(start_time);
+        if (!app.state.set_pose(start_animation, start_time)) {
+          std::fprintf(stderr, "ballmesh_viewer: error: %s\n", app.state.message().c_str());
+          code = 2;
+        }
+      }
       if (!screenshot.empty() && app.state.mesh().triangle_count() == 0) code = 2;
     }
     if (!screenshot.empty() && code == 0) {
@@ -316,7 +353,14 @@ int main(int argc, char** argv) {
         handle_mouse(app, window, last_x, last_y);
         if (scroll_steps != 0 && !ImGui::GetIO().WantCaptureMouse) app.camera.zoom(scroll_steps);
         scroll_steps = 0;
-        app.state.poll();
+        if (app.state.poll()) app.animation = -1;
+        if (app.playing && app.animation >= 0 && app.state.animated()) {
+          // Wall-clock playback, looping over the animation's keys.
+          const auto& a = app.state.rig().animations[std::size_t(app.animation)];
+          const double length = std::max(a.end - a.start, 1e-6);
+          app.time = float(a.start + std::fmod(app.time - a.start + ImGui::GetIO().DeltaTime, length));
+          app.state.set_pose(app.animation, app.time);
+        }
         sync_scene(app, renderer);
         ImGui::Render();
         int fw, fh;

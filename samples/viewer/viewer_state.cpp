@@ -4,6 +4,8 @@
 #include <chrono>
 
 #include <ballmesh/importers/import.h>
+#include <ballmesh/exporters/skinned_gltf.h>
+#include <ballmesh/importers/rig.h>
 
 namespace ballmesh::viewer {
 
@@ -30,9 +32,13 @@ bool ViewerState::fail(const std::string& message) {
 bool ViewerState::open(const std::string& path) {
   stop_worker();
   Balls balls;
+  importers::Rig rig;
   importers::ImportReport report;
-  if (Status st = importers::import_balls_file(path, {}, balls, &report); !st.ok()) return fail(st.message);
+  if (Status st = importers::import_rigged_balls_file(path, {}, balls, rig, &report); !st.ok()) return fail(st.message);
   balls_ = std::move(balls);
+  rig_ = std::move(rig);
+  animation_ = -1;
+  time_ = 0;
   path_ = path;
   mesh_.clear();
   validated_ = false;
@@ -66,6 +72,13 @@ void ViewerState::mesh_into(const ContextHooks& hooks, const BuildOptions& optio
 }
 
 void ViewerState::take(Result& r) {
+  weights_ = SkinWeights{};
+  if (!rig_.empty()) {
+    Context context(hooks_);
+    if (Status st = compute_skin_weights(context, balls_.view(), r.mesh, SkinWeightOptions{}, weights_); !st.ok())
+      weights_ = SkinWeights{};
+  }
+  animation_ = -1;
   mesh_ = std::move(r.mesh);
   stats_ = r.stats;
   report_ = std::move(r.report);
@@ -120,6 +133,40 @@ bool ViewerState::poll() {
   return true;
 }
 
+bool ViewerState::set_pose(int animation, double time) {
+  if (!animated()) return fail("no animation: open balls on an animated skeleton");
+  if (animation >= int(rig_.animations.size())) return fail("no animation " + std::to_string(animation));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> rest, world, joints;
+  Status st = importers::pose_nodes(rig_, -1, 0, rest);
+  if (st.ok()) st = importers::pose_nodes(rig_, animation, time, world);
+  if (st.ok()) st = importers::pose_balls(rig_, world, posed_balls_);
+  if (st.ok()) st = importers::joint_matrices(rig_, rest, world, joints);
+  posed_mesh_.triangles = mesh_.triangles;
+  posed_mesh_.triangle_ball = mesh_.triangle_ball;
+  posed_mesh_.vertex_balls = mesh_.vertex_balls;
+  if (st.ok()) st = skin_positions(mesh_.positions, weights_, joints.data(), joints.size() / 16, posed_mesh_.positions);
+  // Each triangle's deviation from the posed union; none of the validator's sampled checks.
+  ValidationOptions vo;
+  vo.rays = vo.parity_lines = vo.inside_points = vo.surface_samples = vo.probes_per_ball = 0;
+  vo.volume_samples = 0;
+  vo.per_triangle = true;
+  ValidationReport r;
+  Context context(hooks_);
+  if (st.ok()) st = validate_mesh(context, posed_balls_.view(), posed_mesh_, vo, r);
+  if (!st.ok()) {
+    animation_ = -1;
+    ++generation_;
+    return fail("pose: " + st.message);
+  }
+  posed_deviation_ = std::move(r.triangle_deviation);
+  animation_ = animation;
+  time_ = time;
+  pose_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++generation_;
+  return true;
+}
+
 bool ViewerState::export_glb(const std::string& path) {
   if (busy()) return fail("still meshing: export when it is done");
   if (mesh_.triangle_count() == 0) return fail("nothing to export: open a file first");
@@ -132,7 +179,10 @@ bool ViewerState::export_glb(const std::string& path) {
   if (g.max_position_error == 0)
     g.max_position_error = stats_.tolerance_used > 0 ? 0.1 * stats_.tolerance_used : 1e-4 * stats_.diagonal;
   exporters::GltfReport written;
-  if (Status st = exporters::write_gltf(path, mesh_, balls_.view(), g, &written); !st.ok()) return fail("export: " + st.message);
+  // Balls on a skeleton export skinned, with the rig's animations.
+  const Status st = animated() ? exporters::write_skinned_gltf(path, mesh_, balls_.view(), weights_, rig_, g, false, &written)
+                               : exporters::write_gltf(path, mesh_, balls_.view(), g, &written);
+  if (!st.ok()) return fail("export: " + st.message);
   message_ = "wrote " + path + " (" + std::to_string(written.bytes) + " bytes)";
   error_ = false;
   return true;

@@ -10,7 +10,9 @@
 #include <ballmesh/balls.h>
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
+#include <ballmesh/importers/rig.h>
 #include <ballmesh/mesh.h>
+#include <ballmesh/skinning.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/validate.h>
 
@@ -57,6 +59,25 @@ class ViewerState {
   // Increments whenever balls or mesh change, so the renderer knows to upload them again.
   int generation() const { return generation_; }
 
+  // Balls on a skeleton with animations: the mesh is skinned (compute_skin_weights) and can
+  // be posed at a time of an animation, showing the posed balls, the skinned mesh and each
+  // triangle's deviation from the posed union at that frame.
+  bool animated() const { return !rig_.animations.empty() && weights_.vertex_count() == mesh_.vertex_count() && mesh_.vertex_count(); }
+  const importers::Rig& rig() const { return rig_; }
+  // Poses animation `animation` (-1: the rest pose) at `time` seconds; false with a message
+  // when it cannot.
+  bool set_pose(int animation, double time);
+  int animation() const { return animation_; }
+  double time() const { return time_; }
+  double pose_seconds() const { return pose_seconds_; }  // posing, skinning and deviation
+  // What to draw: the posed balls, skinned mesh and their deviation when posed, else the
+  // balls, mesh and validation's deviation.
+  const Balls& shown_balls() const { return animation_ >= 0 ? posed_balls_ : balls_; }
+  const Mesh& shown_mesh() const { return animation_ >= 0 ? posed_mesh_ : mesh_; }
+  const std::vector<float>& shown_deviation() const {
+    return animation_ >= 0 ? posed_deviation_ : report_.triangle_deviation;
+  }
+
  private:
   bool fail(const std::string& message);
   struct Result {
@@ -88,6 +109,13 @@ class ViewerState {
   bool error_ = false;
   int generation_ = 0;
   int cancelled_rebuilds_ = 0;
+  importers::Rig rig_;
+  SkinWeights weights_;
+  int animation_ = -1;
+  double time_ = 0, pose_seconds_ = 0;
+  Balls posed_balls_;
+  Mesh posed_mesh_;
+  std::vector<float> posed_deviation_;
 };
 
 }  // namespace ballmesh::viewer

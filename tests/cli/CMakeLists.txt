@@ -160,3 +160,8 @@ ballmesh_rig_test("cli convert --static writes the bind-pose mesh alone, the sam
 ballmesh_rig_test("cli convert refuses --up and --scale on a rig, and --keep-colliders without one" 0
   "would move the balls off their skeleton.*exit-1.*writes the balls on their joints.*exit-1-again"
   "${bm} convert RIGS/limb.glb RIGS/x.glb --up z 2>&1; test $? -eq 1 && echo exit-1; ${bm} convert ${sample} RIGS/x.glb --keep-colliders 2>&1; test $? -eq 1 && echo exit-1-again")
+
+string(REPLACE FILE RIGS/worst.png worst_png "${is_png}")
+ballmesh_rig_test("cli render --animations draws the worst frame with its deviation" 0
+  "worst frame: 'bend' at [0-9.]+ s, deviation [0-9.e-]+.*wrote .*worst.png \\(1510x400\\)"
+  "${bm} convert -q RIGS/limb.glb RIGS/l.glb && ${bm} render RIGS/limb.glb RIGS/l.glb RIGS/worst.png --animations --samples 1 && ${worst_png}")

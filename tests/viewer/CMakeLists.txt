@@ -2,7 +2,7 @@
 # The sample viewer (when it is built): its state without graphics, and a screenshot under
 # Xvfb with Mesa's software OpenGL checked by pixel statistics.
 add_executable(test_viewer ${PROJECT_SOURCE_DIR}/tests/main.cpp test_viewer_state.cpp)
-target_link_libraries(test_viewer PRIVATE ballmesh_viewer_state Catch2::Catch2)
+target_link_libraries(test_viewer PRIVATE ballmesh_viewer_state ballmesh_test_support Catch2::Catch2)
 target_compile_definitions(test_viewer PRIVATE BALLMESH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}"
   BALLMESH_VIEWER_SAMPLE="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_viewer)
@@ -26,6 +26,14 @@ foreach(shot "mesh;sph/bunny-1500.sph;the mesh" "both;molecules/apbs-1a63.pqr;ba
     add_test(NAME "${name}" COMMAND sh -c "echo 'xvfb-run is not installed (Debian package xvfb)'; exit 1")
   endif()
 endforeach()
+
+# A rig posed in the middle of its walk: the skinned mesh and the posed balls drawn.
+if(BALLMESH_XVFB_RUN)
+  add_test(NAME "viewer screenshot under Xvfb shows the humanoid rig posed mid-walk"
+    COMMAND sh -c "mkdir -p ${out}/rigs && $<TARGET_FILE:make_test_rigs> ${out}/rigs && ${BALLMESH_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:ballmesh_viewer> ${out}/rigs/humanoid.glb --show both --no-ui --animation 0 --time 0.5 --screenshot ${out}/shot-walk.png --size 640x480 && $<TARGET_FILE:check_screenshot> ${out}/shot-walk.png 0.03 0.8")
+  set_tests_properties("viewer screenshot under Xvfb shows the humanoid rig posed mid-walk" PROPERTIES
+    PASS_REGULAR_EXPRESSION "screenshot: ok" TIMEOUT 300)
+endif()
 
 # The interactive loop runs (events, panel, drawing) until stopped.
 if(BALLMESH_XVFB_RUN)

@@ -3,12 +3,14 @@
 // per-triangle deviations, GLB export, and errors kept for the window to show.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
 
+#include "test_rigs.h"
 #include "viewer_state.h"
 
 using namespace ballmesh;
@@ -77,4 +79,38 @@ TEST_CASE("a rebuild on the worker thread replaces a running one and gives the n
   CHECK(state.generation() > before);
   CHECK(state.mesh().triangle_count() == paper);
   CHECK(state.validated());
+}
+
+TEST_CASE("the viewer poses an animated rig: posed balls, the skinned mesh and its deviation at that frame", "[viewer]") {
+  const std::string path = std::string(BALLMESH_TEST_OUTPUT) + "/viewer-limb.glb";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << test::rig_glb(test::two_bone_limb(90));
+  }
+  viewer::ViewerState state;
+  REQUIRE(state.open(path));
+  REQUIRE(state.animated());
+  CHECK(state.shown_mesh().positions == state.mesh().positions);  // the rest pose until posed
+  REQUIRE(state.set_pose(0, 1.0));
+  CHECK(state.animation() == 0);
+  const Balls& posed = state.shown_balls();
+  REQUIRE(posed.size() == state.balls().size());
+  // The last ball of the lower bone, 1 along x from the elbow at rest, is 1 along y at 90 degrees.
+  const std::size_t last = posed.size() - 1;
+  CHECK(posed.xyzr[4 * last] == Approx(1.0).margin(1e-6));
+  CHECK(posed.xyzr[4 * last + 1] == Approx(1.0).margin(1e-6));
+  CHECK(state.shown_mesh().triangle_count() == state.mesh().triangle_count());
+  CHECK(state.shown_mesh().positions != state.mesh().positions);
+  REQUIRE(state.shown_deviation().size() == state.mesh().triangle_count());
+  float worst = 0;
+  for (const float d : state.shown_deviation()) worst = std::max(worst, d);
+  CHECK(worst > state.stats().tolerance_used);  // the bent elbow is where skinning departs
+  // Export writes the skinned file with its animation.
+  const std::string glb = std::string(BALLMESH_TEST_OUTPUT) + "/viewer-limb-skinned.glb";
+  REQUIRE(state.export_glb(glb));
+  std::ifstream in(glb, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(bytes.find("JOINTS_0") != std::string::npos);
+  CHECK(bytes.find("\"bend\"") != std::string::npos);
+  CHECK_FALSE(state.set_pose(3, 0.0));
 }
