@@ -49,3 +49,9 @@ target_link_libraries(bench_polar PRIVATE ballmesh::runtime ballmesh::importers 
 target_include_directories(bench_polar PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(bench_polar PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 ballmesh_set_warnings(bench_polar)
+
+# Skinned proxies: weights against the build, validation per animation frame.
+add_executable(bench_skinning bench_skinning.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_rigs.cpp)
+target_link_libraries(bench_skinning PRIVATE ballmesh::runtime ballmesh::importers glm::glm)
+target_include_directories(bench_skinning PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+ballmesh_set_warnings(bench_skinning)

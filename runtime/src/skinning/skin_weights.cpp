@@ -15,6 +15,8 @@
 namespace ballmesh {
 namespace {
 
+constexpr std::uint32_t kNoJoint = 0xFFFFFFFFu;
+
 struct Influence {
   std::uint32_t joint;
   double weight;
@@ -54,13 +56,11 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
       return {StatusCode::InvalidArgument, "skin weights need the mesh's vertex balls (a mesh from build_mesh)"};
     std::vector<detail::Ball> ball(balls.count);
     std::vector<std::uint32_t> joint(balls.count);
-    double rmax = 0;
     std::vector<std::uint8_t> seen;
     for (std::size_t i = 0; i < balls.count; ++i) {
       double b[4];
       read_ball(balls, i, b);
       ball[i] = {detail::Vec3(b[0], b[1], b[2]), b[3]};
-      rmax = std::max(rmax, b[3]);
       joint[i] = read_joint(balls, i);
       if (joint[i] > 65535)
         return {StatusCode::InvalidArgument, "ball " + std::to_string(i) + " has joint " + std::to_string(joint[i]) +
@@ -88,8 +88,23 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
       contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
     }
     auto in_contact = [&](std::uint32_t a, std::uint32_t b) {
-      return a == b || std::binary_search(contacts.begin(), contacts.end(), std::uint64_t(a) << 32 | b);
+      return std::binary_search(contacts.begin(), contacts.end(), std::uint64_t(a) << 32 | b);
     };
+    // Per ball i, the balls whose zone reaches some point of its sphere and whose joint may
+    // blend with i's: |c_i - c_b| < r_i + (1 + width) r_b. A vertex on ball i looks at those
+    // only: a ball far from every other joint's balls has none, and its vertices cost nothing.
+    std::vector<std::uint32_t> reach_start(ball.size() + 1, 0), reach;
+    if (blend) {
+      double rmax = 0;
+      for (const detail::Ball& b : ball) rmax = std::max(rmax, b.r);
+      for (std::size_t i = 0; i < ball.size(); ++i) {
+        grid.for_within(ball[i].c, ball[i].r + options.width * rmax, [&](std::uint32_t b) {
+          if (joint[b] == joint[i] || !in_contact(joint[i], joint[b])) return;
+          if (glm::length(ball[b].c - ball[i].c) < ball[i].r + (1 + options.width) * ball[b].r) reach.push_back(b);
+        });
+        reach_start[i + 1] = std::uint32_t(reach.size());
+      }
+    }
     out.joints.assign(4 * nv, 0);
     out.weights.assign(4 * nv, 0.0f);
     std::vector<std::uint8_t> truncated(nv, 0);
@@ -101,16 +116,20 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
         const std::uint32_t* own = &mesh.vertex_balls[3 * v];
         for (int k = 0; k < 3; ++k)
           if (own[k] != Mesh::no_ball) add(list, joint[own[k]], 1.0);
-        if (blend)
-          grid.for_within(p, options.width * rmax, [&](std::uint32_t b) {
-            if (b == own[0] || b == own[1] || b == own[2]) return;
-            bool joined = false;
-            for (int k = 0; k < 3; ++k) joined = joined || (own[k] != Mesh::no_ball && in_contact(joint[own[k]], joint[b]));
-            if (!joined) return;
+        std::uint32_t own_joint[3];
+        for (int k = 0; k < 3; ++k) own_joint[k] = own[k] != Mesh::no_ball ? joint[own[k]] : kNoJoint;
+        for (int k = 0; k < 3; ++k) {
+          if (own[k] == Mesh::no_ball) continue;
+          for (std::uint32_t x = reach_start[own[k]]; x < reach_start[own[k] + 1]; ++x) {
+            const std::uint32_t b = reach[x];
+            // The vertex's own joints count fully already.
+            const std::uint32_t j = joint[b];
+            if (j == own_joint[0] || j == own_joint[1] || j == own_joint[2]) continue;
             const double d = std::max(0.0, glm::length(p - ball[b].c) - ball[b].r);
             const double w = falloff(options.rule, 1.0 - d / (options.width * ball[b].r));
-            if (w > 0) add(list, joint[b], w);
-          });
+            if (w > 0) add(list, j, w);
+          }
+        }
         // Heaviest first, ties by joint: the same order however the grid listed the balls.
         std::sort(list.begin(), list.end(), [](const Influence& a, const Influence& b) {
           return a.weight != b.weight ? a.weight > b.weight : a.joint < b.joint;
