@@ -22,6 +22,7 @@ add_library(ballmesh_runtime
   src/cgal/surface_distance.cpp
   src/cgal/self_intersections.cpp
   src/skinning/skin_weights.cpp
+  src/skinning/linear_blend.cpp
   src/embree/validate.cpp
   src/embree/render.cpp
   src/embree/scenes.cpp

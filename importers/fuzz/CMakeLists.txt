@@ -28,7 +28,9 @@ file(GLOB_RECURSE importer_sources CONFIGURE_DEPENDS ${root}/importers/src/*.cpp
 # mesh and surface readers (OBJ, PLY, OFF, glTF, Draco, point sets) are in, with libdraco
 # itself uninstrumented (Debian's build).
 list(FILTER importer_sources EXCLUDE REGEX "/polar/")
-add_library(importers_checked STATIC ${importer_sources})
+# Skinned glTF files are posed at rest when read as meshes: linear blend skinning, a runtime
+# file with no dependencies of its own, is compiled in.
+add_library(importers_checked STATIC ${importer_sources} ${root}/runtime/src/skinning/linear_blend.cpp)
 target_include_directories(importers_checked PUBLIC ${root}/importers/include ${root}/runtime/include
   PRIVATE ${root}/importers/src)
 target_link_libraries(importers_checked PRIVATE TinyGLTF::TinyGLTF glm::glm draco::draco nlohmann_json::nlohmann_json)

@@ -121,10 +121,10 @@ bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b, d
 
 namespace {
 
-// For the inside bound, a point is covered by a ball only deeper than 1e-6 of its radius: a
-// ball a float rounding away from another (the colliders of two bones meeting at a joint,
-// 1e-8 apart) covers every point of its twin's circles by about that much, and would leave
-// no boundary point near. The bound may come out that much short.
+// For the inside bound, a circle's point is covered by a ball only deeper than 1e-6 of its
+// radius: a ball a float rounding away from another (the colliders of two bones meeting at a
+// joint, 1e-8 apart) covers every point of its twin's circles by about that much, and would
+// leave no boundary point near. The bound may come out that much short.
 constexpr double kTwinDepth = 1e-6;
 
 }  // namespace
@@ -149,26 +149,10 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     if (ball >= balls_.size()) return best;
   }
   const Ball& bi = balls_[ball];
-  // Out along the ball's own radius: a chord's sag leaves that way, while a triangle's normal
-  // may lean (a thin triangle along an arc) and run much farther inside first.
-  const Vec3 radial = p - bi.c;
-  if (const double len = glm::length(radial); len > 0) {
-    const double out = exit_distance(p, radial / len, reach);
-    if (out < reach) best = std::min(best, out);
-  }
-  // The circles where the ball meets the others, and the nearest points of the other
-  // spheres: each such point that no ball covers is on the boundary. Balls within the bound
-  // found so far (the grid's margin), not only those containing p: near an arc the radius
-  // runs into the neighbour while the arc itself is close.
-  const double margin = std::isfinite(best) ? best : 0.0;
-  for_within(p, margin, [&](std::uint32_t j) {
+  for_within(p, 0, [&](std::uint32_t j) {
     if (j == ball) return;
     const Ball& bj = balls_[j];
     if (glm::length(p - bj.c) >= bj.r + best) return;
-    if (const Vec3 out = p - bj.c; glm::dot(out, out) > 0) {
-      const Vec3 q = bj.c + (bj.r / glm::length(out)) * out;
-      if (glm::length(p - q) < best && !covered_except(q, j, j, kTwinDepth)) best = glm::length(p - q);
-    }
     const Vec3 a = bj.c - bi.c;
     const double aa = glm::dot(a, a);
     if (aa == 0) return;

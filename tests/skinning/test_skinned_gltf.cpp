@@ -16,6 +16,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/exporters/skinned_gltf.h>
+#include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/importers/rig.h>
 #include <ballmesh/importers/skinned_mesh.h>
 #include <ballmesh/mesh_topology.h>
@@ -244,5 +245,32 @@ TEST_CASE("keeping the colliders writes the balls back on their joints: the file
     for (std::size_t i = 0; i < back.xyzr.size(); ++i) CHECK(back.xyzr[i] == Approx(b.balls.xyzr[i]).margin(1e-12));
     for (std::size_t i = 0; i < back.size(); ++i) CHECK(rig.joints[back.joints[i]] == b.rig.joints[b.balls.joints[i]]);
     CHECK(rig.animations.size() == b.rig.animations.size());
+  }
+}
+
+TEST_CASE("at the bind pose the skinned file's deviation is the static file's") {
+  const std::string dir = test::TempDirs::make("skinned");
+  const Built b = build_rig(test::humanoid());
+  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco}) {
+    const std::string stat = dir + "/static.glb", skin = dir + "/skinned.glb";
+    exporters::GltfReport written;
+    REQUIRE(exporters::write_gltf(stat, b.mesh, b.balls.view(), options(e), &written).ok());
+    REQUIRE(exporters::write_skinned_gltf(skin, b.mesh, b.balls.view(), b.weights, b.rig, options(e), false).ok());
+    Mesh ms, mk;
+    REQUIRE(importers::import_mesh_file(stat, ms).ok());
+    REQUIRE(importers::import_mesh_file(skin, mk).ok());  // a skinned file reads at its rest pose
+    Context c;
+    ValidationOptions vo;
+    // The tolerance and what the encoding may add, as `ballmesh validate` reads them from the file.
+    vo.max_error = b.stats.tolerance_used + written.position_error_bound;
+    ValidationReport rs, rk;
+    REQUIRE(validate_mesh(c, b.balls.view(), ms, vo, rs).ok());
+    REQUIRE(validate_mesh(c, b.balls.view(), mk, vo, rk).ok());
+    INFO("encoding " << int(e) << ": static " << rs.deviation_max << ", skinned " << rk.deviation_max);
+    CHECK(rs.passed);
+    CHECK(rk.passed);
+    // The skin's float inverse bind matrices move a vertex by float rounding at most.
+    CHECK(std::fabs(rk.deviation_max - rs.deviation_max) <= 1e-6 * b.stats.diagonal);
+    CHECK(std::fabs(rk.union_to_mesh_max - rs.union_to_mesh_max) <= 1e-6 * b.stats.diagonal);
   }
 }

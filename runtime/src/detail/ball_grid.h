@@ -24,10 +24,10 @@ class BallGrid {
   // How far the ray p + t·d (unit d) stays inside the union, looked at up to `limit` (finite;
   // the result is at most `limit`).
   double exit_distance(const Vec3& p, const Vec3& d, double limit) const;
-  // An upper bound on the distance from p (inside) to the boundary: along `normal`, out along
-  // ball `ball`'s radius, and to the exposed nearest points of the spheres near p and of the
-  // circles where that ball meets them (exposed: covered by no ball deeper than 1e-6 of its
-  // radius, so that a ball's twin a float rounding away does not hide its arcs).
+  // An upper bound on the distance from p (inside) to the boundary: along `normal`, and to
+  // the exposed points of the circles where ball `ball` meets the balls containing p
+  // (exposed: covered by no ball deeper than 1e-6 of its radius, so that a ball's twin a
+  // float rounding away does not hide its arcs).
   double inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const;
   // Whether q is inside a ball other than `a` and `b`, deeper than `depth` of its radius.
   bool covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b, double depth = 1e-12) const;

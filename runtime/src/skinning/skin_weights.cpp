@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Skin weights from the balls a vertex lies on and the balls within the blend zone around it
-// (ballmesh/skinning.h gives the rule), and linear blend skinning.
+// (ballmesh/skinning.h gives the rule).
 #include <ballmesh/skinning.h>
 
 #include <algorithm>
@@ -175,34 +175,6 @@ Status compute_skin_weights(Context& context, const BallsView& balls, const Mesh
     out.joints.clear();
     out.weights.clear();
     return Status::failure(StatusCode::Internal, "unexpected error while computing skin weights");
-  }
-}
-
-Status skin_positions(const std::vector<double>& positions, const SkinWeights& weights, const double* matrices,
-                      std::size_t matrix_count, std::vector<double>& out) noexcept {
-  try {
-    const std::size_t nv = positions.size() / 3;
-    if (weights.weights.size() != 4 * nv || weights.joints.size() != 4 * nv)
-      return {StatusCode::InvalidArgument, "skin_positions needs four joints and weights per vertex"};
-    for (const std::uint16_t j : weights.joints)
-      if (j >= matrix_count)
-        return {StatusCode::InvalidArgument, "joint " + std::to_string(j) + " has no matrix (" +
-                                                 std::to_string(matrix_count) + " given)"};
-    out.assign(3 * nv, 0.0);
-    for (std::size_t v = 0; v < nv; ++v) {
-      const double* p = &positions[3 * v];
-      double q[3] = {0, 0, 0};
-      for (int k = 0; k < 4; ++k) {
-        const double w = weights.weights[4 * v + std::size_t(k)];
-        if (w == 0) continue;
-        const double* m = matrices + 16 * std::size_t(weights.joints[4 * v + std::size_t(k)]);
-        for (int r = 0; r < 3; ++r) q[r] += w * (m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
-      }
-      std::copy(q, q + 3, &out[3 * v]);
-    }
-    return Status::success();
-  } catch (...) {
-    return Status::failure(StatusCode::OutOfMemory, "out of memory while skinning");
   }
 }
 
