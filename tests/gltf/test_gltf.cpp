@@ -25,6 +25,7 @@
 #include <ballmesh/mesh_topology.h>
 
 #include "configurations.h"
+#include "khronos_validator.h"
 #include "temp_dir.h"
 
 using namespace ballmesh;
@@ -66,17 +67,7 @@ const std::vector<Built>& meshes() {
 std::string temp_dir() { return test::TempDirs::make("gltf"); }
 
 // Runs the Khronos validator; returns its summary line and messages.
-std::pair<int, std::string> validate(const std::string& file) {
-  const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_VALIDATE_SCRIPT + " " +
-                          BALLMESH_NPM_PREFIX + " '" + file + "' 2>&1";
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "cannot run node"};
-  char line[1024];
-  while (fgets(line, sizeof line, p)) out += line;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+std::pair<int, std::string> validate(const std::string& file) { return test::khronos_validator(file); }
 
 std::vector<double> read_accessor(const tinygltf::Model& m, int index) {
   const tinygltf::Accessor& a = m.accessors[index];

@@ -12,25 +12,13 @@
 #include <ballmesh/parallel.h>
 #include <ballmesh/skinning.h>
 
+#include "built_rig.h"
 #include "test_rigs.h"
 
 using namespace ballmesh;
+using test::build_rig;
 
 namespace {
-
-struct Built {
-  Balls balls;
-  importers::Rig rig;
-  Mesh mesh;
-};
-
-Built build_rig(const test::TestRig& r) {
-  Built b;
-  REQUIRE(importers::import_rigged_balls(test::rig_glb(r), "rig.glb", {}, b.balls, b.rig).ok());
-  Context c;
-  REQUIRE(build_mesh(c, b.balls.view(), BuildOptions{}, b.mesh).ok());
-  return b;
-}
 
 // d_b: the vertex's distance from ball b's sphere (0 on it).
 double distance_to(const Balls& balls, const double* p, std::size_t b) {
@@ -42,7 +30,7 @@ double distance_to(const Balls& balls, const double* p, std::size_t b) {
 
 TEST_CASE("skin weights are at most four joints, heaviest first, summing to one, as glTF requires") {
   for (const test::TestRig& r : {test::two_bone_limb(), test::three_joint_finger(), test::humanoid()}) {
-    const Built b = build_rig(r);
+    const test::BuiltRig b = build_rig(r);
     Context c;
     SkinWeights w;
     SkinWeightStats stats;
@@ -71,7 +59,7 @@ TEST_CASE("skin weights are at most four joints, heaviest first, summing to one,
 }
 
 TEST_CASE("a vertex far from other joints' balls moves with its own joint alone; on an arc between joints, half and half") {
-  const Built b = build_rig(test::two_bone_limb());
+  const test::BuiltRig b = build_rig(test::two_bone_limb());
   Context c;
   SkinWeights w;
   const SkinWeightOptions o;  // smooth, half a radius
@@ -103,7 +91,7 @@ TEST_CASE("a vertex far from other joints' balls moves with its own joint alone;
 }
 
 TEST_CASE("rigid weights take the joints of the vertex's own balls only") {
-  const Built b = build_rig(test::humanoid());
+  const test::BuiltRig b = build_rig(test::humanoid());
   Context c;
   SkinWeights w;
   SkinWeightOptions o;
@@ -122,7 +110,7 @@ TEST_CASE("rigid weights take the joints of the vertex's own balls only") {
 }
 
 TEST_CASE("skin weights are the same bytes with and without threads") {
-  const Built b = build_rig(test::humanoid());
+  const test::BuiltRig b = build_rig(test::humanoid());
   Context serial;
   ContextHooks hooks;
   TbbParallel parallel{2};
@@ -136,7 +124,7 @@ TEST_CASE("skin weights are the same bytes with and without threads") {
 }
 
 TEST_CASE("skin weights reject balls without joints, a bad width and a mesh from other balls") {
-  Built b = build_rig(test::two_bone_limb());
+  test::BuiltRig b = build_rig(test::two_bone_limb());
   Context c;
   SkinWeights w;
   Balls no_joints = b.balls;

@@ -6,8 +6,6 @@
 
 #include <tiny_gltf.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -23,41 +21,16 @@
 #include <ballmesh/skinning.h>
 #include <ballmesh/validate.h>
 
+#include "built_rig.h"
+#include "khronos_validator.h"
 #include "temp_dir.h"
 #include "test_rigs.h"
 
 using namespace ballmesh;
+using test::build_rig;
+using test::khronos_validator;
 
 namespace {
-
-struct Built {
-  Balls balls;
-  importers::Rig rig;
-  Mesh mesh;
-  BuildStats stats;
-  SkinWeights weights;
-};
-
-Built build_rig(const test::TestRig& r, const SkinWeightOptions& o = {}) {
-  Built b;
-  REQUIRE(importers::import_rigged_balls(test::rig_glb(r), "rig.glb", {}, b.balls, b.rig).ok());
-  Context c;
-  REQUIRE(build_mesh(c, b.balls.view(), BuildOptions{}, b.mesh, &b.stats).ok());
-  REQUIRE(compute_skin_weights(c, b.balls.view(), b.mesh, o, b.weights).ok());
-  return b;
-}
-
-std::pair<int, std::string> khronos_validator(const std::string& file) {
-  const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_VALIDATE_SCRIPT + " " + BALLMESH_NPM_PREFIX +
-                          " '" + file + "' 2>&1";
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "cannot run node"};
-  char line[1024];
-  while (fgets(line, sizeof line, p)) out += line;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 tinygltf::Model load(const std::string& path) {
   tinygltf::TinyGLTF loader;
@@ -89,7 +62,7 @@ TEST_CASE("skinned files of every test rig pass the Khronos validator in every e
   const std::pair<const char*, test::TestRig> rigs[] = {
       {"limb", test::two_bone_limb()}, {"finger", test::three_joint_finger()}, {"humanoid", test::humanoid()}};
   for (const auto& [name, r] : rigs) {
-    const Built b = build_rig(r);
+    const test::BuiltRig b = build_rig(r);
     for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco})
       for (const exporters::NormalMode n : {exporters::NormalMode::Exact, exporters::NormalMode::Smooth, exporters::NormalMode::None}) {
         const std::string path = dir + "/" + name + "-" + std::to_string(int(e)) + std::to_string(int(n)) + ".glb";
@@ -105,7 +78,7 @@ TEST_CASE("skinned files of every test rig pass the Khronos validator in every e
 
 TEST_CASE("the skinned file's bind pose is the static mesh bit for bit, its rig the input's") {
   const std::string dir = test::TempDirs::make("skinned");
-  const Built b = build_rig(test::humanoid());
+  const test::BuiltRig b = build_rig(test::humanoid());
   for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized}) {
     const std::string stat = dir + "/static.glb", skin = dir + "/skinned.glb";
     REQUIRE(exporters::write_gltf(stat, b.mesh, b.balls.view(), options(e)).ok());
@@ -132,7 +105,7 @@ TEST_CASE("the skinned file's bind pose is the static mesh bit for bit, its rig 
 
 TEST_CASE("a skinned file read back and posed at rest is the mesh, in every encoding") {
   const std::string dir = test::TempDirs::make("skinned");
-  const Built b = build_rig(test::three_joint_finger());
+  const test::BuiltRig b = build_rig(test::three_joint_finger());
   for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco}) {
     const std::string path = dir + "/f.glb";
     exporters::GltfReport report;
@@ -166,7 +139,7 @@ TEST_CASE("a skinned file read back and posed at rest is the mesh, in every enco
 TEST_CASE("the skinned limb follows the bend: far from the elbow within the tolerance at every frame") {
   const std::string dir = test::TempDirs::make("skinned");
   const test::TestRig limb = test::two_bone_limb(90);
-  const Built b = build_rig(limb);
+  const test::BuiltRig b = build_rig(limb);
   const std::string path = dir + "/limb.glb";
   REQUIRE(exporters::write_skinned_gltf(path, b.mesh, b.balls.view(), b.weights, b.rig,
                                         options(exporters::Encoding::Float), false).ok());
@@ -216,7 +189,7 @@ TEST_CASE("the smooth blend keeps the limb at 90 degrees free of self-intersecti
   auto at_90 = [&](BlendRule rule) {
     SkinWeightOptions o;
     o.rule = rule;
-    const Built b = build_rig(limb, o);
+    const test::BuiltRig b = build_rig(limb, o);
     std::vector<double> rest, bent, joints;
     REQUIRE(importers::pose_nodes(b.rig, -1, 0, rest).ok());
     REQUIRE(importers::pose_nodes(b.rig, 0, 1.0, bent).ok());
@@ -234,7 +207,7 @@ TEST_CASE("the smooth blend keeps the limb at 90 degrees free of self-intersecti
 TEST_CASE("keeping the colliders writes the balls back on their joints: the file imports to the same balls") {
   const std::string dir = test::TempDirs::make("skinned");
   for (const test::TestRig& r : {test::two_bone_limb(), test::humanoid()}) {
-    const Built b = build_rig(r);
+    const test::BuiltRig b = build_rig(r);
     const std::string path = dir + "/rig.glb";
     REQUIRE(exporters::write_skinned_gltf(path, b.mesh, b.balls.view(), b.weights, b.rig,
                                           options(exporters::Encoding::Quantized), true).ok());
@@ -250,7 +223,7 @@ TEST_CASE("keeping the colliders writes the balls back on their joints: the file
 
 TEST_CASE("at the bind pose the skinned file's deviation is the static file's") {
   const std::string dir = test::TempDirs::make("skinned");
-  const Built b = build_rig(test::humanoid());
+  const test::BuiltRig b = build_rig(test::humanoid());
   for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco}) {
     const std::string stat = dir + "/static.glb", skin = dir + "/skinned.glb";
     exporters::GltfReport written;
