@@ -147,7 +147,7 @@ void read_joints(const Source& src, Rig& rig) {
     return !(depth == 1 && event == nlohmann::json::parse_event_t::key && parsed == "balls");
   };
   const nlohmann::json doc = nlohmann::json::parse(src.bytes.begin(), src.bytes.end(), skip_balls);
-  const nlohmann::json& joints = doc["joints"];
+  const nlohmann::json& joints = doc.at("joints");
   if (!joints.is_array() || joints.empty())
     throw ParseFailure{src.name + ": \"joints\" must be a non-empty array of {\"name\", \"parent\", \"translation\", \"rotation\", \"scale\"}"};
   rig.nodes.resize(joints.size());
