@@ -434,7 +434,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     const double scale = o.encoding == Encoding::Quantized ? (vs.half_extent > 0 ? vs.half_extent : 1.0) : 1.0;
     if (skinning) {
       // A skinned mesh's node transform is ignored: the skin's inverse bind matrices place it.
-      detail::add_rig(model, buf, *skinning->rig, balls, vs.origin, scale, skinning->keep_colliders);
+      detail::add_rig(model, buf, *skinning->rig, vs.origin, scale, skinning->keep_colliders);
     } else {
       tinygltf::Node node;  // named: a default node would serialise as null
       node.name = "ballmesh";

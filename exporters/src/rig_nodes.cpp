@@ -111,9 +111,8 @@ void add_colliders(tinygltf::Model& model, const importers::Rig& rig) {
 
 }  // namespace
 
-int add_rig(tinygltf::Model& model, BufferBuilder& buf, const importers::Rig& rig, const BallsView& balls,
-            const double origin[3], double scale, bool keep_colliders) {
-  (void)balls;
+int add_rig(tinygltf::Model& model, BufferBuilder& buf, const importers::Rig& rig, const double origin[3], double scale,
+            bool keep_colliders) {
   for (std::size_t i = 0; i < rig.nodes.size(); ++i) model.nodes.push_back(copy_node(rig.nodes[i], i));
   for (const importers::Skin& s : rig.skins) {
     tinygltf::Skin skin;

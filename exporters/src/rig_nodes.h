@@ -5,7 +5,6 @@
 
 #include <tiny_gltf.h>
 
-#include <ballmesh/balls.h>
 #include <ballmesh/importers/rig.h>
 
 #include "gltf_buffers.h"
@@ -18,7 +17,7 @@ namespace ballmesh::exporters::detail {
 // the mesh's node (a root without a transform, as glTF wants of a skinned mesh) and the
 // scene. With keep_colliders every ball becomes a KHR_implicit_shapes sphere collider on its
 // node (a child node when the ball sits off its node's origin). Returns the mesh node.
-int add_rig(tinygltf::Model& model, BufferBuilder& buf, const importers::Rig& rig, const BallsView& balls,
-            const double origin[3], double scale, bool keep_colliders);
+int add_rig(tinygltf::Model& model, BufferBuilder& buf, const importers::Rig& rig, const double origin[3], double scale,
+            bool keep_colliders);
 
 }  // namespace ballmesh::exporters::detail
