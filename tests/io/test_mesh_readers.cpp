@@ -4,6 +4,8 @@
 // the fuzzers found overflowing a conversion is an error naming the file and line.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -72,4 +74,33 @@ TEST_CASE("face indices beyond 32 bits are a parse error and not an overflow", "
 
   s = importers::import_mesh_bytes(obj, "x.stl", "stl", m);
   CHECK(s.code == StatusCode::Unsupported);
+}
+
+TEST_CASE("a skinned GLB reads at its rest pose, and one whose BIN chunk runs past the file is an error", "[importers][mesh]") {
+  Mesh m;
+  REQUIRE(importers::import_mesh_file(kMeshes + "skinned-limb.glb", m).ok());
+  CHECK(m.triangle_count() > 0);
+  // The limb lies along x from -0.15 to 2.15 at rest (a skinned node's own transform is
+  // ignored: the skin places it).
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+    lo = std::min(lo, m.positions[3 * v]);
+    hi = std::max(hi, m.positions[3 * v]);
+  }
+  CHECK(lo == Approx(-0.15).margin(0.01));
+  CHECK(hi == Approx(2.15).margin(0.01));
+  // A file cut short, its header and BIN chunk still claiming the bytes: tinygltf 2.7 can
+  // read past the end of what it was given (the fuzzer found an AddressSanitizer
+  // heap-buffer-overflow); the container is now checked against the bytes first.
+  std::string bytes = slurp(kMeshes + "skinned-limb.glb");
+  bytes.resize(bytes.size() - 3);
+  Status st = importers::import_mesh_bytes(bytes, "cut.glb", "glb", m);
+  CHECK(st.code == StatusCode::ParseError);
+  CHECK_THAT(st.message, Catch::Contains("cut.glb: the GLB header says"));
+  // The fuzzer's input itself (8 bytes short, a Draco name in its JSON): without the check,
+  // AddressSanitizer stops the sanitized build's run of this test.
+  const std::string found = std::string(BALLMESH_TEST_DATA) + "/bad/glb-bin-chunk-past-end.glb";
+  st = importers::import_mesh_file(found, m);
+  CHECK(st.code == StatusCode::ParseError);
+  CHECK_THAT(st.message, Catch::Contains("glb-bin-chunk-past-end.glb: the GLB header says 12608 bytes, the file has 12600"));
 }

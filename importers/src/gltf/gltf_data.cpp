@@ -91,9 +91,29 @@ std::string without_draco_indices(std::string_view bytes, const std::string& nam
   return out;
 }
 
+// tinygltf 2.7 trusts a GLB's chunk lengths (a BIN chunk that claims more bytes than the file
+// holds is read past its end): the container is checked first.
+void check_glb(std::string_view bytes, const std::string& name) {
+  if (bytes.size() < 12) throw ParseFailure{name + ": a GLB shorter than its 12-byte header"};
+  const std::size_t length = read_u32(bytes, 8);
+  if (length > bytes.size())
+    throw ParseFailure{name + ": the GLB header says " + std::to_string(length) + " bytes, the file has " +
+                       std::to_string(bytes.size())};
+  for (std::size_t at = 12; at < length;) {
+    if (length - at < 8) throw ParseFailure{name + ": a GLB chunk header runs past the end"};
+    const std::size_t chunk = read_u32(bytes, at);
+    if (chunk > length - at - 8) throw ParseFailure{name + ": a GLB chunk runs past the end"};
+    at += 8 + chunk;
+  }
+}
+
 }  // namespace
 
 void load_gltf_model(std::string_view bytes, const std::string& name, tinygltf::Model& model) {
+  if (bytes.size() >= 4 && bytes.substr(0, 4) == "glTF") {
+    check_glb(bytes, name);
+    bytes = bytes.substr(0, read_u32(bytes, 8));
+  }
   std::string patched;
   std::vector<std::vector<int>> draco_indices;
   if (bytes.find("KHR_draco_mesh_compression") != std::string_view::npos) {
