@@ -441,20 +441,13 @@ bool parse_skinned_gltf(std::string_view bytes, const std::string& name, Mesh& o
 
 void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   if (parse_skinned_gltf(bytes, name, out)) return;
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
-  const auto slash = name.find_last_of('/');
-  const std::string base = slash == std::string::npos ? "." : name.substr(0, slash);
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   if (bytes.find("KHR_draco_mesh_compression") != std::string_view::npos) {
     // Debian's tinygltf cannot load Draco primitives at all: read those files ourselves.
     parse_draco_gltf(bytes, name, out);
     return;
   }
-  const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), unsigned(bytes.size()), base)
-                      : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
-  if (!ok) throw ParseFailure{name + ": not a readable glTF file: " + err};
+  tinygltf::Model model;
+  detail::load_gltf_model(bytes, name, model);  // the GLB container checked first
   std::function<void(int, const glm::dmat4&, int)> visit = [&](int index, const glm::dmat4& parent, int depth) {
     if (index < 0 || std::size_t(index) >= model.nodes.size() || depth > 1000) throw ParseFailure{name + ": bad node hierarchy"};
     const tinygltf::Node& node = model.nodes[std::size_t(index)];
