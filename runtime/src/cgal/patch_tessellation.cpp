@@ -422,6 +422,7 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
     if (cdt.number_of_vertices() + inserts.size() > request.max_points)
       return {StatusCode::InvalidArgument,
               "the tolerance asks for more triangles than max_triangles allows"};
+    std::size_t inserted = 0;
     for (const Insert& ins : inserts) {
       Point2 p = ins.p;
       if (ins.has_fallback && covered(proj.lift(p.x(), p.y()))) p = ins.fallback;
@@ -443,7 +444,11 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       if (covered(proj.lift(p.x(), p.y()))) continue;
       const Vertex_handle v = cdt.insert(p, lt, at, li);
       v->info() = 0xFFFFFFFEu;  // interior point, numbered below
+      ++inserted;
     }
+    // Every point asked for was refused: the triangulation is as it was, so every later pass
+    // would ask for the same points and refuse them again.
+    if (inserted == 0) break;
     mark_nesting(cdt);
   }
 
