@@ -24,10 +24,10 @@ enable_testing()
 
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
 file(GLOB_RECURSE importer_sources CONFIGURE_DEPENDS ${root}/importers/src/*.cpp)
-# The polar-ball importer is geometry over CGAL and the runtime, not a parser of bytes. The
-# mesh and surface readers (OBJ, PLY, OFF, glTF, Draco, point sets) are in, with libdraco
-# itself uninstrumented (Debian's build).
-list(FILTER importer_sources EXCLUDE REGEX "/polar/")
+# The polar-ball and surface-ball importers are geometry over CGAL and the runtime, not
+# parsers of bytes. The mesh and surface readers (OBJ, PLY, OFF, glTF, Draco, point sets) are
+# in, with libdraco itself uninstrumented (Debian's build).
+list(FILTER importer_sources EXCLUDE REGEX "/polar/|/surface_balls/")
 # Skinned glTF files are posed at rest when read as meshes: linear blend skinning, a runtime
 # file with no dependencies of its own, is compiled in.
 add_library(importers_checked STATIC ${importer_sources} ${root}/runtime/src/skinning/linear_blend.cpp)

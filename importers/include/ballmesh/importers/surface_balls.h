@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Balls from a surface that keep the surface: inner polar balls (polar_balls.h) of samples
+// added where the union departs from the surface, until the union has the surface's topology
+// and lies within a distance bound of it; then, optionally, far fewer balls that keep both.
+//
+// Adaptive sampling (a closed, consistently oriented mesh; soups are welded first): the first
+// round takes `polar.samples` points by area. Each round computes the inner polar balls, the
+// union's Betti numbers (ballmesh::union_topology) and its mesh at a quarter of the bound, and
+// measures the two-sided distance at `check_points` points by area on the surface and at every
+// vertex of the union's mesh (exact closest points, CGAL AABB trees). Samples are added
+//   - at surface points farther from the union than the bound,
+//   - at the surface points closest to union points farther from the surface than the bound,
+//   - while the topology differs: at surface points whose nearest sample is farther than
+//     `epsilon` times the local feature size that the sample's poles estimate (the power
+//     crust's epsilon-sampling condition), and at every surface point near a component, void
+//     or tunnel that the union has and the surface does not (the union's shells are matched to
+//     the surface's by closest points), where local spacing is halved each round.
+// With the mesh inside test, a ball that reaches out of the surface by more than half the
+// bound (at sharp convex edges, where polar balls cross the surface steeply) is shrunk to
+// reach out that far: its centre stays, its radius becomes the centre's distance to the
+// surface plus that half; the report counts them.
+// Adaptive rounds also leave out a ball that reaches out of a larger one by at most a
+// sixteenth of the bound (flat faces give crowds of nearly equal balls, whose slivers the
+// mesher cannot always mesh).
+// It stops when the union's Betti numbers equal the surface's (components: outward shells,
+// voids: inward shells, tunnels: total genus) and the measured distance plus the measuring
+// mesh's tolerance is within the bound, or at `max_samples`: the report then says what still
+// differs and where, and `converged` is false.
+//
+// Fewer balls: `simplify` S > 1 is the scale axis transform (Giesen, Miklos, Pauly and
+// Wormser 2009) in the discrete form of Miklos et al. 2010: the balls grown by S, the fewest
+// of them (greedy set cover, most newly covered points first) whose grown union covers every
+// surface check point to within the bound, shrunk back; small features the grown balls
+// swallow are gone, and the distance grows with S (measured and reported). `max_balls` N: the
+// fewest balls whose union is within the bound of every check point (the same cover at S = 1);
+// when that takes more than N, the smallest slack whose cover fits in N is found by bisection.
+// Either way balls are then added back (those containing the selected union's deepest dents,
+// and around defects) until the topology is the surface's again, and the result is ordered
+// largest first. A topology that cannot be kept within N balls is reported, not hidden.
+//
+// Point sets, and meshes that are not closed: one round with the power crust's labelling (or
+// the normals); the surface's topology is unknown, so the union's is reported, and
+// `expect_genus` G >= 0 sets a target of one component with G tunnels and no void.
+// Distances are then to the points (union to surface: to the nearest point).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/build.h>
+#include <ballmesh/context.h>
+#include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/importers/polar_balls.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh::importers {
+
+struct SurfaceBallOptions {
+  // The first round's sampling, the inside test and the minimum radius. With `adaptive`
+  // false, the one and only round (polar_balls() exactly).
+  PolarBallOptions polar = first_round();
+  bool adaptive = true;
+  // The bound on the two-sided distance between the union and the surface: absolute when
+  // `surface_tolerance_abs` > 0, else this fraction of the surface's bounding-box diagonal.
+  // [Limit: (0, 1)] [Default: 5e-3]
+  double surface_tolerance = 5e-3;
+  double surface_tolerance_abs = 0;
+  // Adaptive sampling stops unconverged past this many samples. [Default: 200,000]
+  std::uint32_t max_samples = 200'000;
+  // Surface points the distance and the sampling condition are checked at (doubled when a
+  // round finds nothing to add). [Default: 20,000]
+  std::uint32_t check_points = 20'000;
+  // The epsilon of the sampling condition while the topology differs; halved when a round
+  // finds nothing to add. [Limit: (0, 2]] [Default: 0.5]
+  double epsilon = 0.5;
+  // Scale axis factor: 0 or 1: off. [Limit: 0 or [1, 4]]
+  double simplify = 0;
+  // At most this many balls; 0: no limit.
+  std::uint32_t max_balls = 0;
+  // For point sets and open meshes: the genus the union should have (one component, no void);
+  // -1: no target.
+  std::int32_t expect_genus = -1;
+
+  static PolarBallOptions first_round() noexcept {
+    PolarBallOptions p;
+    p.samples = 1000;
+    return p;
+  }
+};
+
+struct SurfaceBallRound {
+  std::size_t samples = 0, balls = 0;
+  Topology topology;
+  double distance = 0;  // the two-sided distance measured this round (without the mesh's tolerance)
+  std::size_t pruned = 0;   // balls within a sixteenth of the bound of a larger one, left out
+  std::size_t clipped = 0;  // balls shrunk to reach out of the surface by at most half the bound
+  std::size_t added = 0;  // samples added after it
+  double seconds = 0;
+};
+
+struct SurfaceBallReport {
+  PolarBallReport polar;               // the last round's polar balls
+  std::vector<SurfaceBallRound> rounds;
+  bool adaptive = false;               // the rounds added samples (a mesh, options.adaptive)
+  std::size_t samples = 0;             // used in the last round
+  std::size_t polar_balls = 0;         // before simplification
+  std::size_t clipped_balls = 0;       // of those, shrunk to the surface (sharp edges)
+  std::size_t pruned_balls = 0;        // polar balls left out as near duplicates of larger ones
+  std::size_t balls = 0;               // given out
+  bool has_target = false;             // the surface's topology is known (or expected)
+  bool target_from_mesh = false;       // known from a closed mesh (else from expect_genus)
+  Topology surface_topology;           // the target, when has_target
+  Topology polar_topology;             // of the union before simplification
+  Topology union_topology;             // of the union given out
+  bool welded = false;                 // the mesh was a soup: equal positions were welded
+  double diagonal = 0;                 // of the surface's bounding box
+  double tolerance = 0;                // the distance bound, absolute
+  double measure_tolerance = 0;        // the measuring mesh's tolerance (distances are within it)
+  // Measured two-sided distance, surface to union and union to surface (the balls given out).
+  double surface_to_union = 0, union_to_surface = 0;
+  double polar_distance = 0;           // the same, max of both, before simplification
+  std::size_t check_points = 0;        // surface points the distances were measured at
+  std::size_t uncovered_points = 0;    // check points no grown ball covers (simplify)
+  double cover_slack = 0;              // max_balls: the slack the cover was found with
+  bool topology_matches = false;       // union_topology equals surface_topology (false without a target)
+  bool within_tolerance = false;       // max distance + measure_tolerance <= tolerance
+  // The topology holds (with a target) and the bound does, except where fewer balls were asked
+  // for: with simplify the distance is only reported, and so it is with max_balls when the
+  // limit binds (the cover needed a larger slack, or the balls added back reached the limit).
+  bool converged = false;
+  std::vector<std::string> differences;  // what still differs, and where
+  std::vector<std::string> notes;
+  double seconds_sampling = 0;  // samples, poles and balls over all rounds
+  double seconds_measure = 0;   // union meshes and distances over all rounds
+  double seconds_simplify = 0;
+  double seconds_total = 0;
+  double distance() const noexcept { return surface_to_union > union_to_surface ? surface_to_union : union_to_surface; }
+};
+
+// The balls of `surface` as described above, in a canonical order (polar: by Delaunay cell;
+// simplified: largest first): the same surface and options give the same balls, bit for bit,
+// whatever context.hooks().parallel_for. Unconverged is not an error: check report.converged
+// (the balls are then the last round's). InvalidArgument for bad options; the errors of
+// polar_balls() otherwise; Cancelled when the progress callback says so.
+[[nodiscard]] Status surface_balls(Context& context, const SurfaceInput& surface, const SurfaceBallOptions& options,
+                                   Balls& out, SurfaceBallReport* report = nullptr) noexcept;
+
+}  // namespace ballmesh::importers

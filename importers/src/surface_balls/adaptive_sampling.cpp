@@ -1,0 +1,295 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "surface_balls/adaptive_sampling.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+
+#include <ballmesh/surface.h>
+
+#include "detail/parallel.h"
+#include "polar/delaunay_poles.h"
+#include "surface_balls/point_grid.h"
+
+namespace ballmesh::importers::surface {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// A sample asked for, and how much it is wanted: larger first.
+struct Request {
+  double priority;
+  std::array<double, 3> point;
+  std::uint32_t triangle;
+  std::uint64_t order;  // ties: the order the requests were made in
+};
+
+// The polar balls of `samples`, and per sample the local feature size its poles estimate
+// (its distance to the nearer finite pole; infinity without one).
+// `owner`: per ball, the lowest sample whose inner pole it is.
+Status polar_round(const SamplingInput& input, const polar::Samples& samples, Balls& balls, PolarBallReport& report,
+                   std::vector<double>& lfs, std::vector<std::uint32_t>& owner) {
+  report = {};
+  report.inside = input.test;
+  report.samples = samples.size();
+  polar::DelaunayPoles poles;
+  if (samples.size() < 4 || !polar::compute_poles(samples.points, poles))
+    return {StatusCode::DegenerateInput, "the samples span no volume (" + std::to_string(samples.size()) +
+                                             " distinct points, all on one plane or fewer than 4)"};
+  const std::vector<bool> inner = polar::inner_pole_cells(input.test, samples, poles, input.side, report);
+  report.diagonal = polar::bounding_diagonal(samples.points);
+  std::vector<std::uint32_t> cell_of_ball;
+  polar::collect_balls(poles, inner, input.min_radius, balls, report, &cell_of_ball);
+  std::vector<std::int64_t> owner_of_cell(poles.cells.size(), -1);
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    for (const std::int32_t p : {poles.samples[s].plus, poles.samples[s].minus})
+      if (p >= 0 && inner[std::size_t(p)] && owner_of_cell[std::size_t(p)] < 0) owner_of_cell[std::size_t(p)] = std::int64_t(s);
+  owner.resize(cell_of_ball.size());
+  for (std::size_t b = 0; b < cell_of_ball.size(); ++b) owner[b] = std::uint32_t(owner_of_cell[cell_of_ball[b]]);
+  if (balls.xyzr.empty())
+    return {StatusCode::DegenerateInput,
+            "no inner polar ball was found" + std::string(report.dropped_small ? " above the minimum radius" : "")};
+  lfs.assign(samples.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    for (const std::int32_t p : {poles.samples[s].plus, poles.samples[s].minus}) {
+      if (p < 0) continue;
+      const auto& c = poles.cells[std::size_t(p)].center;
+      lfs[s] = std::min(lfs[s], std::sqrt(distance2(c.data(), &samples.points[3 * s])));
+    }
+  return Status::success();
+}
+
+// Where the surface has a sharp convex edge, a polar ball through samples on both faces
+// crosses them steeply and reaches out of the solid by about the sample spacing. Such a ball
+// (reaching out by more than half the allowed distance) is shrunk towards the sample whose
+// pole it is, by the largest factor found (bisection, 16 steps) that brings its reach within
+// that half: the shrunk ball lies inside the old one, still passes through the sample and
+// still holds no sample (it misses the sample by a thousandth of its radius), and the union never lies farther outside the surface than the half
+// (a ball centred inside at distance d from the surface reaches out by r - d at most). Only
+// with the mesh inside test, which puts every centre inside. Returns how many were shrunk.
+std::size_t clip_to_surface(const ContextHooks& hooks, const SamplingInput& input, const Target& target,
+                            const polar::Samples& samples, const std::vector<std::uint32_t>& owner, Balls& balls) {
+  if (input.test != InsideTest::Mesh || !target.closest) return 0;
+  const double reach = 0.5 * (target.tolerance - target.measure_tolerance);
+  std::vector<double> centres;
+  centres.reserve(3 * balls.size());
+  for (std::size_t b = 0; b < balls.size(); ++b) centres.insert(centres.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 3);
+  const std::vector<Closest> closest = target.closest->query(hooks, centres);
+  std::vector<std::uint32_t> too_far;
+  for (std::size_t b = 0; b < balls.size(); ++b)
+    if (balls.xyzr[4 * b + 3] > closest[b].distance + reach) too_far.push_back(std::uint32_t(b));
+  std::vector<double> shrunk(4 * too_far.size());
+  detail::parallel_for(hooks, too_far.size(), 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const double* ball = &balls.xyzr[4 * std::size_t(too_far[k])];
+      const double* s = &samples.points[3 * std::size_t(owner[too_far[k]])];
+      double lo = 0, hi = 1;
+      std::vector<double> c(3);
+      for (int step = 0; step < 16; ++step) {
+        const double t = (lo + hi) / 2;
+        for (int a = 0; a < 3; ++a) c[std::size_t(a)] = s[a] + t * (ball[a] - s[a]);
+        const double d = target.closest->query(ContextHooks{}, c)[0].distance;
+        (t * ball[3] - d <= reach ? lo : hi) = t;
+      }
+      for (int a = 0; a < 3; ++a) shrunk[4 * k + std::size_t(a)] = s[a] + lo * (ball[a] - s[a]);
+      // A little smaller, so that the balls shrunk towards one sample do not all pass through
+      // it: three spheres through one point would be a degenerate union.
+      shrunk[4 * k + 3] = lo * ball[3] * (1 - 1e-3);
+    }
+  });
+  for (std::size_t k = 0; k < too_far.size(); ++k)
+    std::copy(&shrunk[4 * k], &shrunk[4 * k] + 4, &balls.xyzr[4 * std::size_t(too_far[k])]);
+  return too_far.size();
+}
+
+// A ball that reaches out of a larger one by at most `slack` (|c_i - c_j| + r_j - r_i <=
+// slack) adds at most a sliver that thin to the union, and polar balls tangent to the two
+// faces of a flat-sided solid come in crowds of nearly equal ones whose slivers defeat the
+// mesher. Such balls are left out (the union shrinks by at most `slack`, and is measured
+// after). The larger ball is kept; among equals the lower index. Returns how many went.
+std::size_t prune_near_duplicates(Balls& balls, std::vector<std::uint32_t>& owner, double slack, double cell) {
+  const std::size_t n = balls.size();
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t b = 0; b < n; ++b) order[b] = std::uint32_t(b);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return balls.xyzr[4 * std::size_t(a) + 3] > balls.xyzr[4 * std::size_t(b) + 3];
+  });
+  const BallGrid grid(balls.xyzr, cell);
+  std::vector<bool> kept(n, false);
+  std::size_t dropped = 0;
+  for (const std::uint32_t j : order) {
+    const double* bj = &balls.xyzr[4 * std::size_t(j)];
+    bool covered = false;
+    grid.around(bj, [&](std::uint32_t i) {
+      if (covered || !kept[i]) return;
+      const double* bi = &balls.xyzr[4 * std::size_t(i)];
+      covered = std::sqrt(distance2(bi, bj)) + bj[3] - bi[3] <= slack;
+    });
+    kept[j] = !covered;
+    dropped += covered;
+  }
+  if (!dropped) return 0;
+  Balls out;
+  std::vector<std::uint32_t> out_owner;
+  for (std::size_t b = 0; b < n; ++b)
+    if (kept[b]) {
+      out.xyzr.insert(out.xyzr.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 4);
+      out_owner.push_back(owner[b]);
+    }
+  balls = std::move(out);
+  owner = std::move(out_owner);
+  return dropped;
+}
+
+// Grows the check points to `count` (a new draw: the old ones are replaced).
+Status redraw_check_points(const Mesh& mesh, std::uint32_t count, std::uint64_t seed, Target& target) {
+  SurfaceSamples drawn;
+  if (Status st = sample_surface(mesh, count, seed, drawn); !st.ok()) return st;
+  target.check = std::move(drawn.positions);
+  target.check_triangle = std::move(drawn.triangle);
+  return Status::success();
+}
+
+}  // namespace
+
+Status sample_adaptively(Context& context, const SamplingInput& input, polar::Samples samples, Target& target,
+                         const SurfaceBallOptions& options, SamplingResult& out) {
+  out = {};
+  const double tol = target.tolerance;
+  const double want = tol - target.measure_tolerance;  // what the measured distance must stay within
+  double epsilon = options.epsilon;
+  double spacing_floor = tol / 4;  // no two samples added closer than this
+  int stalls = 0;
+  std::uint32_t check_count = std::uint32_t(target.check.size() / 3);
+  constexpr int kMaxRounds = 40;
+  const ContextHooks& hooks = context.hooks();
+  for (int round = 0;; ++round) {
+    if (hooks.progress && !hooks.progress(hooks.progress_user, "surface sampling", double(round) / kMaxRounds))
+      return {StatusCode::Cancelled, "cancelled"};
+    const auto t0 = Clock::now();
+    std::vector<double> lfs;
+    std::vector<std::uint32_t> owner;
+    if (Status st = polar_round(input, samples, out.balls, out.polar, lfs, owner); !st.ok()) return st;
+    const std::size_t pruned = input.adaptive ? prune_near_duplicates(out.balls, owner, target.measure_tolerance / 4,
+                                                                      target.diagonal / 64) : 0;
+    const std::size_t clipped = input.adaptive ? clip_to_surface(hooks, input, target, samples, owner, out.balls) : 0;
+    out.seconds_sampling += since(t0);
+    const auto t1 = Clock::now();
+    if (Status st = measure_union(context, target, out.balls, out.measure); !st.ok())
+      return {st.code, "the union of " + std::to_string(out.balls.size()) + " polar balls (" +
+                           std::to_string(samples.size()) + " samples): " + st.message};
+    const UnionMeasure& m = out.measure;
+    out.left_out = m.left_out.size();
+    SurfaceBallRound record;
+    record.samples = samples.size();
+    record.balls = out.balls.size();
+    record.topology = m.topology;
+    record.distance = m.distance();
+    record.clipped = clipped;
+    record.pruned = pruned;
+    out.clipped = clipped;
+    out.pruned = pruned;
+    out.converged = m.within && (m.topology_matches || !target.has_topology);
+    if (out.converged || !input.adaptive || samples.size() >= options.max_samples || round + 1 >= kMaxRounds || !input.mesh) {
+      record.seconds = since(t0);
+      out.seconds_measure += since(t1);
+      out.rounds.push_back(record);
+      break;
+    }
+
+    // What to add. The samples' grid answers "how far is the nearest sample".
+    const std::size_t n = samples.size();
+    const double cell = std::max(target.diagonal / std::sqrt(double(n)), 1e-9 * target.diagonal);
+    const PointGrid sample_grid(samples.points, cell);
+    std::vector<Request> requests;
+    std::uint64_t order = 0;
+    const std::size_t nc = target.check.size() / 3;
+    auto check_point = [&](std::size_t i) { return std::array<double, 3>{target.check[3 * i], target.check[3 * i + 1], target.check[3 * i + 2]}; };
+    for (std::size_t i = 0; i < nc; ++i)
+      if (m.check_distance[i] > want) requests.push_back({m.check_distance[i], check_point(i), target.check_triangle[i], order++});
+    for (std::size_t v = 0; v < m.vertex_closest.size(); ++v)
+      if (m.vertex_closest[v].distance > want)
+        requests.push_back({m.vertex_closest[v].distance, m.vertex_closest[v].point, m.vertex_closest[v].triangle, order++});
+    if (target.has_topology && !m.topology_matches) {
+      // The sampling condition, and twice the density near each defect. Priorities stay
+      // below every distance request's (those exceed `want` > 0).
+      std::vector<double> spacing(n);
+      for (std::size_t s = 0; s < n; ++s) spacing[s] = std::sqrt(sample_grid.nearest(&samples.points[3 * s], std::int64_t(s)).second);
+      for (std::size_t i = 0; i < nc; ++i) {
+        const auto [s, d2] = sample_grid.nearest(&target.check[3 * i]);
+        const double h = std::sqrt(d2);
+        const double f = lfs[std::size_t(s)];
+        bool near_defect = false;
+        for (const Defect& d : m.defects) {
+          const double margin = std::max(tol, 0.25 * std::sqrt(distance2(d.lo.data(), d.hi.data())));
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+            inside = inside && target.check[3 * i + std::size_t(a)] >= d.lo[std::size_t(a)] - margin &&
+                     target.check[3 * i + std::size_t(a)] <= d.hi[std::size_t(a)] + margin;
+          near_defect = near_defect || inside;
+        }
+        if (near_defect && h > 0.5 * spacing[std::size_t(s)]) requests.push_back({-1.0 / (1 + h), check_point(i), target.check_triangle[i], order++});
+        else if (h > epsilon * f) requests.push_back({-2.0 / (1 + h / f), check_point(i), target.check_triangle[i], order++});
+      }
+    }
+    std::stable_sort(requests.begin(), requests.end(), [](const Request& a, const Request& b) {
+      return a.priority > b.priority || (a.priority == b.priority && a.order < b.order);
+    });
+
+    // Accepted: none closer than the floor to a sample or to another accepted one.
+    const std::size_t cap = std::min<std::size_t>(std::max<std::size_t>(n, 1000), options.max_samples - n);
+    const CellKeys keys({0, 0, 0}, spacing_floor);
+    std::map<std::uint64_t, std::vector<std::array<double, 3>>> accepted;
+    std::size_t added = 0;
+    const double floor2 = spacing_floor * spacing_floor;
+    for (const Request& r : requests) {
+      if (added >= cap) break;
+      if (sample_grid.nearest(r.point.data()).second < floor2) continue;
+      const std::int64_t cx = keys.coord(r.point[0], 0), cy = keys.coord(r.point[1], 1), cz = keys.coord(r.point[2], 2);
+      bool close = false;
+      for (std::int64_t x = cx - 1; x <= cx + 1 && !close; ++x)
+        for (std::int64_t y = cy - 1; y <= cy + 1 && !close; ++y)
+          for (std::int64_t z = cz - 1; z <= cz + 1 && !close; ++z) {
+            const auto it = accepted.find(CellKeys::key(x, y, z));
+            if (it == accepted.end()) continue;
+            for (const auto& q : it->second) close = close || distance2(q.data(), r.point.data()) < floor2;
+          }
+      if (close) continue;
+      accepted[CellKeys::key(cx, cy, cz)].push_back(r.point);
+      samples.points.insert(samples.points.end(), r.point.begin(), r.point.end());
+      if (!samples.normals.empty()) {
+        const auto normal = polar::face_normal(input.mesh->positions, &input.mesh->triangles[3 * std::size_t(r.triangle)]);
+        samples.normals.insert(samples.normals.end(), normal.begin(), normal.end());
+      }
+      ++added;
+    }
+    record.added = added;
+    if (added == 0) {
+      // Nothing left to add at this resolution: look finer.
+      ++stalls;
+      epsilon /= 2;
+      spacing_floor /= 2;
+      if (stalls >= 2 && check_count < options.max_samples * 4u) {
+        check_count *= 2;
+        if (Status st = redraw_check_points(*input.mesh, check_count, options.polar.seed + 7919 * std::uint64_t(stalls), target);
+            !st.ok())
+          return st;
+      }
+    } else {
+      stalls = 0;
+    }
+    polar::remove_duplicates(samples);
+    record.seconds = since(t0);
+    out.seconds_measure += since(t1);
+    out.rounds.push_back(record);
+    if (stalls > 8) break;
+  }
+  out.samples = std::move(samples);
+  return Status::success();
+}
+
+}  // namespace ballmesh::importers::surface

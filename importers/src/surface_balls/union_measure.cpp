@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "surface_balls/union_measure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cctype>
+#include <cstdlib>
+#include <map>
+
+#include "detail/parallel.h"
+
+namespace ballmesh::importers::surface {
+namespace {
+
+bool same(const Topology& a, const Topology& b) {
+  return a.components == b.components && a.tunnels == b.tunnels && a.voids == b.voids;
+}
+
+std::array<double, 3> centre(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+}
+
+Defect defect_of(const Mesh& mesh, const Shell& shell, std::string what) {
+  Defect d;
+  d.lo = shell.lo;
+  d.hi = shell.hi;
+  std::vector<bool> seen(mesh.vertex_count(), false);
+  for (const std::uint32_t t : shell.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = mesh.triangles[3 * std::size_t(t) + std::size_t(k)];
+      if (seen[v]) continue;
+      seen[v] = true;
+      d.vertices.insert(d.vertices.end(), &mesh.positions[3 * std::size_t(v)], &mesh.positions[3 * std::size_t(v)] + 3);
+    }
+  d.what = std::move(what) + " around " + point_text(centre(shell.lo, shell.hi));
+  return d;
+}
+
+// The union's shells against the surface's: each union shell belongs to the surface shell
+// most of its vertices are closest to; per surface shell, the largest union shell of its
+// orientation is its match and every other one a defect, as is a match of another genus.
+void find_defects(const Target& target, UnionMeasure& m) {
+  const Shells& surface = *target.shells;
+  const Shells mine = find_shells(m.mesh);
+  std::vector<std::int64_t> owner(mine.shells.size(), -1);
+  for (std::size_t u = 0; u < mine.shells.size(); ++u) {
+    std::map<std::uint32_t, std::size_t> votes;
+    for (const std::uint32_t t : mine.shells[u].triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = m.mesh.triangles[3 * std::size_t(t) + std::size_t(k)];
+        ++votes[surface.shell_of_triangle[m.vertex_closest[v].triangle]];
+      }
+    std::size_t best = 0;
+    for (const auto& [s, n] : votes)
+      if (n > best) {
+        best = n;
+        owner[u] = s;
+      }
+  }
+  for (std::size_t s = 0; s < surface.shells.size(); ++s) {
+    const Shell& want = surface.shells[s];
+    const bool outward = want.volume > 0;
+    std::int64_t match = -1;
+    for (std::size_t u = 0; u < mine.shells.size(); ++u) {
+      if (owner[u] != std::int64_t(s)) continue;
+      const Shell& got = mine.shells[u];
+      if ((got.volume > 0) != outward) {
+        m.defects.push_back(defect_of(m.mesh, got, got.volume > 0 ? "a component the surface does not have"
+                                                                 : "a void the surface does not have"));
+        continue;
+      }
+      if (match < 0 || std::abs(got.volume) > std::abs(mine.shells[std::size_t(match)].volume)) {
+        if (match >= 0)
+          m.defects.push_back(defect_of(m.mesh, mine.shells[std::size_t(match)],
+                                        outward ? "a component the surface does not have" : "a void the surface does not have"));
+        match = std::int64_t(u);
+      } else {
+        m.defects.push_back(defect_of(m.mesh, got, outward ? "a component the surface does not have"
+                                                           : "a void the surface does not have"));
+      }
+    }
+    if (match < 0) {
+      Defect d;
+      d.lo = want.lo;
+      d.hi = want.hi;
+      d.what = std::string("no union shell for the surface's ") + (outward ? "component" : "void") + " around " +
+               point_text(centre(want.lo, want.hi));
+      m.defects.push_back(std::move(d));
+    } else if (mine.shells[std::size_t(match)].genus() != want.genus()) {
+      const Shell& got = mine.shells[std::size_t(match)];
+      m.defects.push_back(defect_of(m.mesh, got, "genus " + std::to_string(got.genus()) + " where the surface's shell has " +
+                                                     std::to_string(want.genus())));
+    }
+  }
+  // Shells no surface shell claimed (no vertex had a closest point: an empty surface tree).
+  for (std::size_t u = 0; u < mine.shells.size(); ++u)
+    if (owner[u] < 0) m.defects.push_back(defect_of(m.mesh, mine.shells[u], "a shell far from every surface shell"));
+}
+
+}  // namespace
+
+std::string topology_text(const Topology& t) {
+  return std::to_string(t.components) + (t.components == 1 ? " component, " : " components, ") + std::to_string(t.tunnels) +
+         (t.tunnels == 1 ? " tunnel, " : " tunnels, ") + std::to_string(t.voids) + (t.voids == 1 ? " void" : " voids");
+}
+
+std::string point_text(const std::array<double, 3>& p) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.6g, %.6g, %.6g)", p[0], p[1], p[2]);
+  return buffer;
+}
+
+Status measure_union(Context& context, const Target& target, Balls& balls, UnionMeasure& m) {
+  m = {};
+  BuildOptions build;
+  build.tolerance = target.measure_tolerance;
+  BuildStats stats;
+  for (int attempt = 0;; ++attempt) {
+    const Status st = build_mesh(context, balls.view(), build, m.mesh, &stats);
+    if (st.ok()) break;
+    // build_mesh names the ball it could not mesh ("... (ball N)", "arcs of balls N and M"): where the near-degenerate
+    // unions polar balls make defeat it, that ball is left out and the rest measured.
+    std::size_t at = st.message.rfind("(ball ");
+    if (at != std::string::npos) at += 6;
+    else if ((at = st.message.find("balls ")) != std::string::npos) at += 6;  // "arcs of balls N and M ..."
+    if (attempt >= 16 || (st.code != StatusCode::Internal && st.code != StatusCode::MeshCheckFailed) ||
+        at == std::string::npos || !std::isdigit(static_cast<unsigned char>(st.message[at])))
+      return st;
+    const unsigned long ball = std::strtoul(st.message.c_str() + at, nullptr, 10);
+    if (ball >= balls.size() || balls.size() < 2) return st;
+    balls.xyzr.erase(balls.xyzr.begin() + std::ptrdiff_t(4 * ball), balls.xyzr.begin() + std::ptrdiff_t(4 * ball + 4));
+    m.left_out.push_back(st.message);
+  }
+  m.topology = stats.topology;
+
+  // Surface to union: every check point to the union's mesh.
+  const ClosestPoints on_union(m.mesh);
+  const std::vector<Closest> to_union = on_union.query(context.hooks(), target.check);
+  m.check_distance.resize(to_union.size());
+  for (std::size_t i = 0; i < to_union.size(); ++i) {
+    m.check_distance[i] = to_union[i].distance;
+    if (to_union[i].distance > m.surface_to_union) {
+      m.surface_to_union = to_union[i].distance;
+      m.worst_surface_point = {target.check[3 * i], target.check[3 * i + 1], target.check[3 * i + 2]};
+    }
+  }
+  // Union to surface: every vertex of the union's mesh to the surface (a point set: to its
+  // nearest point).
+  if (target.closest) {
+    m.vertex_closest = target.closest->query(context.hooks(), m.mesh.positions);
+  } else {
+    m.vertex_closest.resize(m.mesh.vertex_count());
+    detail::parallel_for(context.hooks(), m.mesh.vertex_count(), 256, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t v = begin; v < end; ++v) {
+        const auto [i, d2] = target.point_grid->nearest(&m.mesh.positions[3 * v]);
+        Closest& c = m.vertex_closest[v];
+        c.point = {target.check[3 * std::size_t(i)], target.check[3 * std::size_t(i) + 1], target.check[3 * std::size_t(i) + 2]};
+        c.distance = std::sqrt(d2);
+      }
+    });
+  }
+  for (std::size_t v = 0; v < m.vertex_closest.size(); ++v)
+    if (m.vertex_closest[v].distance > m.union_to_surface) {
+      m.union_to_surface = m.vertex_closest[v].distance;
+      m.worst_union_point = {m.mesh.positions[3 * v], m.mesh.positions[3 * v + 1], m.mesh.positions[3 * v + 2]};
+    }
+  m.within = m.distance() + target.measure_tolerance <= target.tolerance;
+  if (target.has_topology) {
+    m.topology_matches = same(m.topology, target.topology);
+    if (!m.topology_matches && target.shells) find_defects(target, m);
+  }
+  return Status::success();
+}
+
+}  // namespace ballmesh::importers::surface
