@@ -38,9 +38,10 @@ target_link_libraries(test_validate PRIVATE ballmesh_test_support ballmesh::expo
 catch_discover_tests(test_validate PROPERTIES TIMEOUT 900)
 
 # Unions of polar balls from surfaces (issue 8).
-add_executable(test_polar main.cpp polar/test_polar_balls.cpp)
-target_link_libraries(test_polar PRIVATE ballmesh_test_support ballmesh::importers Catch2::Catch2)
-target_compile_definitions(test_polar PRIVATE BALLMESH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
+add_executable(test_polar main.cpp polar/test_polar_balls.cpp polar/test_surface_balls.cpp)
+target_link_libraries(test_polar PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters Catch2::Catch2)
+target_compile_definitions(test_polar PRIVATE BALLMESH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}"
+  BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 catch_discover_tests(test_polar PROPERTIES TIMEOUT 600)
 
 # Real data: ../shared/data beside the checkout.

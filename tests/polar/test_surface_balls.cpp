@@ -1,0 +1,334 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Balls from surfaces that keep the surface (importers/surface_balls.h): adaptive sampling
+// gives unions with the surface's Betti numbers within the distance bound on the shapes fixed
+// sampling got wrong, their meshes in both modes keep both, fewer balls keep the topology,
+// and what cannot be reached is reported rather than hidden.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <ballmesh/build.h>
+#include <ballmesh/exporters/ball_colliders.h>
+#include <ballmesh/importers/import.h>
+#include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/importers/surface_balls.h>
+#include <ballmesh/mesh_topology.h>
+#include <ballmesh/parallel.h>
+#include <ballmesh/surface.h>
+#include <ballmesh/validate.h>
+
+#include "surfaces.h"
+
+using namespace ballmesh;
+
+namespace {
+
+importers::SurfaceInput surface_of(const Mesh& m) {
+  importers::SurfaceInput s;
+  s.positions = m.positions;
+  s.triangles = m.triangles;
+  return s;
+}
+
+Mesh mesh_of(const importers::SurfaceInput& s) {
+  Mesh m;
+  m.positions = s.positions;
+  m.triangles = s.triangles;
+  return m;
+}
+
+Balls surface_balls(const importers::SurfaceInput& s, const importers::SurfaceBallOptions& o,
+                    importers::SurfaceBallReport& report) {
+  TbbParallel threads{2};
+  ContextHooks hooks;
+  use_tbb(hooks, threads);
+  Context context(hooks);
+  Balls balls;
+  const Status st = importers::surface_balls(context, s, o, balls, &report);
+  INFO(st.message);
+  REQUIRE(st.ok());
+  REQUIRE(balls.size() == report.balls);
+  return balls;
+}
+
+bool same(const Topology& a, const Topology& b) {
+  return a.components == b.components && a.tunnels == b.tunnels && a.voids == b.voids;
+}
+
+// The union's mesh in both modes: closed, with the surface's shells and genus; in tolerance
+// mode within the bound plus the mesh's own tolerance of the surface, in paper mode within
+// the bound plus what the validator measures between the paper mesh and the union (the
+// triangle inequality through the union). Independent of the report: fresh samples.
+void check_union_meshes(const Balls& balls, const Mesh& surface, const Topology& want, double bound) {
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    INFO((mode == MeshMode::Paper ? "paper" : "tolerance") << " mode, " << balls.size() << " balls");
+    Context context;
+    BuildOptions o;
+    o.mode = mode;
+    Mesh mesh;
+    BuildStats stats;
+    const Status st = build_mesh(context, balls.view(), o, mesh, &stats);
+    INFO(st.message);
+    REQUIRE(st.ok());
+    CHECK(same(stats.topology, want));
+    const MeshTopologyReport topo = analyze_mesh_topology(mesh);
+    CHECK(topo.closed_manifold());
+    CHECK(topo.total_genus == want.tunnels);
+    CHECK(topo.shells == want.components + want.voids);
+    SurfaceDistanceOptions d_options;
+    d_options.seed = 77;
+    SurfaceDistanceReport d;
+    REQUIRE(surface_distance(context, mesh, surface, d_options, d).ok());
+    double mesh_error = stats.tolerance_used;
+    if (mode == MeshMode::Paper) {
+      ValidationOptions vo;
+      vo.max_error = 1;  // measure only
+      ValidationReport v;
+      REQUIRE(validate_mesh(context, balls.view(), mesh, vo, v).ok());
+      mesh_error = std::max({v.mesh_to_union_max, v.union_to_mesh_max, v.deviation_max});
+    }
+    INFO("distance " << d.max() << ", bound " << bound << ", mesh error " << mesh_error);
+    CHECK(d.max() <= bound + mesh_error);
+  }
+}
+
+void check_keeps_surface(const Mesh& mesh, std::uint32_t genus) {
+  importers::SurfaceBallReport r;
+  const Balls balls = surface_balls(surface_of(mesh), importers::SurfaceBallOptions{}, r);
+  INFO(r.samples << " samples, " << r.rounds.size() << " rounds, " << r.balls << " balls; first round: "
+                 << r.rounds.front().topology.components << "/" << r.rounds.front().topology.tunnels << "/"
+                 << r.rounds.front().topology.voids);
+  for (const std::string& d : r.differences) INFO(d);
+  REQUIRE(r.converged);
+  CHECK(r.adaptive);
+  CHECK(r.has_target);
+  CHECK(same(r.surface_topology, Topology{1, genus, 0}));
+  CHECK(same(r.union_topology, r.surface_topology));
+  CHECK(r.distance() + r.measure_tolerance <= r.tolerance);
+  CHECK(r.differences.empty());
+  check_union_meshes(balls, mesh, r.surface_topology, r.tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("adaptive polar balls of a torus-knot tube have its genus and stay within the bound", "[surface][adaptive]") {
+  check_keeps_surface(test::torus_knot_mesh(), 1);
+}
+
+TEST_CASE("adaptive polar balls of a twisted, bent torus have its genus and stay within the bound", "[surface][adaptive]") {
+  check_keeps_surface(test::twisted_torus_mesh(), 1);
+}
+
+TEST_CASE("the first round of a torus knot is wrong, which is why rounds are added", "[surface][adaptive]") {
+  importers::SurfaceBallOptions o;
+  o.adaptive = false;
+  importers::SurfaceBallReport r;
+  surface_balls(surface_of(test::torus_knot_mesh()), o, r);
+  CHECK(r.rounds.size() == 1);
+  CHECK_FALSE(r.converged);
+  CHECK_FALSE(r.differences.empty());
+}
+
+TEST_CASE("adaptive polar balls of shared meshes have their genus and stay within the bound", "[surface][adaptive][shared]") {
+  for (const auto& [file, genus] : {std::pair<const char*, std::uint32_t>{"meshes/spot.obj", 0}, {"meshes/rocker-arm.obj", 1}}) {
+    INFO(file);
+    importers::SurfaceInput s;
+    REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/" + file, s).ok());
+    check_keeps_surface(mesh_of(s), genus);
+  }
+}
+
+TEST_CASE("adaptive polar balls of a drilled block have its genus and stay within a 1e-2 bound", "[surface][adaptive]") {
+  // Sharp edges and corners: at the default 5e-3 the corners need more samples than 40
+  // rounds give (see the README); at 1e-2 it converges.
+  importers::SurfaceBallOptions o;
+  o.surface_tolerance = 1e-2;
+  importers::SurfaceBallReport r;
+  const Mesh block = test::drilled_block_mesh();
+  const Balls balls = surface_balls(surface_of(block), o, r);
+  for (const std::string& d : r.differences) INFO(d);
+  REQUIRE(r.converged);
+  CHECK(same(r.surface_topology, Topology{1, 2, 0}));
+  CHECK(same(r.union_topology, r.surface_topology));
+  CHECK(r.clipped_balls > 0);  // the sharp edges' balls were shrunk to the surface
+  check_union_meshes(balls, block, r.surface_topology, r.tolerance);
+}
+
+TEST_CASE("a triangle soup is welded before it is sampled", "[surface][io]") {
+  // Two triangles per face of a cube, every corner repeated: welded, a closed genus-0 mesh.
+  importers::SurfaceInput s;
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces)
+    for (const int k : {0, 1, 2, 0, 2, 3}) {
+      const int c = f[k];
+      s.triangles.push_back(std::uint32_t(s.positions.size() / 3));
+      s.positions.insert(s.positions.end(), {double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    }
+  importers::SurfaceBallOptions o;
+  o.surface_tolerance = 2e-2;
+  importers::SurfaceBallReport r;
+  surface_balls(s, o, r);
+  CHECK(r.welded);
+  CHECK(r.target_from_mesh);
+  CHECK(same(r.surface_topology, Topology{1, 0, 0}));
+}
+
+TEST_CASE("the scale axis transform keeps the topology with an order of magnitude fewer balls", "[surface][simplify]") {
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/meshes/spot.obj", s).ok());
+  importers::SurfaceBallOptions o;
+  o.simplify = 1.1;
+  importers::SurfaceBallReport r;
+  const Balls balls = surface_balls(s, o, r);
+  INFO(r.polar_balls << " -> " << r.balls << " balls, distance " << r.distance());
+  CHECK(r.converged);
+  CHECK(r.balls * 10 <= r.polar_balls);
+  CHECK(same(r.union_topology, r.surface_topology));
+  for (std::size_t b = 1; b < balls.size(); ++b) CHECK(balls.xyzr[4 * b + 3] <= balls.xyzr[4 * b - 1]);  // largest first
+  // The distance reported is the union's: measured again here, independently.
+  Context context;
+  Mesh mesh;
+  BuildOptions bo;
+  bo.tolerance = r.measure_tolerance;
+  REQUIRE(build_mesh(context, balls.view(), bo, mesh).ok());
+  SurfaceDistanceReport d;
+  REQUIRE(surface_distance(context, mesh, mesh_of(s), SurfaceDistanceOptions{}, d).ok());
+  CHECK(d.max() <= r.distance() + 2 * r.measure_tolerance);
+  CHECK(d.max() >= 0.5 * r.distance());
+}
+
+TEST_CASE("max_balls gives at most that many balls with the surface's topology", "[surface][simplify]") {
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/meshes/spot.obj", s).ok());
+  for (const std::uint32_t n : {400u, 1000u}) {
+    importers::SurfaceBallOptions o;
+    o.max_balls = n;
+    importers::SurfaceBallReport r;
+    const Balls balls = surface_balls(s, o, r);
+    INFO(n << " balls asked, " << r.balls << " given, distance " << r.distance() << ", bound " << r.tolerance);
+    CHECK(balls.size() <= n);
+    CHECK(r.converged);
+    CHECK(same(r.union_topology, r.surface_topology));
+    // Within the bound, or the limit binds (a larger cover slack, or all n balls used).
+    CHECK((r.within_tolerance || r.cover_slack > r.tolerance - r.measure_tolerance || r.balls == n));
+  }
+}
+
+TEST_CASE("max_balls too few for the topology is reported, not hidden", "[surface][simplify]") {
+  for (const char* file : {"meshes/spot.obj", "meshes/rocker-arm.obj"}) {
+    INFO(file);
+    importers::SurfaceInput s;
+    REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/" + file, s).ok());
+    importers::SurfaceBallOptions o;
+    o.max_balls = 60;
+    importers::SurfaceBallReport r;
+    const Balls balls = surface_balls(s, o, r);
+    CHECK(balls.size() <= 60);
+    // Sixty balls do not always keep the topology (a finding, see the README): when they do
+    // not, the report must say so.
+    if (!same(r.union_topology, r.surface_topology)) {
+      CHECK_FALSE(r.converged);
+      REQUIRE_FALSE(r.differences.empty());
+      CHECK(r.differences.front().find("topology") == 0);
+    } else {
+      CHECK(r.converged);
+    }
+  }
+}
+
+TEST_CASE("a point set reports the union's topology, and expect_genus makes it a target", "[surface][points]") {
+  const Mesh torus = test::torus_mesh(64, 24);
+  importers::SurfaceInput points;
+  points.positions = torus.positions;
+  importers::SurfaceBallReport r;
+  surface_balls(points, importers::SurfaceBallOptions{}, r);
+  CHECK_FALSE(r.has_target);
+  CHECK_FALSE(r.adaptive);
+  CHECK(r.rounds.size() == 1);
+  importers::SurfaceBallOptions o;
+  o.expect_genus = 1;
+  importers::SurfaceBallReport with;
+  surface_balls(points, o, with);
+  CHECK(with.has_target);
+  CHECK_FALSE(with.target_from_mesh);
+  CHECK(same(with.surface_topology, Topology{1, 1, 0}));
+  CHECK(with.topology_matches == same(with.union_topology, Topology{1, 1, 0}));
+  o.expect_genus = 3;
+  importers::SurfaceBallReport wrong;
+  surface_balls(points, o, wrong);
+  CHECK_FALSE(wrong.topology_matches);
+  CHECK_FALSE(wrong.converged);
+  REQUIRE_FALSE(wrong.differences.empty());
+  CHECK(wrong.differences.front().find("topology") != std::string::npos);
+}
+
+TEST_CASE("sampling that runs out says what still differs and where", "[surface][adaptive]") {
+  importers::SurfaceBallOptions o;
+  o.max_samples = 1500;
+  o.surface_tolerance = 1e-3;
+  importers::SurfaceBallReport r;
+  surface_balls(surface_of(test::torus_knot_mesh()), o, r);
+  CHECK_FALSE(r.converged);
+  CHECK(r.samples <= 1500);
+  REQUIRE_FALSE(r.differences.empty());
+  bool located = false;
+  for (const std::string& d : r.differences) located = located || d.find(" at (") != std::string::npos || d.find(" around (") != std::string::npos;
+  CHECK(located);
+}
+
+TEST_CASE("surface balls are the same bit for bit with one thread and with two", "[surface][determinism]") {
+  const importers::SurfaceInput s = surface_of(test::torus_mesh(64, 24));
+  importers::SurfaceBallOptions o;
+  o.max_balls = 40;
+  Balls one, two;
+  importers::SurfaceBallReport r1, r2;
+  {
+    Context context;
+    REQUIRE(importers::surface_balls(context, s, o, one, &r1).ok());
+  }
+  two = surface_balls(s, o, r2);
+  CHECK(one.xyzr == two.xyzr);
+  CHECK(r1.samples == r2.samples);
+}
+
+TEST_CASE("surface_balls refuses bad options, saying which", "[surface][invalid]") {
+  const importers::SurfaceInput s = surface_of(test::torus_mesh(32, 12));
+  Context context;
+  Balls balls;
+  for (const auto& [name, change] : std::vector<std::pair<std::string, void (*)(importers::SurfaceBallOptions&)>>{
+           {"surface_tolerance", [](importers::SurfaceBallOptions& o) { o.surface_tolerance = 0; }},
+           {"surface_tolerance_abs", [](importers::SurfaceBallOptions& o) { o.surface_tolerance_abs = -1; }},
+           {"simplify", [](importers::SurfaceBallOptions& o) { o.simplify = 0.5; }},
+           {"epsilon", [](importers::SurfaceBallOptions& o) { o.epsilon = 0; }},
+           {"max_samples", [](importers::SurfaceBallOptions& o) { o.max_samples = 2; }},
+           {"expect_genus", [](importers::SurfaceBallOptions& o) { o.expect_genus = -2; }}}) {
+    importers::SurfaceBallOptions o;
+    change(o);
+    const Status st = importers::surface_balls(context, s, o, balls);
+    INFO(st.message);
+    CHECK(st.code == StatusCode::InvalidArgument);
+    CHECK(st.message.find(name) != std::string::npos);
+    CHECK(balls.size() == 0);
+  }
+}
+
+TEST_CASE("balls written as glTF sphere colliders read back as the same balls", "[surface][io]") {
+  Balls balls;
+  balls.xyzr = {0, 0, 0, 1, 1.5, 0.25, -3.125, 0.1, 1e-3, 2e5, 7.7, 0.3333333333333333};
+  for (const char* ext : {"glb", "gltf"}) {
+    const std::string path = std::string(BALLMESH_TEST_OUTPUT) + "/colliders." + ext;
+    std::remove(path.c_str());
+    REQUIRE(exporters::write_ball_colliders_gltf(path, balls.view()).ok());
+    Balls back;
+    const Status st = importers::import_balls_file(path, importers::ImportOptions{}, back);
+    INFO(st.message);
+    REQUIRE(st.ok());
+    CHECK(back.xyzr == balls.xyzr);
+  }
+  Balls bad;
+  bad.xyzr = {0, 0, 0, -1};
+  CHECK(exporters::write_ball_colliders_gltf(std::string(BALLMESH_TEST_OUTPUT) + "/bad.glb", bad.view()).code ==
+        StatusCode::InvalidArgument);
+}
