@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include <ballmesh/exporters/ball_colliders.h>
 #include <ballmesh/exporters/file.h>
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
@@ -85,7 +86,7 @@ void place(double* v, const ConvertSettings& s) {
 // What a surface input was, and how close the mesh came back to it.
 struct SurfaceResult {
   std::size_t points = 0, triangles = 0;
-  importers::PolarBallReport polar;
+  importers::SurfaceBallReport balls;
   Mesh mesh;  // the input surface placed like the balls, when it has triangles
   bool measured = false;
   SurfaceDistanceReport distance;
@@ -103,9 +104,21 @@ int load(const std::string& input, const ConvertSettings& s, Balls& balls, impor
     }
     surface.points = in.positions.size() / 3;
     surface.triangles = in.triangles.size() / 3;
-    if (Status st = importers::polar_balls(in, s.polar, balls, &surface.polar); !st.ok()) {
-      err << "ballmesh: error: " << input << ": polar balls: " << st.message << "\n";
+    ContextHooks hooks;
+    TbbParallel parallel{s.threads};
+    use_tbb(hooks, parallel);
+    Context context(hooks);
+    if (Status st = importers::surface_balls(context, in, s.surface, balls, &surface.balls); !st.ok()) {
+      err << "ballmesh: error: " << input << ": balls of the surface: " << st.message << "\n";
       return kExitInput;
+    }
+    const importers::SurfaceBallReport& sb = surface.balls;
+    if ((sb.adaptive || sb.has_target) && !sb.converged) {
+      err << "ballmesh: error: " << input << ": the union of " << sb.balls << " balls (" << sb.samples
+          << " samples) does not keep the surface:\n";
+      for (const std::string& d : sb.differences) err << "  " << d << "\n";
+      for (const std::string& note : sb.notes) err << "  (" << note << ")\n";
+      return kExitBuild;
     }
     report.balls = balls.size();
     if (!in.triangles.empty()) {
@@ -162,7 +175,10 @@ Result convert_one(const std::string& input, const std::string& output, const Co
     return r;
   }
   if (!s.balls_out.empty()) {
-    if (Status st = exporters::write_xyzr(s.balls_out, balls.view()); !st.ok()) {
+    const std::string balls_ext = lower_extension(s.balls_out);
+    if (Status st = balls_ext == "glb" || balls_ext == "gltf" ? exporters::write_ball_colliders_gltf(s.balls_out, balls.view())
+                                                             : exporters::write_xyzr(s.balls_out, balls.view());
+        !st.ok()) {
       err << "ballmesh: error: " << st.message << "\n";
       r.code = kExitOutput;
       return r;
@@ -245,15 +261,60 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   return r;
 }
 
+// For people: four significant digits.
+std::string brief(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+std::string topology_words(const Topology& t) {
+  return std::to_string(t.components) + "/" + std::to_string(t.tunnels) + "/" + std::to_string(t.voids) +
+         " (components/tunnels/voids)";
+}
+
+std::string topology_json(const Topology& t) {
+  return "{\"components\": " + std::to_string(t.components) + ", \"tunnels\": " + std::to_string(t.tunnels) +
+         ", \"voids\": " + std::to_string(t.voids) + "}";
+}
+
+std::string surface_balls_json(const importers::SurfaceBallReport& sb) {
+  std::string o = "{\"adaptive\": " + std::string(sb.adaptive ? "true" : "false") + ", \"rounds\": [";
+  for (std::size_t k = 0; k < sb.rounds.size(); ++k) {
+    const importers::SurfaceBallRound& rd = sb.rounds[k];
+    o += (k ? ", " : "") + std::string("{\"samples\": ") + std::to_string(rd.samples) + ", \"balls\": " +
+         std::to_string(rd.balls) + ", \"topology\": " + topology_json(rd.topology) + ", \"distance\": " + num(rd.distance) +
+         ", \"added\": " + std::to_string(rd.added) + ", \"seconds\": " + num(rd.seconds) + "}";
+  }
+  o += "], \"samples\": " + std::to_string(sb.samples) + ", \"polar_balls\": " + std::to_string(sb.polar_balls) +
+       ", \"clipped_balls\": " + std::to_string(sb.clipped_balls) + ", \"pruned_balls\": " + std::to_string(sb.pruned_balls) +
+       ", \"balls\": " + std::to_string(sb.balls);
+  o += ", \"surface_topology\": " + (sb.has_target ? topology_json(sb.surface_topology) : std::string("null")) +
+       ", \"polar_topology\": " + topology_json(sb.polar_topology) + ", \"union_topology\": " + topology_json(sb.union_topology);
+  o += ", \"tolerance\": " + num(sb.tolerance) + ", \"measure_tolerance\": " + num(sb.measure_tolerance) +
+       ", \"surface_to_union\": " + num(sb.surface_to_union) + ", \"union_to_surface\": " + num(sb.union_to_surface) +
+       ", \"polar_distance\": " + num(sb.polar_distance) + ", \"check_points\": " + std::to_string(sb.check_points);
+  o += ", \"topology_matches\": " + std::string(sb.topology_matches ? "true" : "false") + ", \"within_tolerance\": " +
+       std::string(sb.within_tolerance ? "true" : "false") + ", \"converged\": " + std::string(sb.converged ? "true" : "false");
+  o += ", \"differences\": [";
+  for (std::size_t k = 0; k < sb.differences.size(); ++k) o += (k ? ", " : "") + json_string(sb.differences[k]);
+  o += "], \"notes\": [";
+  for (std::size_t k = 0; k < sb.notes.size(); ++k) o += (k ? ", " : "") + json_string(sb.notes[k]);
+  o += "], \"seconds\": {\"sampling\": " + num(sb.seconds_sampling) + ", \"measuring\": " + num(sb.seconds_measure) +
+       ", \"fewer_balls\": " + num(sb.seconds_simplify) + ", \"total\": " + num(sb.seconds_total) + "}}";
+  return o;
+}
+
 std::string result_json(const std::string& input, const std::string& output, const Result& r) {
   std::string o = "{\"input\": " + json_string(input) + ", \"output\": " + json_string(output);
   o += ", \"exit_code\": " + std::to_string(r.code);
   if (r.surface.points) {
+    const importers::SurfaceBallReport& sb = r.surface.balls;
     o += ", \"format\": \"surface\", \"surface_points\": " + std::to_string(r.surface.points) +
          ", \"surface_triangles\": " + std::to_string(r.surface.triangles) + ", \"samples\": " +
-         std::to_string(r.surface.polar.samples) + ", \"inside_test\": " +
-         json_string(importers::inside_test_name(r.surface.polar.inside)) + ", \"dropped_small_balls\": " +
-         std::to_string(r.surface.polar.dropped_small);
+         std::to_string(sb.samples) + ", \"inside_test\": " + json_string(importers::inside_test_name(sb.polar.inside)) +
+         ", \"dropped_small_balls\": " + std::to_string(sb.polar.dropped_small) + ", \"surface_balls\": " +
+         surface_balls_json(sb);
     if (r.surface.measured)
       o += ", \"surface_distance\": {\"mesh_to_surface_max\": " + num(r.surface.distance.a_to_b_max) +
            ", \"mesh_to_surface_mean\": " + num(r.surface.distance.a_to_b_mean) + ", \"surface_to_mesh_max\": " +
@@ -279,13 +340,26 @@ std::string result_json(const std::string& input, const std::string& output, con
 
 void print_human(const Result& r, const std::string& output, const ConvertSettings& s, std::ostream& out) {
   if (r.surface.points) {
-    const importers::PolarBallReport& p = r.surface.polar;
+    const importers::SurfaceBallReport& sb = r.surface.balls;
+    const importers::PolarBallReport& p = sb.polar;
     out << "input:      surface, " << r.surface.points << " points"
         << (r.surface.triangles ? ", " + std::to_string(r.surface.triangles) + " triangles" : std::string()) << "\n"
-        << "polar:      " << p.samples << " samples, " << p.balls << " inner polar balls (inside test: "
+        << "polar:      " << sb.samples << " samples in " << sb.rounds.size() << (sb.rounds.size() == 1 ? " round" : " rounds")
+        << (sb.adaptive ? " (adaptive)" : "") << ", " << sb.polar_balls << " inner polar balls (inside test: "
         << importers::inside_test_name(p.inside) << (p.dropped_small ? ", " + std::to_string(p.dropped_small) + " small dropped" : std::string())
-        << ")\n";
-    for (const std::string& note : p.notes) out << "            " << note << "\n";
+        << (sb.clipped_balls ? ", " + std::to_string(sb.clipped_balls) + " shrunk to the surface" : std::string())
+        << (sb.pruned_balls ? ", " + std::to_string(sb.pruned_balls) + " near duplicates left out" : std::string()) << ")\n";
+    if (sb.balls != sb.polar_balls) out << "fewer:      " << sb.polar_balls << " -> " << sb.balls << " balls\n";
+    out << "topology:   union " << topology_words(sb.union_topology);
+    if (sb.has_target) out << (sb.topology_matches ? ", as the surface" : ", the surface " + topology_words(sb.surface_topology));
+    else out << " (the surface's is unknown: --expect-genus sets one)";
+    out << "\ndistance:   surface to union " << brief(sb.surface_to_union) << ", union to surface " << brief(sb.union_to_surface)
+        << " (bound " << brief(sb.tolerance) << ", measured at " << sb.check_points << " surface points and every vertex of a union mesh within "
+        << brief(sb.measure_tolerance) << ")\n"
+        << "time:       sampling " << brief(sb.seconds_sampling) << " s, measuring " << brief(sb.seconds_measure) << " s"
+        << (sb.seconds_simplify > 0 ? ", fewer balls " + brief(sb.seconds_simplify) + " s" : std::string()) << ", total "
+        << brief(sb.seconds_total) << " s\n";
+    for (const std::string& note : sb.notes) out << "            " << note << "\n";
   } else {
     out << "input:      " << importers::format_name(r.report.format) << ", " << r.report.balls << " balls";
     if (r.report.skipped) {
@@ -412,6 +486,10 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
   const std::string out_ext = lower_extension(s.output);
   if (out_ext != "glb" && out_ext != "gltf" && out_ext != "ply" && out_ext != "obj") {
     err << "ballmesh: error: " << s.output << ": unknown output format (use .glb, .gltf, .ply or .obj)\n";
+    return kExitUsage;
+  }
+  if (const std::string e = lower_extension(s.balls_out); !s.balls_out.empty() && e != "xyzr" && e != "glb" && e != "gltf") {
+    err << "ballmesh: error: " << s.balls_out << ": unknown ball format for --balls-out (use .xyzr, or .glb / .gltf for sphere colliders)\n";
     return kExitUsage;
   }
   ConvertSettings one = s;

@@ -9,6 +9,7 @@
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/polar_balls.h>
+#include <ballmesh/importers/surface_balls.h>
 #include <ballmesh/skinning.h>
 
 namespace ballmesh::cli {
@@ -29,10 +30,15 @@ struct ConvertSettings {
   std::string input;   // any format importers::import_balls_file reads
   importers::ImportOptions import;
   // INPUT is a surface (a mesh or a point set, importers::import_surface_file): the balls are
-  // its inner polar balls (importers/polar_balls.h).
+  // its inner polar balls, sampled adaptively until the union keeps the surface's topology
+  // within a distance bound, optionally fewer (importers/surface_balls.h). A conversion whose
+  // union misses the surface's topology or (adaptive sampling) the bound fails with
+  // kExitBuild and writes nothing; the report says what differs and where.
   bool from_surface = false;
-  importers::PolarBallOptions polar;
-  std::string balls_out;  // also write the balls meshed (as .xyzr) here
+  importers::SurfaceBallOptions surface;
+  // Also write the balls meshed here: .xyzr, or .glb / .gltf (KHR_implicit_shapes sphere
+  // colliders on nodes of their own, no mesh).
+  std::string balls_out;
   std::string output;  // .glb, .gltf (+ .bin), .ply or .obj
   BuildOptions build;
   exporters::GltfOptions gltf;  // for .glb / .gltf; `binary` follows the extension

@@ -63,10 +63,13 @@ int main(int argc, char** argv) {
                   "  ballmesh convert balls.xyzr collision.glb --normals none --quantize --up z --scale 0.01\n"
                   "  ballmesh convert proxies/ meshes/ -j 2\n"
                   "  ballmesh convert balls.xyzr coarse.ply --paper\n"
-                  "  ballmesh convert bunny.obj bunny.glb --from-surface --samples 5000 --balls-out bunny.xyzr\n\n"
+                  "  ballmesh convert bunny.obj bunny.glb --from-surface --balls-out bunny.xyzr\n"
+                  "  ballmesh convert cow.obj proxy.glb --from-surface --max-balls 60 --balls-out colliders.glb\n\n"
                   "--from-surface: INPUT is a mesh or point set (.ply, .obj, .off, .xyz, .pts, .gltf, .glb); the\n"
-                  "balls are the inner polar balls of surface samples (Amenta and Kolluri). --validate then also\n"
-                  "measures the distance between the mesh and the input surface.\n\n" +
+                  "balls are the inner polar balls of surface samples (Amenta and Kolluri). On a closed mesh they\n"
+                  "are sampled adaptively until the union has the mesh's topology and lies within\n"
+                  "--surface-tolerance of it, or the conversion fails saying what differs and where. --validate\n"
+                  "then also measures the distance between the mesh and the input surface.\n\n" +
                   kExitCodes);
   convert->add_option("input", settings.input, "balls file, or a folder of them")->required();
   convert->add_option("output", settings.output, "mesh file (.glb, .gltf, .ply or .obj), or a folder")->required();
@@ -74,20 +77,55 @@ int main(int argc, char** argv) {
   auto* from_surface = convert->add_flag("--from-surface", settings.from_surface,
                     "INPUT is a surface (mesh or point set): mesh the union of its inner polar balls");
   std::string inside = "auto";
-  convert->add_option("--samples", settings.polar.samples,
-                      "--from-surface: points sampled by area on a mesh (default 4000; 0: the mesh's vertices)")
+  auto* samples_option = convert->add_option("--samples", settings.surface.polar.samples,
+                      "--from-surface: points sampled by area on a mesh in the first round (default 1000; with "
+                      "--fixed-samples the only round, default 4000; 0: the mesh's vertices)")
       ->needs(from_surface);
-  convert->add_option("--seed", settings.polar.seed, "--from-surface: the sampling's seed (default 1)")
+  convert->add_option("--seed", settings.surface.polar.seed, "--from-surface: the sampling's seed (default 1)")
       ->needs(from_surface);
   convert->add_option("--inside", inside,
                       "--from-surface: how poles are told inside: auto (default), mesh, normals, powercrust")
       ->check(CLI::IsMember({"auto", "mesh", "normals", "powercrust"}))
       ->needs(from_surface);
-  convert->add_option("--min-ball", settings.polar.min_radius,
+  convert->add_option("--min-ball", settings.surface.polar.min_radius,
                       "--from-surface: drop balls smaller than this fraction of the diagonal (default 0)")
       ->check(CLI::Range(0.0, 0.999999))
       ->needs(from_surface);
-  convert->add_option("--balls-out", settings.balls_out, "also write the balls meshed to this .xyzr file");
+  bool fixed_samples = false;
+  convert->add_flag("--fixed-samples", fixed_samples,
+                    "--from-surface: one round of --samples points, no adaptive sampling (the union's topology and "
+                    "distance are then reported, not required)")
+      ->needs(from_surface);
+  auto* surface_rel = convert->add_option("--surface-tolerance", settings.surface.surface_tolerance,
+                      "--from-surface: bound on the two-sided distance between the union and the surface, as a fraction "
+                      "of the surface's diagonal (default 5e-3)")
+      ->check(CLI::Range(1e-9, 0.999999))
+      ->needs(from_surface);
+  convert->add_option("--surface-tolerance-abs", settings.surface.surface_tolerance_abs,
+                      "--from-surface: the same bound in input units")
+      ->check(CLI::PositiveNumber)
+      ->needs(from_surface)
+      ->excludes(surface_rel);
+  convert->add_option("--max-samples", settings.surface.max_samples,
+                      "--from-surface: adaptive sampling gives up past this many samples (default 200000)")
+      ->check(CLI::Range(4u, 100000000u))
+      ->needs(from_surface);
+  convert->add_option("--simplify", settings.surface.simplify,
+                      "--from-surface: scale axis transform: grow the balls by S in [1, 4], keep the fewest that cover the "
+                      "surface, shrink back (the topology is kept, the distance reported)")
+      ->check(CLI::Range(1.0, 4.0))
+      ->needs(from_surface);
+  convert->add_option("--max-balls", settings.surface.max_balls,
+                      "--from-surface: at most N balls, the fewest within the bound (or the smallest slack that fits N), "
+                      "largest first")
+      ->check(CLI::PositiveNumber)
+      ->needs(from_surface);
+  convert->add_option("--expect-genus", settings.surface.expect_genus,
+                      "--from-surface, point sets and open meshes: the union must be one component of genus G, no void")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(from_surface);
+  convert->add_option("--balls-out", settings.balls_out,
+                      "also write the balls meshed to this file: .xyzr, or .glb / .gltf (KHR_implicit_shapes sphere colliders)");
   auto* tol = convert->add_option("--tolerance", tolerance, "largest distance between mesh and union, in input units")
                   ->check(CLI::PositiveNumber);
   auto* rel = convert->add_option("--relative-tolerance", relative,
@@ -226,7 +264,11 @@ int main(int argc, char** argv) {
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
   finish_import_options(settings.import, format, keep_waters);
-  ballmesh::importers::parse_inside_test_name(inside, settings.polar.inside);
+  ballmesh::importers::parse_inside_test_name(inside, settings.surface.polar.inside);
+  if (fixed_samples) {
+    settings.surface.adaptive = false;
+    if (samples_option->count() == 0) settings.surface.polar.samples = 4000;
+  }
   settings.progress = true;  // shown only when stderr is a terminal
   settings.gltf.normals = normals == "smooth" ? exporters::NormalMode::Smooth
                           : normals == "none" ? exporters::NormalMode::None
