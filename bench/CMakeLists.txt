@@ -55,3 +55,9 @@ add_executable(bench_skinning bench_skinning.cpp ${PROJECT_SOURCE_DIR}/tests/sup
 target_link_libraries(bench_skinning PRIVATE ballmesh::runtime ballmesh::importers glm::glm)
 target_include_directories(bench_skinning PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 ballmesh_set_warnings(bench_skinning)
+
+# Surface balls against Bradshaw and O'Sullivan's sphere trees (bench_sphere_trees.cpp says what).
+add_executable(bench_sphere_trees bench_sphere_trees.cpp)
+target_link_libraries(bench_sphere_trees PRIVATE ballmesh::runtime ballmesh::importers TBB::tbb)
+target_compile_definitions(bench_sphere_trees PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+ballmesh_set_warnings(bench_sphere_trees)

@@ -113,12 +113,15 @@ int load(const std::string& input, const ConvertSettings& s, Balls& balls, impor
       return kExitInput;
     }
     const importers::SurfaceBallReport& sb = surface.balls;
-    if ((sb.adaptive || sb.has_target) && !sb.converged) {
-      err << "ballmesh: error: " << input << ": the union of " << sb.balls << " balls (" << sb.samples
-          << " samples) does not keep the surface:\n";
+    // Required after adaptive sampling or --expect-genus; one round asked for (--fixed-samples,
+    // another inside test) is reported and kept.
+    const bool required = sb.adaptive || s.surface.expect_genus >= 0;
+    if (!sb.converged && (required || (sb.has_target && !s.quiet))) {
+      err << "ballmesh: " << (required ? "error: " : "warning: ") << input << ": the union of " << sb.balls << " balls ("
+          << sb.samples << " samples) does not keep the surface:\n";
       for (const std::string& d : sb.differences) err << "  " << d << "\n";
       for (const std::string& note : sb.notes) err << "  (" << note << ")\n";
-      return kExitBuild;
+      if (required) return kExitBuild;
     }
     report.balls = balls.size();
     if (!in.triangles.empty()) {

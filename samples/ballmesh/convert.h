@@ -31,9 +31,10 @@ struct ConvertSettings {
   importers::ImportOptions import;
   // INPUT is a surface (a mesh or a point set, importers::import_surface_file): the balls are
   // its inner polar balls, sampled adaptively until the union keeps the surface's topology
-  // within a distance bound, optionally fewer (importers/surface_balls.h). A conversion whose
-  // union misses the surface's topology or (adaptive sampling) the bound fails with
-  // kExitBuild and writes nothing; the report says what differs and where.
+  // within a distance bound, optionally fewer (importers/surface_balls.h). After adaptive
+  // sampling (or with surface.expect_genus) a union that misses the topology or the bound fails
+  // with kExitBuild and writes nothing, saying what differs and where; a single round
+  // (adaptive off, or an inside test other than the mesh's) only warns.
   bool from_surface = false;
   importers::SurfaceBallOptions surface;
   // Also write the balls meshed here: .xyzr, or .glb / .gltf (KHR_implicit_shapes sphere

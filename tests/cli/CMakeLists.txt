@@ -124,10 +124,18 @@ ballmesh_cli_test("cli validate reads a Draco GLB" 0
 # --from-surface: a mesh from ../shared/data to its polar balls and their mesh.
 set(spot ${PROJECT_SOURCE_DIR}/../shared/data/meshes/spot.obj)
 ballmesh_cli_test("cli convert --from-surface meshes the polar balls and measures the distance to the surface" 0
-  "4000 samples, [0-9]+ inner polar balls \\(inside test: mesh\\).*validation: passed.*distance to the input surface: mesh to surface max [0-9.e-]+.*balls: +[0-9]+ .*result: +passed"
+  "[0-9]+ samples in [0-9]+ rounds \\(adaptive\\), [0-9]+ inner polar balls \\(inside test: mesh.*topology:   union 1/0/0 \\(components/tunnels/voids\\), as the surface.*validation: passed.*distance to the input surface: mesh to surface max [0-9.e-]+.*balls: +[0-9]+ .*result: +passed"
   "rm -f ${out}/spot.glb ${out}/spot.xyzr; ${bm} convert ${spot} ${out}/spot.glb --from-surface --validate --balls-out ${out}/spot.xyzr && ${bm} info ${out}/spot.xyzr && ${bm} validate ${out}/spot.xyzr ${out}/spot.glb")
 add_test(NAME "cli convert --from-surface writes the same bytes twice"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-a.ply --from-surface --inside powercrust --samples 3000 && $<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/spot-b.ply --from-surface --inside powercrust --samples 3000 && cmp ${out}/spot-a.ply ${out}/spot-b.ply")
+ballmesh_cli_test("cli convert --from-surface fails saying what differs when adaptive sampling runs out" 0
+  "does not keep the surface:.*distance: a (surface|union) point [0-9.e-]+ from the (union|surface) at \\(.*exit-3-no-output"
+  "rm -f ${out}/short.glb; ${bm} convert ${spot} ${out}/short.glb --from-surface --max-samples 1100 --surface-tolerance 1e-3 2>&1; test $? -eq 3 && test ! -e ${out}/short.glb && echo exit-3-no-output")
+ballmesh_cli_test("cli convert --from-surface --max-balls writes sphere colliders that read back" 0
+  "\"balls\": 400, \"surface_topology\": \\{\"components\": 1, \"tunnels\": 0, \"voids\": 0\\}.*\"converged\": true.*file: .*colliders.glb \\(gltf\\).*balls: +400 "
+  "rm -f ${out}/colliders.glb; ${bm} convert ${spot} ${out}/few.glb --from-surface --max-balls 400 --balls-out ${out}/colliders.glb --json && ${bm} info ${out}/colliders.glb && ${gltf_validator} ${out}/colliders.glb")
+add_test(NAME "cli convert --from-surface with fewer balls writes the same bytes twice"
+  COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/few-a.ply --from-surface --simplify 1.1 && $<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/few-b.ply --from-surface --simplify 1.1 && cmp ${out}/few-a.ply ${out}/few-b.ply")
 add_test(NAME "cli surface options without --from-surface are a usage error"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert ${sample} ${out}/x.ply --samples 100; test $? -eq 1")
 ballmesh_cli_test("cli convert --from-surface names a bad point line" 0

@@ -273,7 +273,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       ++stalls;
       epsilon /= 2;
       spacing_floor /= 2;
-      if (stalls >= 2 && check_count < options.max_samples * 4u) {
+      if (stalls >= 2 && check_count < 8 * options.check_points) {
         check_count *= 2;
         if (Status st = redraw_check_points(*input.mesh, check_count, options.polar.seed + 7919 * std::uint64_t(stalls), target);
             !st.ok())

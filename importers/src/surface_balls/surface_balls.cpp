@@ -160,7 +160,11 @@ Status surface_balls(Context& context, const SurfaceInput& surface, const Surfac
     sampling.side = side ? &*side : nullptr;
     sampling.test = test;
     sampling.min_radius = options.polar.min_radius * polar::bounding_diagonal(first.points);
-    sampling.adaptive = options.adaptive && sampling.mesh != nullptr;
+    // Adaptive rounds trust the inside test to put every centre inside: only the mesh's.
+    sampling.adaptive = options.adaptive && sampling.mesh != nullptr && test == InsideTest::Mesh;
+    if (options.adaptive && sampling.mesh && test != InsideTest::Mesh)
+      report.notes.push_back(std::string("one round only: adaptive sampling needs the mesh inside test, and this one is ") +
+                             inside_test_name(test));
     surface::SamplingResult sampled;
     if (Status st = surface::sample_adaptively(context, sampling, std::move(first), target, options, sampled); !st.ok()) return st;
     report.adaptive = sampling.adaptive;

@@ -3,7 +3,8 @@
 // added where the union departs from the surface, until the union has the surface's topology
 // and lies within a distance bound of it; then, optionally, far fewer balls that keep both.
 //
-// Adaptive sampling (a closed, consistently oriented mesh; soups are welded first): the first
+// Adaptive sampling (a closed, consistently oriented mesh, soups welded first, and the mesh
+// inside test; with another test asked for, one round is taken and reported): the first
 // round takes `polar.samples` points by area. Each round computes the inner polar balls, the
 // union's Betti numbers (ballmesh::union_topology) and its mesh at a quarter of the bound, and
 // measures the two-sided distance at `check_points` points by area on the surface and at every
@@ -71,7 +72,7 @@ struct SurfaceBallOptions {
   // Adaptive sampling stops unconverged past this many samples. [Default: 200,000]
   std::uint32_t max_samples = 200'000;
   // Surface points the distance and the sampling condition are checked at (doubled when a
-  // round finds nothing to add). [Default: 20,000]
+  // round finds nothing to add, up to 8 times as many). [Default: 20,000]
   std::uint32_t check_points = 20'000;
   // The epsilon of the sampling condition while the topology differs; halved when a round
   // finds nothing to add. [Limit: (0, 2]] [Default: 0.5]
