@@ -7,12 +7,16 @@
 // both: a mesh at 1e-3 of the diagonal and SurfaceDistanceOptions's samples), and each
 // union's Betti numbers against the surface's.
 //
-//   bench_sphere_trees [--data DIR] [--only NAME] [--json FILE]
+//   bench_sphere_trees [--data DIR] [--only NAME] [--max-samples N] [--json FILE]
+//
+// Adaptive sampling stops at --max-samples (default 20,000) per conversion; an unconverged
+// union still gives its balls, and the table shows what they make.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
@@ -79,12 +83,14 @@ Mesh welded(const importers::SurfaceInput& s) {
 
 int main(int argc, char** argv) {
   std::string data = BALLMESH_SHARED_DATA, only, json_path;
+  std::uint32_t max_samples = 20000;  // adaptive sampling's limit, per conversion
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--max-samples") && i + 1 < argc) max_samples = std::uint32_t(std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bench_sphere_trees [--data DIR] [--only NAME] [--json FILE]\n");
+      std::fprintf(stderr, "usage: bench_sphere_trees [--data DIR] [--only NAME] [--max-samples N] [--json FILE]\n");
       return 1;
     }
   }
@@ -122,6 +128,7 @@ int main(int argc, char** argv) {
       const Measured t = measure(context, tree, surface, diagonal);
       importers::SurfaceBallOptions o;
       o.max_balls = std::uint32_t(tree.size());
+      o.max_samples = max_samples;
       Balls ours;
       importers::SurfaceBallReport r;
       const auto start = std::chrono::steady_clock::now();
