@@ -101,16 +101,16 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
   std::vector<double> sorted = reaches;
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(nb / 2), sorted.end());
   const double cell = std::max(sorted[nb / 2], target.diagonal / 256);
-  // The cover is solved on at most 5000 of the check points (every k-th): the bisection of
+  // The cover is solved on at most 2000 of the check points (every k-th): the bisection of
   // max_balls runs it a dozen times, and the measurement after it uses them all.
-  const std::size_t nc = target.check.size() / 3, stride = (nc + 4999) / 5000;
+  const std::size_t nc = target.check.size() / 3, stride = (nc + 1999) / 2000;
   std::vector<double> cover_points;
   for (std::size_t i = 0; i < nc; i += stride) cover_points.insert(cover_points.end(), &target.check[3 * i], &target.check[3 * i] + 3);
   const PointGrid grid(cover_points, cell);
 
   // With max_balls the cover is fitted into a budget and the balls added back fill the rest;
   // when the topology still fails at max_balls, the cover gets a smaller budget (4/5 of the
-  // last) and the rest is tried again, up to 5 times.
+  // last) and the rest is tried again, up to 3 times.
   std::size_t budget = request.max_balls;
   for (int attempt = 0;; ++attempt) {
     out.notes.clear();
@@ -119,7 +119,7 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
     std::vector<std::uint32_t> chosen = greedy.run(context.hooks(), out.uncovered);
     out.slack = want;
     if (request.max_balls > 0 && chosen.size() > budget) {
-      // The smallest slack (to a factor of about 1.02) whose cover fits in max_balls.
+      // The smallest slack (to a factor of about 1.05) whose cover fits in the budget.
       double lo = want, hi = want;
       std::vector<std::uint32_t> fitting;
       std::size_t fitting_uncovered = 0;
@@ -135,7 +135,7 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
         }
         lo = hi;
       }
-      for (int step = 0; step < 10 && hi / lo > 1.02; ++step) {
+      for (int step = 0; step < 10 && hi / lo > 1.05; ++step) {
         const double mid = std::sqrt(lo * hi);
         greedy.slack = mid;
         std::size_t u = 0;
@@ -194,53 +194,49 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
         const auto [b, depth] = ball_grid.deepest(p, allowed);
         if (b >= 0 && depth > min_depth) candidates.push_back({depth, std::uint32_t(b)});
       };
-      if (distance_counts && !m.within) {
-        for (std::size_t i = 0; i < m.check_distance.size(); ++i)
-          if (m.check_distance[i] > want) {
-            const double* x = &target.check[3 * i];
-            const auto [b, depth] = ball_grid.deepest(x, allowed);
-            if (b >= 0) {
-              candidates.push_back({depth, std::uint32_t(b)});
-              continue;
-            }
-            // Outside every remaining ball: the one nearest to holding it.
-            std::int64_t best = -1;
-            double best_gap = HUGE_VAL;
-            for (std::size_t c = 0; c < nb; ++c) {
-              if (selected[c]) continue;
-              const double gap = std::sqrt(distance2(x, &all.xyzr[4 * c])) - all.xyzr[4 * c + 3];
-              if (gap < best_gap) {
-                best_gap = gap;
-                best = std::int64_t(c);
-              }
-            }
-            if (best >= 0) candidates.push_back({-best_gap, std::uint32_t(best)});
+      // The unselected ball nearest to holding x (the smallest |x - c| - r), and that gap.
+      auto nearest_to_holding = [&](const double* x) {
+        std::int64_t best = -1;
+        double best_gap = HUGE_VAL;
+        for (std::size_t c = 0; c < nb; ++c) {
+          if (selected[c]) continue;
+          const double gap = std::sqrt(distance2(x, &all.xyzr[4 * c])) - all.xyzr[4 * c + 3];
+          if (gap < best_gap) {
+            best_gap = gap;
+            best = std::int64_t(c);
           }
+        }
+        return std::pair<std::int64_t, double>{best, best_gap};
+      };
+      // Check points by distance to the union, farthest first (the lower index among equals).
+      std::vector<std::uint32_t> far(m.check_distance.size());
+      std::iota(far.begin(), far.end(), 0u);
+      const std::size_t top = std::min<std::size_t>(256, far.size());
+      std::partial_sort(far.begin(), far.begin() + std::ptrdiff_t(top), far.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return m.check_distance[a] > m.check_distance[b] || (m.check_distance[a] == m.check_distance[b] && a < b);
+      });
+      if (distance_counts && !m.within) {
+        // The 256 farthest check points beyond the bound: the ball holding each deepest, or
+        // outside every remaining ball the one nearest to holding it.
+        for (std::size_t k = 0; k < top && m.check_distance[far[k]] > want; ++k) {
+          const double* x = &target.check[3 * std::size_t(far[k])];
+          const auto [b, depth] = ball_grid.deepest(x, allowed);
+          if (b >= 0) {
+            candidates.push_back({depth, std::uint32_t(b)});
+            continue;
+          }
+          const auto [near, gap] = nearest_to_holding(x);
+          if (near >= 0) candidates.push_back({-gap, std::uint32_t(near)});
+        }
         for (std::size_t v = 0; v < m.vertex_closest.size(); ++v)
           if (m.vertex_closest[v].distance > want) deepest_at(&m.mesh.positions[3 * v], 0);
       }
       if (!topology_ok) {
         // Where the union broke apart (a ring cut, a limb cut off), the surface lies far from
         // it: the balls nearest to holding the 32 farthest check points go first.
-        std::vector<std::uint32_t> far(m.check_distance.size());
-        std::iota(far.begin(), far.end(), 0u);
-        const std::size_t top = std::min<std::size_t>(32, far.size());
-        std::partial_sort(far.begin(), far.begin() + std::ptrdiff_t(top), far.end(), [&](std::uint32_t a, std::uint32_t b) {
-          return m.check_distance[a] > m.check_distance[b] || (m.check_distance[a] == m.check_distance[b] && a < b);
-        });
-        for (std::size_t k = 0; k < top && m.check_distance[far[k]] > 0; ++k) {
-          const double* x = &target.check[3 * std::size_t(far[k])];
-          std::int64_t best = -1;
-          double best_gap = HUGE_VAL;
-          for (std::size_t c = 0; c < nb; ++c) {
-            if (selected[c]) continue;
-            const double gap = std::sqrt(distance2(x, &all.xyzr[4 * c])) - all.xyzr[4 * c + 3];
-            if (gap < best_gap) {
-              best_gap = gap;
-              best = std::int64_t(c);
-            }
-          }
-          if (best >= 0) candidates.push_back({target.diagonal + m.check_distance[far[k]], std::uint32_t(best)});
+        for (std::size_t k = 0; k < std::min<std::size_t>(32, top) && m.check_distance[far[k]] > 0; ++k) {
+          const auto [near, gap] = nearest_to_holding(&target.check[3 * std::size_t(far[k])]);
+          if (near >= 0) candidates.push_back({target.diagonal + m.check_distance[far[k]], std::uint32_t(near)});
         }
         if (!m.defects.empty()) {
           for (const Defect& d : m.defects)
@@ -270,7 +266,7 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
       }
     }
     const bool topology_ok = out.measure.topology_matches || !target.has_topology;
-    if (out.converged || topology_ok || request.max_balls == 0 || attempt >= 4) break;
+    if (out.converged || topology_ok || request.max_balls == 0 || attempt >= 2) break;
     budget = std::max<std::size_t>(1, budget * 4 / 5);
   }
   return Status::success();
