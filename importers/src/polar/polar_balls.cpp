@@ -49,10 +49,7 @@ Status polar_balls(const SurfaceInput& surface, const PolarBallOptions& options,
       const MeshTopologyReport topo = analyze_mesh_topology(mesh);
       closed = topo.closed_manifold();
       oriented = topo.misoriented_edges == 0;
-      if (!closed)
-        report.notes.push_back("the mesh is not closed and consistently oriented (" + std::to_string(topo.boundary_edges) +
-                               " boundary, " + std::to_string(topo.nonmanifold_edges) + " non-manifold, " +
-                               std::to_string(topo.misoriented_edges) + " misoriented edges)");
+      if (!closed) report.notes.push_back(polar::open_mesh_note(topo));
     }
     polar::Samples samples = polar::samples_of(surface, mesh, options);
     report.duplicate_samples = polar::remove_duplicates(samples);

@@ -36,6 +36,12 @@ Status check_surface(const SurfaceInput& surface) {
   return Status::success();
 }
 
+std::string open_mesh_note(const MeshTopologyReport& topo) {
+  return "the mesh is not closed and consistently oriented (" + std::to_string(topo.boundary_edges) + " boundary, " +
+         std::to_string(topo.nonmanifold_edges) + " non-manifold, " + std::to_string(topo.misoriented_edges) +
+         " misoriented edges)";
+}
+
 std::array<double, 3> face_normal(const std::vector<double>& p, const std::uint32_t* v) {
   const double* a = &p[3 * v[0]];
   const double* b = &p[3 * v[1]];

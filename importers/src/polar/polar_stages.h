@@ -5,11 +5,13 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <ballmesh/balls.h>
 #include <ballmesh/importers/polar_balls.h>
 #include <ballmesh/mesh.h>
+#include <ballmesh/mesh_topology.h>
 
 #include "polar/delaunay_poles.h"
 
@@ -23,6 +25,10 @@ struct Samples {
 
 // The input's shape: points and normals in threes, finite coordinates, indices in range.
 Status check_surface(const SurfaceInput& surface);
+
+// "the mesh is not closed and consistently oriented (B boundary, N non-manifold, M
+// misoriented edges)": why a mesh's inside cannot be told by the mesh itself.
+std::string open_mesh_note(const MeshTopologyReport& topo);
 
 // The normal of triangle `v` of `positions`, its length twice the area.
 std::array<double, 3> face_normal(const std::vector<double>& positions, const std::uint32_t* v);

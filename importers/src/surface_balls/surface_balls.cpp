@@ -103,10 +103,7 @@ Status surface_balls(Context& context, const SurfaceInput& surface, const Surfac
       }
       closed = topo.closed_manifold();
       oriented = topo.misoriented_edges == 0;
-      if (!closed)
-        report.notes.push_back("the mesh is not closed and consistently oriented (" + std::to_string(topo.boundary_edges) +
-                               " boundary, " + std::to_string(topo.nonmanifold_edges) + " non-manifold, " +
-                               std::to_string(topo.misoriented_edges) + " misoriented edges): its topology is unknown");
+      if (!closed) report.notes.push_back(polar::open_mesh_note(topo) + ": its topology is unknown");
     }
     SurfaceInput welded_surface;
     const SurfaceInput* input = &surface;
