@@ -23,6 +23,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "common/text.h"
+#include "common/weld.h"
 #include "gltf/gltf_data.h"
 
 namespace ballmesh::importers {
@@ -297,20 +298,6 @@ void parse_xyz(std::string_view text, const std::string& name, Mesh& out, std::v
   }
 }
 
-// glTF splits vertices to give them several normals: weld equal positions back.
-void weld(Mesh& out) {
-  std::map<std::array<double, 3>, std::uint32_t> index;
-  std::vector<std::uint32_t> remap(out.vertex_count());
-  std::vector<double> welded;
-  for (std::size_t v = 0; v < out.vertex_count(); ++v) {
-    const std::array<double, 3> key{out.positions[3 * v], out.positions[3 * v + 1], out.positions[3 * v + 2]};
-    const auto [it, added] = index.emplace(key, std::uint32_t(welded.size() / 3));
-    if (added) welded.insert(welded.end(), key.begin(), key.end());
-    remap[v] = it->second;
-  }
-  for (std::uint32_t& t : out.triangles) t = remap[t];
-  out.positions.swap(welded);
-}
 
 // glTF whose primitives are KHR_draco_mesh_compression: the container and JSON by hand
 // (nlohmann/json), each primitive's Draco stream decoded with libdraco, node transforms
@@ -418,7 +405,7 @@ void parse_draco_gltf(std::string_view bytes, const std::string& name, Mesh& out
     if (doc.contains("scenes") && scene < doc["scenes"].size() && doc["scenes"][scene].contains("nodes"))
       for (const auto& r : doc["scenes"][scene]["nodes"]) roots.push_back(r.get<std::size_t>());
     for (const std::size_t r : roots) visit(r, glm::dmat4(1.0), 0);
-    if (split) weld(out);
+    if (split) detail::weld_equal_positions(out);  // glTF splits vertices to give them several normals
   } catch (const nlohmann::json::exception& e) {
     throw ParseFailure{name + ": unexpected glTF structure (" + std::string(e.what()) + ")"};
   }
@@ -485,7 +472,7 @@ void parse_gltf(std::string_view bytes, const std::string& name, Mesh& out) {
   if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) roots = model.scenes[std::size_t(model.defaultScene)].nodes;
   else for (const auto& s : model.scenes) roots.insert(roots.end(), s.nodes.begin(), s.nodes.end());
   for (const int r : roots) visit(r, glm::dmat4(1.0), 0);
-  weld(out);
+  detail::weld_equal_positions(out);
 }
 
 

@@ -5,13 +5,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <new>
 #include <optional>
 
 #include <ballmesh/mesh_topology.h>
 #include <ballmesh/surface.h>
 
+#include "common/weld.h"
 #include "polar/polar_stages.h"
 #include "surface_balls/adaptive_sampling.h"
 #include "surface_balls/ball_cover.h"
@@ -21,23 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Equal positions made one vertex (an OBJ triangle soup): the first of each keeps its index
-// order.
-Mesh welded(const Mesh& mesh) {
-  Mesh out;
-  std::map<std::array<double, 3>, std::uint32_t> index;
-  std::vector<std::uint32_t> remap(mesh.vertex_count());
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const std::array<double, 3> key{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
-    const auto [it, added] = index.emplace(key, std::uint32_t(out.vertex_count()));
-    if (added) out.positions.insert(out.positions.end(), key.begin(), key.end());
-    remap[v] = it->second;
-  }
-  out.triangles.reserve(mesh.triangles.size());
-  for (const std::uint32_t t : mesh.triangles) out.triangles.push_back(remap[t]);
-  return out;
-}
 
 Status check_options(const SurfaceBallOptions& o) {
   if (!(o.surface_tolerance > 0 && o.surface_tolerance < 1))
@@ -55,7 +38,7 @@ Status check_options(const SurfaceBallOptions& o) {
   return Status::success();
 }
 
-std::string differences_of(const surface::Target& target, const surface::UnionMeasure& m, std::vector<std::string>& out) {
+void differences_of(const surface::Target& target, const surface::UnionMeasure& m, std::vector<std::string>& out) {
   out.clear();
   if (target.has_topology && !m.topology_matches)
     out.push_back("topology: the union has " + surface::topology_text(m.topology) + ", the surface " +
@@ -68,7 +51,6 @@ std::string differences_of(const surface::Target& target, const surface::UnionMe
   if (m.union_to_surface > want)
     out.push_back("distance: a union point " + std::to_string(m.union_to_surface) + " from the surface at " +
                   surface::point_text(m.worst_union_point));
-  return out.empty() ? std::string() : out.front();
 }
 
 }  // namespace
@@ -91,7 +73,8 @@ Status surface_balls(Context& context, const SurfaceInput& surface, const Surfac
       mesh.triangles = surface.triangles;
       MeshTopologyReport topo = analyze_mesh_topology(mesh);
       if (!topo.closed_manifold()) {
-        Mesh w = welded(mesh);
+        Mesh w = mesh;
+        detail::weld_equal_positions(w);
         const MeshTopologyReport wt = analyze_mesh_topology(w);
         if (wt.closed_manifold()) {
           report.welded = true;
