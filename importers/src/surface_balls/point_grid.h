@@ -129,6 +129,13 @@ class PointGrid {
       lo[a] = keys_.coord(p[a] - radius, a);
       hi[a] = keys_.coord(p[a] + radius, a);
     }
+    // A query wider than the grid has points (a cover's large slack): every entry at once, in
+    // the same order as cell by cell (keys ascend with x, then y, then z).
+    const double cells = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
+    if (cells > double(entries_.size())) {
+      if (!entries_.empty()) range(std::size_t(0), entries_.size());
+      return;
+    }
     for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
         for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
