@@ -291,7 +291,9 @@ std::string surface_balls_json(const importers::SurfaceBallReport& sb) {
   }
   o += "], \"samples\": " + std::to_string(sb.samples) + ", \"polar_balls\": " + std::to_string(sb.polar_balls) +
        ", \"clipped_balls\": " + std::to_string(sb.clipped_balls) + ", \"pruned_balls\": " + std::to_string(sb.pruned_balls) +
-       ", \"balls\": " + std::to_string(sb.balls);
+       ", \"balls\": " + std::to_string(sb.balls) + ", \"cover_balls\": " + std::to_string(sb.cover_balls) +
+       ", \"bridging_balls\": " + std::to_string(sb.bridging_balls) + ", \"added_back_balls\": " +
+       std::to_string(sb.added_back_balls);
   o += ", \"surface_topology\": " + (sb.has_target ? topology_json(sb.surface_topology) : std::string("null")) +
        ", \"polar_topology\": " + topology_json(sb.polar_topology) + ", \"union_topology\": " + topology_json(sb.union_topology);
   o += ", \"tolerance\": " + num(sb.tolerance) + ", \"measure_tolerance\": " + num(sb.measure_tolerance) +
@@ -352,7 +354,9 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
         << importers::inside_test_name(p.inside) << (p.dropped_small ? ", " + std::to_string(p.dropped_small) + " small dropped" : std::string())
         << (sb.clipped_balls ? ", " + std::to_string(sb.clipped_balls) + " shrunk to the surface" : std::string())
         << (sb.pruned_balls ? ", " + std::to_string(sb.pruned_balls) + " near duplicates left out" : std::string()) << ")\n";
-    if (sb.balls != sb.polar_balls) out << "fewer:      " << sb.polar_balls << " -> " << sb.balls << " balls\n";
+    if (sb.balls != sb.polar_balls)
+      out << "fewer:      " << sb.polar_balls << " -> " << sb.balls << " balls (cover " << sb.cover_balls << ", bridges "
+          << sb.bridging_balls << ", added back " << sb.added_back_balls << ")\n";
     out << "topology:   union " << topology_words(sb.union_topology);
     if (sb.has_target) out << (sb.topology_matches ? ", as the surface" : ", the surface " + topology_words(sb.surface_topology));
     else out << " (the surface's is unknown: --expect-genus sets one)";

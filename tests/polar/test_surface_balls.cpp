@@ -6,7 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include <ballmesh/build.h>
@@ -216,7 +218,9 @@ TEST_CASE("max_balls gives at most that many balls with the surface's topology",
   }
 }
 
-TEST_CASE("max_balls too few for the topology is reported, not hidden", "[surface][simplify]") {
+TEST_CASE("max_balls at sphere-tree counts keeps the topology: the cover's pieces are bridged", "[surface][simplify]") {
+  // Sixty balls chosen to cover spot or the rocker arm fall into pieces (a leg, the ring),
+  // which the polar balls join: the bridges must join them again within the sixty.
   for (const char* file : {"meshes/spot.obj", "meshes/rocker-arm.obj"}) {
     INFO(file);
     importers::SurfaceInput s;
@@ -225,17 +229,74 @@ TEST_CASE("max_balls too few for the topology is reported, not hidden", "[surfac
     o.max_balls = 60;
     importers::SurfaceBallReport r;
     const Balls balls = surface_balls(s, o, r);
+    INFO(r.cover_balls << " cover, " << r.bridging_balls << " bridging, " << r.added_back_balls << " added back");
+    for (const std::string& d : r.differences) INFO(d);
     CHECK(balls.size() <= 60);
-    // Sixty balls do not always keep the topology (a finding, see the README): when they do
-    // not, the report must say so.
-    if (!same(r.union_topology, r.surface_topology)) {
-      CHECK_FALSE(r.converged);
-      REQUIRE_FALSE(r.differences.empty());
-      CHECK(r.differences.front().find("topology") == 0);
-    } else {
-      CHECK(r.converged);
-    }
+    CHECK(r.converged);
+    CHECK(same(r.union_topology, r.surface_topology));
+    CHECK(r.cover_balls + r.bridging_balls + r.added_back_balls >= r.balls);
+    // The balls given out are polar balls: each one of the unsimplified set's.
+    importers::SurfaceBallOptions plain;
+    importers::SurfaceBallReport pr;
+    const Balls polar = surface_balls(s, plain, pr);
+    std::set<std::array<double, 4>> all;
+    for (std::size_t b = 0; b < polar.size(); ++b)
+      all.insert({polar.xyzr[4 * b], polar.xyzr[4 * b + 1], polar.xyzr[4 * b + 2], polar.xyzr[4 * b + 3]});
+    for (std::size_t b = 0; b < balls.size(); ++b)
+      CHECK(all.count({balls.xyzr[4 * b], balls.xyzr[4 * b + 1], balls.xyzr[4 * b + 2], balls.xyzr[4 * b + 3]}) == 1);
+    // Independently of the report: both mesh modes keep the topology (no distance bound: sixty
+    // balls are far from it, and the report says how far).
+    check_union_meshes(balls, mesh_of(s), r.surface_topology, r.distance() + r.measure_tolerance);
   }
+}
+
+TEST_CASE("max_balls too few for the topology is reported, not hidden", "[surface][simplify]") {
+  // Two balls have no tunnel: a torus cannot be kept.
+  importers::SurfaceBallOptions o;
+  o.max_balls = 2;
+  importers::SurfaceBallReport r;
+  const Balls balls = surface_balls(surface_of(test::torus_mesh(64, 24)), o, r);
+  CHECK(balls.size() <= 2);
+  CHECK_FALSE(r.converged);
+  CHECK_FALSE(r.topology_matches);
+  REQUIRE_FALSE(r.differences.empty());
+  CHECK(r.differences.front().find("topology") == 0);
+}
+
+TEST_CASE("fewer_surface_balls on surface_balls' polar balls gives surface_balls' fewer balls", "[surface][simplify]") {
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/meshes/spot.obj", s).ok());
+  importers::SurfaceBallReport pr;
+  const Balls polar = surface_balls(s, importers::SurfaceBallOptions{}, pr);
+  // Bit for bit only where the rounds kept their check points (surface_balls.h).
+  REQUIRE(pr.check_points == importers::SurfaceBallOptions{}.check_points);
+  for (const auto& [simplify, max_balls] : std::vector<std::pair<double, std::uint32_t>>{{0, 60}, {0, 400}, {1.1, 0}}) {
+    INFO("simplify " << simplify << ", max_balls " << max_balls);
+    importers::SurfaceBallOptions o;
+    o.simplify = simplify;
+    o.max_balls = max_balls;
+    importers::SurfaceBallReport direct, staged;
+    const Balls one = surface_balls(s, o, direct);
+    Context context;
+    Balls two;
+    REQUIRE(importers::fewer_surface_balls(context, s, polar, o, two, &staged).ok());
+    CHECK(one.xyzr == two.xyzr);
+    CHECK(staged.converged == direct.converged);
+    CHECK(staged.distance() == direct.distance());
+    CHECK(staged.polar_balls == polar.size());
+    CHECK(staged.rounds.empty());
+  }
+  // It is the fewer-balls stage only.
+  Context context;
+  Balls out;
+  const Status st = importers::fewer_surface_balls(context, s, polar, importers::SurfaceBallOptions{}, out);
+  CHECK(st.code == StatusCode::InvalidArgument);
+  CHECK(out.size() == 0);
+  importers::SurfaceBallOptions o;
+  o.max_balls = 10;
+  Balls bad = polar;
+  bad.xyzr[3] = -1;
+  CHECK(importers::fewer_surface_balls(context, s, bad, o, out).code == StatusCode::InvalidArgument);
 }
 
 TEST_CASE("a point set reports the union's topology, and expect_genus makes it a target", "[surface][points]") {

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <tuple>
 
 #include "detail/parallel.h"
+#include "surface_balls/ball_bridges.h"
 #include "surface_balls/point_grid.h"
 
 namespace ballmesh::importers::surface {
@@ -92,8 +94,8 @@ void rebuild_selection(const Balls& all, const Balls& current, std::vector<std::
 }  // namespace
 
 Status cover_with_fewer_balls(Context& context, const Target& target, const Balls& all, const CoverRequest& request,
-                              CoverResult& out) {
-  out = {};
+                              CoverResult& result) {
+  result = {};
   const std::size_t nb = all.size();
   const double want = target.tolerance - target.measure_tolerance;
   std::vector<double> reaches(nb);
@@ -108,49 +110,125 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
   for (std::size_t i = 0; i < nc; i += stride) cover_points.insert(cover_points.end(), &target.check[3 * i], &target.check[3 * i] + 3);
   const PointGrid grid(cover_points, cell);
 
-  // With max_balls the cover is fitted into a budget and the balls added back fill the rest;
-  // when the topology still fails at max_balls, the cover gets a smaller budget (4/5 of the
-  // last) and the rest is tried again, up to 3 times.
-  std::size_t budget = request.max_balls;
-  for (int attempt = 0;; ++attempt) {
-    out.notes.clear();
-    out.added_back = 0;
-    Greedy greedy{all.xyzr, cover_points, grid, request.scale, want};
-    std::vector<std::uint32_t> chosen = greedy.run(context.hooks(), out.uncovered);
+  // Few balls chosen from many fall into pieces where the many hold together (a leg, a
+  // handle, a thin wall): bridges of the whole set's balls join them (ball_bridges.h).
+  const OverlapGraph graph(all.xyzr);
+
+  // Greedy covers by slack, kept: the budgets tried below share them.
+  struct GreedyRun {
+    std::vector<std::uint32_t> chosen;
+    std::size_t uncovered = 0;
+  };
+  std::map<double, GreedyRun> runs;
+  auto cover_at = [&](double slack) -> const GreedyRun& {
+    if (const auto it = runs.find(slack); it != runs.end()) return it->second;
+    GreedyRun run;
+    run.chosen = Greedy{all.xyzr, cover_points, grid, request.scale, slack}.run(context.hooks(), run.uncovered);
+    return runs.emplace(slack, std::move(run)).first->second;
+  };
+  const BallGrid ball_grid(all.xyzr, cell);
+
+  // Balls to spare (max_balls not reached and the bound not met, as when the topology left
+  // room for few cover balls): the union grows where it is, by the neighbour (in the overlap
+  // graph) holding the most check points left farther than the bound from it, until max_balls
+  // (lazy greedy, as the cover). Kept when the topology still holds.
+  auto grow_into_spare_balls = [&](std::vector<std::uint32_t>& chosen, std::vector<bool>& selected, CoverResult& out) -> Status {
+    std::vector<bool> covered(cover_points.size() / 3, false), in(nb, false);
+    auto reach = [&](std::uint32_t b) { return all.xyzr[4 * std::size_t(b) + 3] + want; };
+    for (const std::uint32_t b : chosen) {
+      in[b] = true;
+      grid.within(&all.xyzr[4 * std::size_t(b)], reach(b), [&](std::uint32_t i) { covered[i] = true; });
+    }
+    auto gain_of = [&](std::uint32_t c) {
+      std::uint32_t g = 0;
+      grid.within(&all.xyzr[4 * std::size_t(c)], reach(c), [&](std::uint32_t i) { g += !covered[i]; });
+      return g;
+    };
+    using Entry = std::tuple<std::uint32_t, double, std::int64_t>;  // gain, radius, -index
+    std::priority_queue<Entry> heap;
+    std::vector<bool> queued(nb, false);
+    auto enqueue_neighbours = [&](std::uint32_t b) {
+      for (std::uint32_t e = graph.offsets[b]; e < graph.offsets[b + 1]; ++e) {
+        const std::uint32_t c = graph.neighbours[e];
+        if (selected[c] || in[c] || queued[c]) continue;
+        queued[c] = true;
+        if (const std::uint32_t g = gain_of(c); g > 0) heap.emplace(g, all.xyzr[4 * std::size_t(c) + 3], -std::int64_t(c));
+      }
+    };
+    std::vector<std::uint32_t> grown = chosen;
+    for (const std::uint32_t b : chosen) enqueue_neighbours(b);
+    while (grown.size() < request.max_balls && !heap.empty()) {
+      const auto [old_gain, radius, neg] = heap.top();
+      heap.pop();
+      const std::uint32_t c = std::uint32_t(-neg);
+      const std::uint32_t g = gain_of(c);
+      if (g == 0) continue;
+      if (!heap.empty() && Entry(g, radius, neg) < heap.top()) {
+        heap.emplace(g, radius, neg);
+        continue;
+      }
+      in[c] = true;
+      grown.push_back(c);
+      grid.within(&all.xyzr[4 * std::size_t(c)], reach(c), [&](std::uint32_t i) { covered[i] = true; });
+      enqueue_neighbours(c);
+    }
+    if (grown.size() == chosen.size()) return Status::success();
+    Balls current = balls_of(all, largest_first(all, grown));
+    const std::size_t before = current.size();
+    UnionMeasure m;
+    if (Status st = measure_union(context, target, current, m); !st.ok())
+      return {st.code, "the union of " + std::to_string(grown.size()) + " grown balls: " + st.message};
+    if (current.size() != before || !(m.topology_matches || !target.has_topology)) {
+      out.notes.push_back("the " + std::to_string(request.max_balls - chosen.size()) +
+                          " balls to spare were left unused: growing into them changed the topology");
+      return Status::success();
+    }
+    out.added_back += grown.size() - chosen.size();
+    for (std::size_t k = chosen.size(); k < grown.size(); ++k) selected[grown[k]] = true;
+    chosen = std::move(grown);
+    out.balls = std::move(current);
+    out.measure = std::move(m);
+    return Status::success();
+  };
+
+  // One cover fitted into `budget` balls, then the bridges and the balls added back. With
+  // max_balls, when the bridges do not fit, `lacking` says by how many, and nothing is
+  // measured, unless `limited_bridges` (then they stop at max_balls).
+  auto attempt_at = [&](std::size_t budget, bool limited_bridges, CoverResult& out, std::size_t& lacking) -> Status {
+    out = {};
+    lacking = 0;
+    const GreedyRun& base = cover_at(want);
+    std::vector<std::uint32_t> chosen = base.chosen;
+    out.uncovered = base.uncovered;
     out.slack = want;
     if (request.max_balls > 0 && chosen.size() > budget) {
-      // The smallest slack (to a factor of about 1.05) whose cover fits in the budget.
-      double lo = want, hi = want;
-      std::vector<std::uint32_t> fitting;
-      std::size_t fitting_uncovered = 0;
-      while (true) {
-        hi *= 2;
-        greedy.slack = hi;
-        std::size_t u = 0;
-        std::vector<std::uint32_t> c = greedy.run(context.hooks(), u);
-        if (c.size() <= budget || hi > 2 * target.diagonal) {
-          fitting = std::move(c);
-          fitting_uncovered = u;
+      // The smallest slack (to a factor of about 1.05) whose cover fits in the budget, starting
+      // from what earlier covers (other budgets) found: the largest slack known to need more
+      // balls, the smallest above it known to fit.
+      double lo = want, hi = 0;
+      for (const auto& [slack, run] : runs)
+        if (run.chosen.size() > budget) lo = std::max(lo, slack);
+      for (const auto& [slack, run] : runs)
+        if (slack > lo && run.chosen.size() <= budget) {
+          hi = slack;
           break;
         }
-        lo = hi;
+      if (hi == 0) {
+        for (hi = lo;;) {
+          hi *= 2;
+          if (cover_at(hi).chosen.size() <= budget || hi > 2 * target.diagonal) break;
+          lo = hi;
+        }
       }
       for (int step = 0; step < 10 && hi / lo > 1.05; ++step) {
         const double mid = std::sqrt(lo * hi);
-        greedy.slack = mid;
-        std::size_t u = 0;
-        std::vector<std::uint32_t> c = greedy.run(context.hooks(), u);
-        if (c.size() <= budget) {
-          hi = mid;
-          fitting = std::move(c);
-          fitting_uncovered = u;
-        } else {
-          lo = mid;
-        }
+        if (cover_at(mid).chosen.size() <= budget) hi = mid;
+        else lo = mid;
       }
-      if (fitting.size() > budget) fitting.resize(budget);
-      chosen = std::move(fitting);
-      out.uncovered = fitting_uncovered;
+      const GreedyRun& fitting = cover_at(hi);
+      chosen = fitting.chosen;
+      if (chosen.size() > budget) chosen.resize(budget);
+      out.uncovered = fitting.uncovered;
       out.slack = hi;
       out.notes.push_back("the bound needs more than " + std::to_string(request.max_balls) +
                           " balls: the cover was made with a slack of " + std::to_string(hi) + " instead of " +
@@ -160,12 +238,21 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
     // Balls added back: those holding the selected union's deepest points where the topology
     // or (keep_distance) the bound fails. Depth threshold: the cover's slack, halved while the
     // topology still differs and nothing deeper is left.
-    const BallGrid ball_grid(all.xyzr, cell);
-    std::vector<bool> selected(nb, false);
+    std::vector<bool> selected(nb, false);  // chosen, or never to be added
     for (const std::uint32_t b : chosen) selected[b] = true;
+    const std::size_t cover_size = chosen.size();
+    out.cover = cover_size;
+    if (target.has_topology) {
+      out.bridging = bridge_pieces(graph, limited_bridges ? request.max_balls : 0, selected, chosen);
+      if (request.max_balls > 0 && chosen.size() > request.max_balls) {
+        lacking = chosen.size() - request.max_balls;
+        return Status::success();  // not measured: the bridges do not fit
+      }
+    }
     double threshold = out.slack;
     const bool distance_counts = request.keep_distance && out.slack <= want;
     for (int iteration = 0;; ++iteration) {
+      if (iteration > 0 && target.has_topology) out.bridging += bridge_pieces(graph, request.max_balls, selected, chosen);
       Balls current = balls_of(all, largest_first(all, chosen));
       const std::size_t before = current.size();
       if (Status st = measure_union(context, target, current, out.measure); !st.ok())
@@ -265,11 +352,66 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
         threshold = threshold > 1e-9 * target.diagonal ? threshold / 2 : 0;
       }
     }
-    const bool topology_ok = out.measure.topology_matches || !target.has_topology;
-    if (out.converged || topology_ok || request.max_balls == 0 || attempt >= 2) break;
-    budget = std::max<std::size_t>(1, budget * 4 / 5);
+    if (out.converged && request.max_balls > 0 && chosen.size() < request.max_balls && !out.measure.within)
+      return grow_into_spare_balls(chosen, selected, out);
+    return Status::success();
+  };
+
+  if (request.max_balls == 0) {
+    std::size_t lacking = 0;
+    return attempt_at(0, false, result, lacking);
   }
-  return Status::success();
+  // With max_balls, the cover's share of the budget is searched for: first down (by what the
+  // bridges lacked, or to 4/5 when the topology still failed) until a cover converges, then by
+  // bisection between the largest budget known to converge and the smallest known not to,
+  // keeping the converged result nearest the surface. At most six covers, and one more with the
+  // bridges cut at max_balls when none converged.
+  constexpr int attempts = 6;
+  std::size_t budget = request.max_balls, good = 0, bad = 0;  // 0: none known
+  bool have = false, have_fallback = false;
+  CoverResult fallback;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    CoverResult r;
+    std::size_t lacking = 0;
+    if (Status st = attempt_at(budget, false, r, lacking); !st.ok()) return st;
+    const bool measured = lacking == 0;
+    const std::size_t cover = r.cover;
+    const bool topology_ok = measured && (r.measure.topology_matches || !target.has_topology);
+    if (topology_ok && r.converged) {
+      if (!have || r.measure.distance() < result.measure.distance()) result = std::move(r);
+      have = true;
+      good = std::max(good, budget);
+    } else {
+      if (topology_ok && !have) {  // the bound fails but nothing better is known
+        result = std::move(r);
+        have = true;
+        break;
+      }
+      if (measured && !have_fallback) {
+        fallback = std::move(r);
+        have_fallback = true;
+      }
+      bad = bad == 0 ? budget : std::min(bad, budget);
+    }
+    std::size_t next;
+    if (good == 0) {
+      const std::size_t size = std::min(budget, cover > 0 ? cover : budget);
+      next = lacking > 0 ? (size > lacking + 1 ? size - lacking : 1) : std::max<std::size_t>(1, size * 4 / 5);
+      if (next >= budget) next = budget - 1;
+      if (next == 0) break;
+    } else {
+      if (bad == 0 || bad <= good + std::max<std::size_t>(1, bad / 20)) break;  // close enough
+      next = good + (bad - good) / 2;
+    }
+    budget = next;
+  }
+  if (have) return Status::success();
+  if (have_fallback) {
+    result = std::move(fallback);
+    return Status::success();
+  }
+  std::size_t lacking = 0;
+  return attempt_at(budget, true, result, lacking);
 }
 
 }  // namespace ballmesh::importers::surface

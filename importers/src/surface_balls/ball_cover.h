@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fewer balls: a greedy set cover of the surface's check points by grown balls (the discrete
-// scale axis transform; at scale 1, the fewest balls within the distance bound), then balls
-// added back until the union has the surface's topology again (surface_balls.h).
+// scale axis transform; at scale 1, the fewest balls within the distance bound), then bridges
+// between the pieces it leaves (ball_bridges.h) and balls added back until the union has the
+// surface's topology again; with max_balls, the cover's share of the budget is searched for
+// and balls left to spare grow the union (surface_balls.h).
 #pragma once
 
 #include <cstdint>
@@ -27,7 +29,9 @@ struct CoverResult {
   UnionMeasure measure;  // of `balls`
   double slack = 0;      // a check point counts as covered within this distance of a grown ball
   std::size_t uncovered = 0;  // check points no grown ball covers within the slack
-  std::size_t added_back = 0;
+  std::size_t cover = 0;      // balls the cover chose
+  std::size_t bridging = 0;    // balls added to join pieces the whole set joins
+  std::size_t added_back = 0;  // balls added where the union still differs, and spare ones grown into
   bool converged = false;     // the topology (and with keep_distance the bound) holds
   std::vector<std::string> notes;
 };

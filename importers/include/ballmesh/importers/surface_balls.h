@@ -35,9 +35,13 @@
 // swallow are gone, and the distance grows with S (measured and reported). `max_balls` N: the
 // fewest balls whose union is within the bound of every check point (the same cover at S = 1);
 // when that takes more than N, the smallest slack whose cover fits in N is found by bisection.
-// Either way balls are then added back (those containing the selected union's deepest dents,
-// and around defects) until the topology is the surface's again, and the result is ordered
-// largest first. A topology that cannot be kept within N balls is reported, not hidden.
+// Either way the cover's pieces that the polar balls join are joined again, each by the path
+// through the fewest polar balls in their overlap graph, and balls are then added back (those
+// containing the selected union's deepest dents, and around defects) until the topology is the
+// surface's again. With max_balls, the cover's share of the N is searched for (down by what the
+// bridges lacked, then by bisection; six covers at most, the converged one nearest the surface
+// kept), and balls left to spare grow the union by its neighbours that bring the most check
+// points within the bound, kept when the topology holds. The result is ordered largest first. A topology that cannot be kept within N balls is reported, not hidden.
 //
 // Point sets, and meshes that are not closed: one round with the power crust's labelling (or
 // the normals); the surface's topology is unknown, so the union's is reported, and
@@ -126,6 +130,9 @@ struct SurfaceBallReport {
   std::size_t check_points = 0;        // surface points the distances were measured at
   std::size_t uncovered_points = 0;    // check points no grown ball covers (simplify)
   double cover_slack = 0;              // max_balls: the slack the cover was found with
+  std::size_t cover_balls = 0;         // fewer balls: the cover's, before the repairs below
+  std::size_t bridging_balls = 0;      // added to join pieces the polar balls join
+  std::size_t added_back_balls = 0;    // added where the topology (or the bound) still failed, or to spare
   bool topology_matches = false;       // union_topology equals surface_topology (false without a target)
   bool within_tolerance = false;       // max distance + measure_tolerance <= tolerance
   // The topology holds (with a target) and the bound does, except where fewer balls were asked
@@ -148,5 +155,19 @@ struct SurfaceBallReport {
 // polar_balls() otherwise; Cancelled when the progress callback says so.
 [[nodiscard]] Status surface_balls(Context& context, const SurfaceInput& surface, const SurfaceBallOptions& options,
                                    Balls& out, SurfaceBallReport* report = nullptr) noexcept;
+
+// The fewer-balls stage alone (options.simplify > 1 or options.max_balls > 0), on
+// `polar_balls`: the balls surface_balls() gave for this surface without simplify and
+// max_balls, so that several ball counts of one surface (levels of a proxy) share one set of
+// adaptive rounds. Given those balls and the same other options, the balls are those
+// surface_balls() gives with simplify or max_balls, bit for bit, when its rounds kept their
+// check points (its report.check_points == options.check_points: rounds that stall draw more,
+// and the fewer-balls stage then measures on those; here it measures on options.check_points
+// drawn as the first round draws them). The report has no rounds and
+// no samples; polar_balls, polar_topology and polar_distance describe the given balls (measured
+// again). InvalidArgument for bad options or balls; otherwise as surface_balls().
+[[nodiscard]] Status fewer_surface_balls(Context& context, const SurfaceInput& surface, const Balls& polar_balls,
+                                         const SurfaceBallOptions& options, Balls& out,
+                                         SurfaceBallReport* report = nullptr) noexcept;
 
 }  // namespace ballmesh::importers
