@@ -142,6 +142,31 @@ TEST_CASE("adaptive polar balls of shared meshes have their genus and stay withi
   }
 }
 
+TEST_CASE("tips thinner than the bound leave no stray piece: bunny-1500's union is one piece", "[surface][adaptive][shared]") {
+  // The 1,500-triangle bunny's ears end in tips thinner than the bound, whose polar balls stand
+  // apart from the rest (three pieces, then a void, without the rule). Its rounds still stall
+  // a few percent over the bound (README): the topology is what this checks.
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/sph/bunny-1500.obj", s).ok());
+  importers::SurfaceBallReport r;
+  const Balls balls = surface_balls(s, importers::SurfaceBallOptions{}, r);
+  INFO(r.samples << " samples, " << r.rounds.size() << " rounds, distance " << r.distance() << ", bound " << r.tolerance);
+  CHECK(r.welded);
+  CHECK(same(r.surface_topology, Topology{1, 0, 0}));
+  CHECK(same(r.union_topology, r.surface_topology));
+  std::size_t stray = 0;
+  for (const importers::SurfaceBallRound& round : r.rounds) stray += round.stray;
+  CHECK(stray > 0);
+  // The union's own mesh says so too, independently of the report.
+  Context context;
+  BuildStats stats;
+  Mesh mesh;
+  REQUIRE(build_mesh(context, balls.view(), BuildOptions{}, mesh, &stats).ok());
+  CHECK(same(stats.topology, Topology{1, 0, 0}));
+  // What is left out stays near the rest: the distance is the bound's order, not a missing ear.
+  CHECK(r.distance() <= 2 * r.tolerance);
+}
+
 TEST_CASE("adaptive polar balls of a drilled block have its genus and stay within a 1e-2 bound", "[surface][adaptive]") {
   // Sharp edges and corners: at the default 5e-3 the corners need more samples than 40
   // rounds give (see the README); at 1e-2 it converges.

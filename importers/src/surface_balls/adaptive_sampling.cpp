@@ -12,6 +12,7 @@
 
 #include "detail/parallel.h"
 #include "polar/delaunay_poles.h"
+#include "surface_balls/ball_bridges.h"
 #include "surface_balls/point_grid.h"
 
 namespace ballmesh::importers::surface {
@@ -145,6 +146,26 @@ std::size_t prune_near_duplicates(Balls& balls, std::vector<std::uint32_t>& owne
   return dropped;
 }
 
+// Leaves out the small stray pieces of the union (ball_bridges.h) when it has more pieces than
+// the surface has components: pieces within twice the bound's size that come within the bound
+// of another piece. The round's measurement then checks that the surface stays within the bound.
+std::size_t leave_out_stray_pieces(const Target& target, Balls& balls, std::vector<std::uint32_t>& owner) {
+  const double want = target.tolerance - target.measure_tolerance;
+  const std::vector<bool> stray = stray_pieces(balls.xyzr, target.topology.components, 2 * target.tolerance, want);
+  const std::size_t dropped = std::size_t(std::count(stray.begin(), stray.end(), true));
+  if (dropped == 0) return 0;
+  Balls kept;
+  std::vector<std::uint32_t> kept_owner;
+  for (std::size_t b = 0; b < balls.size(); ++b)
+    if (!stray[b]) {
+      kept.xyzr.insert(kept.xyzr.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 4);
+      kept_owner.push_back(owner[b]);
+    }
+  balls = std::move(kept);
+  owner = std::move(kept_owner);
+  return dropped;
+}
+
 // Grows the check points to `count` (a new draw: the old ones are replaced).
 Status redraw_check_points(const Mesh& mesh, std::uint32_t count, std::uint64_t seed, Target& target) {
   SurfaceSamples drawn;
@@ -177,6 +198,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     const std::size_t pruned = input.adaptive ? prune_near_duplicates(out.balls, owner, target.measure_tolerance / 4,
                                                                       target.diagonal / 64) : 0;
     const std::size_t clipped = input.adaptive ? clip_to_surface(hooks, input, target, samples, owner, out.balls) : 0;
+    const std::size_t stray = input.adaptive && target.has_topology ? leave_out_stray_pieces(target, out.balls, owner) : 0;
     out.seconds_sampling += since(t0);
     const auto t1 = Clock::now();
     if (Status st = measure_union(context, target, out.balls, out.measure); !st.ok())
@@ -191,8 +213,10 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     record.distance = m.distance();
     record.clipped = clipped;
     record.pruned = pruned;
+    record.stray = stray;
     out.clipped = clipped;
     out.pruned = pruned;
+    out.stray = stray;
     out.converged = m.within && (m.topology_matches || !target.has_topology);
     if (out.converged || !input.adaptive || samples.size() >= options.max_samples || round + 1 >= kMaxRounds || !input.mesh) {
       record.seconds = since(t0);

@@ -30,9 +30,10 @@ struct SamplingResult {
   UnionMeasure measure;  // of `balls`
   std::vector<SurfaceBallRound> rounds;
   bool converged = false;
-  std::size_t clipped = 0;
+  std::size_t clipped = 0;   // balls of the last round shrunk to the surface
   std::size_t pruned = 0;    // near-duplicate balls left out of the last round
-  std::size_t left_out = 0;  // balls of the last round build_mesh could not mesh (union_measure.h)  // balls of the last round shrunk to the surface (adaptive_sampling.cpp)
+  std::size_t stray = 0;     // balls of small stray pieces left out of the last round
+  std::size_t left_out = 0;  // balls of the last round build_mesh could not mesh (union_measure.h)
   double seconds_sampling = 0, seconds_measure = 0;
 };
 

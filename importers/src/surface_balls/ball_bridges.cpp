@@ -2,6 +2,7 @@
 #include "surface_balls/ball_bridges.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <utility>
@@ -134,6 +135,91 @@ std::size_t bridge_pieces(const OverlapGraph& graph, std::size_t limit, std::vec
     // Labels are renumbered: the pieces already finished keep their done marks by ball.
   }
   return added;
+}
+
+namespace {
+
+// The pieces of all of `xyzr` by union-find over the overlapping pairs (no graph kept): a
+// label per ball, counted from 0 in the order of each piece's lowest ball.
+std::size_t pieces_of(const std::vector<double>& xyzr, std::vector<std::int32_t>& label) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+  const std::size_t n = xyzr.size() / 4;
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const double* s = &xyzr[4 * b];
+    double lo[3] = {s[0] - s[3], s[1] - s[3], s[2] - s[3]}, hi[3] = {s[0] + s[3], s[1] + s[3], s[2] + s[3]};
+    boxes.emplace_back(lo, hi, std::uint32_t(b));
+  }
+  std::vector<std::uint32_t> parent(n);
+  for (std::size_t b = 0; b < n; ++b) parent[b] = std::uint32_t(b);
+  auto find = [&](std::uint32_t b) {
+    while (parent[b] != b) b = parent[b] = parent[parent[b]];
+    return b;
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    const double* p = &xyzr[4 * std::size_t(a.info())];
+    const double* q = &xyzr[4 * std::size_t(b.info())];
+    const double x = p[0] - q[0], y = p[1] - q[1], z = p[2] - q[2], r = p[3] + q[3];
+    if (x * x + y * y + z * z < r * r) {
+      const std::uint32_t ra = find(a.info()), rb = find(b.info());
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  });
+  label.assign(n, -1);
+  std::int32_t pieces = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    const std::uint32_t root = find(std::uint32_t(b));
+    if (label[root] < 0) label[root] = pieces++;
+    label[b] = label[root];
+  }
+  return std::size_t(pieces);
+}
+
+}  // namespace
+
+std::vector<bool> stray_pieces(const std::vector<double>& xyzr, std::size_t at_most, double max_size, double max_gap) {
+  const std::size_t n = xyzr.size() / 4;
+  std::vector<bool> stray(n, false);
+  std::vector<std::int32_t> label;
+  const std::size_t pieces = pieces_of(xyzr, label);
+  if (pieces <= at_most) return stray;
+  // Each piece's box.
+  std::vector<double> box(6 * pieces);
+  for (std::size_t p = 0; p < pieces; ++p)
+    for (std::size_t a = 0; a < 3; ++a) {
+      box[6 * p + a] = HUGE_VAL;
+      box[6 * p + 3 + a] = -HUGE_VAL;
+    }
+  for (std::size_t b = 0; b < n; ++b) {
+    double* bx = &box[6 * std::size_t(label[b])];
+    for (std::size_t a = 0; a < 3; ++a) {
+      bx[a] = std::min(bx[a], xyzr[4 * b + a] - xyzr[4 * b + 3]);
+      bx[3 + a] = std::max(bx[3 + a], xyzr[4 * b + a] + xyzr[4 * b + 3]);
+    }
+  }
+  std::vector<bool> small(pieces, false);
+  for (std::size_t p = 0; p < pieces; ++p) {
+    const double* bx = &box[6 * p];
+    const double dx = bx[3] - bx[0], dy = bx[4] - bx[1], dz = bx[5] - bx[2];
+    small[p] = std::sqrt(dx * dx + dy * dy + dz * dz) <= max_size;
+  }
+  // A small piece is stray when one of its balls comes within max_gap of another piece's
+  // ball (small pieces hold few balls: each is checked against every ball).
+  std::vector<bool> near(pieces, false);
+  for (std::size_t b = 0; b < n; ++b) {
+    const std::size_t p = std::size_t(label[b]);
+    if (!small[p] || near[p]) continue;
+    const double* x = &xyzr[4 * b];
+    for (std::size_t c = 0; c < n && !near[p]; ++c) {
+      if (std::size_t(label[c]) == p) continue;
+      const double* y = &xyzr[4 * c];
+      const double gap = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])) - x[3] - y[3];
+      near[p] = gap < max_gap;
+    }
+  }
+  for (std::size_t b = 0; b < n; ++b) stray[b] = near[std::size_t(label[b])];
+  return stray;
 }
 
 }  // namespace ballmesh::importers::surface

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Bridges between the pieces of a selection of balls: where a few balls chosen from many
-// (ball_cover.cpp) fall into pieces that the whole set joins, the fewest further balls of the
-// set that join them again, found as shortest paths in the set's overlap graph.
+// The pieces of a set of balls, as its overlap graph sees them: bridges between the pieces of
+// a selection (where a few balls chosen from many, ball_cover.cpp, fall into pieces that the
+// whole set joins, the fewest further balls of the set that join them again, found as shortest
+// paths), and the small stray pieces of polar balls that adaptive rounds leave out.
 #pragma once
 
 #include <cstddef>
@@ -33,5 +34,13 @@ std::size_t label_pieces(const OverlapGraph& graph, const std::vector<bool>& sel
 // and those never to be added. Returns the number of balls added.
 std::size_t bridge_pieces(const OverlapGraph& graph, std::size_t limit, std::vector<bool>& taken,
                           std::vector<std::uint32_t>& chosen);
+
+// Stray pieces of `xyzr` (4 doubles per ball), when it falls into more than `at_most` pieces:
+// every piece whose box has a diagonal of at most `max_size` and which comes within `max_gap`
+// of a ball of another piece (the gap between the spheres). Returns a mark per ball of such
+// pieces (none when the pieces are at most `at_most`). Tips thinner than the bound (a low-poly
+// ear) give single polar balls apart from the rest, which more samples do not join; the
+// surface there lies within about the bound of the other balls.
+std::vector<bool> stray_pieces(const std::vector<double>& xyzr, std::size_t at_most, double max_size, double max_gap);
 
 }  // namespace ballmesh::importers::surface

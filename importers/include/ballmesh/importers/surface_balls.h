@@ -23,6 +23,10 @@
 // Adaptive rounds also leave out a ball that reaches out of a larger one by at most a
 // sixteenth of the bound (flat faces give crowds of nearly equal balls, whose slivers the
 // mesher cannot always mesh).
+// And while the union has more pieces than the surface has components, a piece within twice
+// the bound's size that comes within the bound of another piece is left out: tips thinner than the
+// bound (a low-poly ear) leave single polar balls apart, which more samples do not join, and
+// the surface there stays within about the bound of the rest (the round's measurement checks).
 // It stops when the union's Betti numbers equal the surface's (components: outward shells,
 // voids: inward shells, tunnels: total genus) and the measured distance plus the measuring
 // mesh's tolerance is within the bound, or at `max_samples`: the report then says what still
@@ -102,6 +106,7 @@ struct SurfaceBallRound {
   double distance = 0;  // the two-sided distance measured this round (without the mesh's tolerance)
   std::size_t pruned = 0;   // balls within a sixteenth of the bound of a larger one, left out
   std::size_t clipped = 0;  // balls shrunk to reach out of the surface by at most half the bound
+  std::size_t stray = 0;    // balls of small stray pieces left out (see above)
   std::size_t added = 0;  // samples added after it
   double seconds = 0;
 };
@@ -114,6 +119,7 @@ struct SurfaceBallReport {
   std::size_t polar_balls = 0;         // before simplification
   std::size_t clipped_balls = 0;       // of those, shrunk to the surface (sharp edges)
   std::size_t pruned_balls = 0;        // polar balls left out as near duplicates of larger ones
+  std::size_t stray_balls = 0;         // polar balls of small stray pieces left out
   std::size_t balls = 0;               // given out
   bool has_target = false;             // the surface's topology is known (or expected)
   bool target_from_mesh = false;       // known from a closed mesh (else from expect_genus)
