@@ -83,7 +83,7 @@ Mesh welded(const importers::SurfaceInput& s) {
 
 int main(int argc, char** argv) {
   std::string data = BALLMESH_SHARED_DATA, only, json_path;
-  std::uint32_t max_samples = 20000;  // adaptive sampling's limit, per conversion
+  std::uint32_t max_samples = importers::SurfaceBallOptions{}.max_samples;  // adaptive sampling's limit, per mesh
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
@@ -101,8 +101,8 @@ int main(int argc, char** argv) {
   use_tbb(hooks, threads);
   Context context(hooks);
   std::string json = "[";
-  std::printf("%-12s %5s | %5s %9s %8s | %5s %9s %8s | %8s  %s\n", "tree", "level", "balls", "distance", "topology",
-              "balls", "distance", "topology", "surface", "(distances over the diagonal; topology b0/b1/b2)");
+  std::printf("%-12s %5s | %5s %10s %8s | %5s %9s %8s | %8s  %s\n", "tree", "level", "balls", "distance", "topology",
+              "balls", "distance", "topology", "surface", "(distances over the diagonal, *: the tree moved to the mesh's box centre; topology b0/b1/b2)");
   for (const char* name : names) {
     if (!only.empty() && only != name) continue;
     importers::SurfaceInput s;
@@ -117,6 +117,33 @@ int main(int argc, char** argv) {
       hi[i % 3] = std::max(hi[i % 3], surface.positions[i]);
     }
     const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    // The polar balls, once per mesh.
+    importers::SurfaceBallOptions polar_options;
+    polar_options.max_samples = max_samples;
+    Balls polar;
+    importers::SurfaceBallReport pr;
+    auto start = std::chrono::steady_clock::now();
+    if (Status st = importers::surface_balls(context, s, polar_options, polar, &pr); !st.ok()) {
+      std::printf("%-12s surface balls: %s\n", name, st.message.c_str());
+      continue;
+    }
+    const double polar_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Measured p = measure(context, polar, surface, diagonal);
+    std::printf("%-12s %5d | %5s %10s %8s | %5zu %9.4f %8s | %8s  %s%zu samples, %s, %.1f s\n", name, 0, "-", "-", "-", p.balls,
+                p.distance, p.error.empty() ? topology(p.topology).c_str() : "error",
+                pr.has_target ? topology(pr.surface_topology).c_str() : "unknown", p.error.empty() ? "" : (p.error + "; ").c_str(),
+                pr.samples, pr.converged ? "converged" : "not converged", polar_seconds);
+    char row[1024];
+    std::snprintf(row, sizeof row,
+                  "%s{\"tree\": \"%s\", \"level\": 0, \"balls\": %zu, \"distance\": %.6g, \"topology\": \"%s\", "
+                  "\"topology_matches\": %s, \"surface_topology\": \"%s\", \"samples\": %zu, \"converged\": %s, \"seconds\": %.3f}",
+                  json.size() > 1 ? ",\n " : "", name, p.balls, p.distance, topology(p.topology).c_str(),
+                  pr.has_target && same(p.topology, pr.surface_topology) ? "true" : "false",
+                  pr.has_target ? topology(pr.surface_topology).c_str() : "unknown", pr.samples, pr.converged ? "true" : "false",
+                  polar_seconds);
+    json += row;
+    std::fflush(stdout);
+
     for (const int level : {1, 2, 3}) {
       importers::ImportOptions io;
       io.sphere_tree.level = level;
@@ -125,31 +152,49 @@ int main(int argc, char** argv) {
         std::printf("%-12s %5d %s\n", name, level, st.message.c_str());
         continue;
       }
-      const Measured t = measure(context, tree, surface, diagonal);
-      importers::SurfaceBallOptions o;
+      // The toolkit moves some models (bunny, dragon, lamp600) to their box's centre before it
+      // builds the tree: such a tree is measured where it fits, moved by the difference of the
+      // boxes' centres, and the nearer of the two placements counts.
+      Measured t = measure(context, tree, surface, diagonal);
+      bool moved = false;
+      {
+        Balls shifted = tree;
+        double tlo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, thi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        for (std::size_t b = 0; b < tree.size(); ++b)
+          for (int a = 0; a < 3; ++a) {
+            tlo[a] = std::min(tlo[a], tree.xyzr[4 * b + a] - tree.xyzr[4 * b + 3]);
+            thi[a] = std::max(thi[a], tree.xyzr[4 * b + a] + tree.xyzr[4 * b + 3]);
+          }
+        for (std::size_t b = 0; b < tree.size(); ++b)
+          for (int a = 0; a < 3; ++a) shifted.xyzr[4 * b + a] += 0.5 * (lo[a] + hi[a]) - 0.5 * (tlo[a] + thi[a]);
+        const Measured m = measure(context, shifted, surface, diagonal);
+        if (m.error.empty() && (t.distance < 0 || m.distance < t.distance)) {
+          t = m;
+          moved = true;
+        }
+      }
+      importers::SurfaceBallOptions o = polar_options;
       o.max_balls = std::uint32_t(tree.size());
-      o.max_samples = max_samples;
       Balls ours;
       importers::SurfaceBallReport r;
-      const auto start = std::chrono::steady_clock::now();
-      const Status st = importers::surface_balls(context, s, o, ours, &r);
+      start = std::chrono::steady_clock::now();
+      const Status st = importers::fewer_surface_balls(context, s, polar, o, ours, &r);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       Measured b;
       if (st.ok()) b = measure(context, ours, surface, diagonal);
       else b.error = st.message;
-      std::printf("%-12s %5d | %5zu %9.4f %8s | %5zu %9.4f %8s | %8s  %s%s%.1f s\n", name, level, t.balls, t.distance,
+      std::printf("%-12s %5d | %5zu %9.4f%s %8s | %5zu %9.4f %8s | %8s  %s%s%.1f s\n", name, level, t.balls, t.distance, moved ? "*" : " ",
                   t.error.empty() ? topology(t.topology).c_str() : "error", b.balls, b.distance,
                   b.error.empty() ? topology(b.topology).c_str() : "error",
                   r.has_target ? topology(r.surface_topology).c_str() : "unknown", t.error.empty() ? "" : (t.error + "; ").c_str(),
                   b.error.empty() ? "" : (b.error + "; ").c_str(), seconds);
       std::fflush(stdout);
-      char row[1024];
       std::snprintf(row, sizeof row,
                     "%s{\"tree\": \"%s\", \"level\": %d, \"tree_balls\": %zu, \"tree_distance\": %.6g, \"tree_topology\": \"%s\", "
-                    "\"tree_topology_matches\": %s, \"balls\": %zu, \"distance\": %.6g, \"topology\": \"%s\", \"topology_matches\": %s, "
+                    "\"tree_topology_matches\": %s, \"tree_moved\": %s, \"balls\": %zu, \"distance\": %.6g, \"topology\": \"%s\", \"topology_matches\": %s, "
                     "\"surface_topology\": \"%s\", \"seconds\": %.3f}",
                     json.size() > 1 ? ",\n " : "", name, level, t.balls, t.distance, topology(t.topology).c_str(),
-                    r.has_target && same(t.topology, r.surface_topology) ? "true" : "false", b.balls, b.distance,
+                    r.has_target && same(t.topology, r.surface_topology) ? "true" : "false", moved ? "true" : "false", b.balls, b.distance,
                     topology(b.topology).c_str(), r.has_target && same(b.topology, r.surface_topology) ? "true" : "false",
                     r.has_target ? topology(r.surface_topology).c_str() : "unknown", seconds);
       json += row;
