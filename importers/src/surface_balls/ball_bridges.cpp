@@ -12,7 +12,12 @@
 
 namespace ballmesh::importers::surface {
 
-OverlapGraph::OverlapGraph(const std::vector<double>& xyzr) {
+namespace {
+
+// Calls pair(a, b) once for every two balls of `xyzr` that overlap (the distance of their
+// centres below the sum of their radii), in the box intersection's order.
+template <typename Pair>
+void for_overlapping_pairs(const std::vector<double>& xyzr, Pair&& pair) {
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
   const std::size_t n = xyzr.size() / 4;
   std::vector<Box> boxes;
@@ -22,17 +27,24 @@ OverlapGraph::OverlapGraph(const std::vector<double>& xyzr) {
     double lo[3] = {s[0] - s[3], s[1] - s[3], s[2] - s[3]}, hi[3] = {s[0] + s[3], s[1] + s[3], s[2] + s[3]};
     boxes.emplace_back(lo, hi, std::uint32_t(b));
   }
-  // Pairs in whatever order the box intersection reports them; sorted below, so the graph
-  // does not depend on it.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
     const double* p = &xyzr[4 * std::size_t(a.info())];
     const double* q = &xyzr[4 * std::size_t(b.info())];
     const double x = p[0] - q[0], y = p[1] - q[1], z = p[2] - q[2], r = p[3] + q[3];
-    if (x * x + y * y + z * z < r * r) {
-      pairs.emplace_back(a.info(), b.info());
-      pairs.emplace_back(b.info(), a.info());
-    }
+    if (x * x + y * y + z * z < r * r) pair(a.info(), b.info());
+  });
+}
+
+}  // namespace
+
+OverlapGraph::OverlapGraph(const std::vector<double>& xyzr) {
+  const std::size_t n = xyzr.size() / 4;
+  // Pairs in whatever order the box intersection reports them; sorted below, so the graph
+  // does not depend on it.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for_overlapping_pairs(xyzr, [&](std::uint32_t a, std::uint32_t b) {
+    pairs.emplace_back(a, b);
+    pairs.emplace_back(b, a);
   });
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
@@ -142,29 +154,16 @@ namespace {
 // The pieces of all of `xyzr` by union-find over the overlapping pairs (no graph kept): a
 // label per ball, counted from 0 in the order of each piece's lowest ball.
 std::size_t pieces_of(const std::vector<double>& xyzr, std::vector<std::int32_t>& label) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
   const std::size_t n = xyzr.size() / 4;
-  std::vector<Box> boxes;
-  boxes.reserve(n);
-  for (std::size_t b = 0; b < n; ++b) {
-    const double* s = &xyzr[4 * b];
-    double lo[3] = {s[0] - s[3], s[1] - s[3], s[2] - s[3]}, hi[3] = {s[0] + s[3], s[1] + s[3], s[2] + s[3]};
-    boxes.emplace_back(lo, hi, std::uint32_t(b));
-  }
   std::vector<std::uint32_t> parent(n);
   for (std::size_t b = 0; b < n; ++b) parent[b] = std::uint32_t(b);
   auto find = [&](std::uint32_t b) {
     while (parent[b] != b) b = parent[b] = parent[parent[b]];
     return b;
   };
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
-    const double* p = &xyzr[4 * std::size_t(a.info())];
-    const double* q = &xyzr[4 * std::size_t(b.info())];
-    const double x = p[0] - q[0], y = p[1] - q[1], z = p[2] - q[2], r = p[3] + q[3];
-    if (x * x + y * y + z * z < r * r) {
-      const std::uint32_t ra = find(a.info()), rb = find(b.info());
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-    }
+  for_overlapping_pairs(xyzr, [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t ra = find(a), rb = find(b);
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
   });
   label.assign(n, -1);
   std::int32_t pieces = 0;
