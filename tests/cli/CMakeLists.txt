@@ -132,7 +132,7 @@ ballmesh_cli_test("cli convert --from-surface fails saying what differs when ada
   "does not keep the surface:.*distance: a (surface|union) point [0-9.e-]+ from the (union|surface) at \\(.*exit-3-no-output"
   "rm -f ${out}/short.glb; ${bm} convert ${spot} ${out}/short.glb --from-surface --max-samples 1100 --surface-tolerance 1e-3 2>&1; test $? -eq 3 && test ! -e ${out}/short.glb && echo exit-3-no-output")
 ballmesh_cli_test("cli convert --from-surface --max-balls writes sphere colliders that read back" 0
-  "\"balls\": 400, \"surface_topology\": \\{\"components\": 1, \"tunnels\": 0, \"voids\": 0\\}.*\"converged\": true.*file: .*colliders.glb \\(gltf\\).*balls: +400 "
+  "\"balls\": 400, \"cover_balls\": [0-9]+, \"bridging_balls\": [0-9]+, \"added_back_balls\": [0-9]+, \"surface_topology\": \\{\"components\": 1, \"tunnels\": 0, \"voids\": 0\\}.*\"converged\": true.*file: .*colliders.glb \\(gltf\\).*balls: +400 "
   "rm -f ${out}/colliders.glb; ${bm} convert ${spot} ${out}/few.glb --from-surface --max-balls 400 --balls-out ${out}/colliders.glb --json && ${bm} info ${out}/colliders.glb && ${gltf_validator} ${out}/colliders.glb")
 add_test(NAME "cli convert --from-surface with fewer balls writes the same bytes twice"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/few-a.ply --from-surface --simplify 1.1 && $<TARGET_FILE:ballmesh> convert -q ${spot} ${out}/few-b.ply --from-surface --simplify 1.1 && cmp ${out}/few-a.ply ${out}/few-b.ply")
