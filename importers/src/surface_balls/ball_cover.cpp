@@ -335,10 +335,28 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
       std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         return a.depth > b.depth || (a.depth == b.depth && a.ball < b.ball);
       });
+      // Within max_balls, a ball added back must touch the selection: one apart from it is a new
+      // piece, whose bridge the limit may not leave room for (the dragon at 500 balls: joined
+      // by the bridges, then nine pieces after the balls added back).
+      const bool connected_only = request.max_balls > 0 && target.has_topology;
+      std::vector<bool> in_chosen;
+      if (connected_only) {
+        in_chosen.assign(nb, false);
+        for (const std::uint32_t b : chosen) in_chosen[b] = true;
+      }
+      auto touches_selection = [&](std::uint32_t b) {
+        for (std::uint32_t e = graph.offsets[b]; e < graph.offsets[b + 1]; ++e)
+          if (in_chosen[graph.neighbours[e]]) return true;
+        return false;
+      };
       std::size_t added = 0;
       for (const Candidate& c : candidates) {
         if (selected[c.ball]) continue;
         if (request.max_balls > 0 && chosen.size() >= request.max_balls) break;
+        if (connected_only) {
+          if (!touches_selection(c.ball)) continue;
+          in_chosen[c.ball] = true;
+        }
         selected[c.ball] = true;
         chosen.push_back(c.ball);
         ++added;
@@ -364,17 +382,19 @@ Status cover_with_fewer_balls(Context& context, const Target& target, const Ball
   // With max_balls, the cover's share of the budget is searched for: first down (by what the
   // bridges lacked, or to 4/5 when the topology still failed) until a cover converges, then by
   // bisection between the largest budget known to converge and the smallest known not to,
-  // keeping the converged result nearest the surface. At most six covers, and one more with the
+  // keeping the converged result nearest the surface. At most six measured covers (covers whose
+  // bridges do not fit are not measured, and count up to sixteen in all), and one more with the
   // bridges cut at max_balls when none converged.
-  constexpr int attempts = 6;
+  constexpr int attempts = 6, covers = 16;
   std::size_t budget = request.max_balls, good = 0, bad = 0;  // 0: none known
   bool have = false, have_fallback = false;
   CoverResult fallback;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
+  for (int attempt = 0, cover_count = 0; attempt < attempts && cover_count < covers; ++cover_count) {
     CoverResult r;
     std::size_t lacking = 0;
     if (Status st = attempt_at(budget, false, r, lacking); !st.ok()) return st;
     const bool measured = lacking == 0;
+    attempt += measured;
     const std::size_t cover = r.cover;
     const bool topology_ok = measured && (r.measure.topology_matches || !target.has_topology);
     if (topology_ok && r.converged) {
