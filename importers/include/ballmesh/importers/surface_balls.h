@@ -24,9 +24,10 @@
 // sixteenth of the bound (flat faces give crowds of nearly equal balls, whose slivers the
 // mesher cannot always mesh).
 // And while the union has more pieces than the surface has components, a piece within twice
-// the bound's size that comes within the bound of another piece is left out: tips thinner than the
-// bound (a low-poly ear) leave single polar balls apart, which more samples do not join, and
-// the surface there stays within about the bound of the rest (the round's measurement checks).
+// the bound's size that comes within the bound of another piece is left out: tips thinner
+// than the bound (a low-poly ear) leave single polar balls apart, which more samples do not
+// join, and the surface there stays within about the bound of the rest (the round's
+// measurement checks).
 // It stops when the union's Betti numbers equal the surface's (components: outward shells,
 // voids: inward shells, tunnels: total genus) and the measured distance plus the measuring
 // mesh's tolerance is within the bound, or at `max_samples`: the report then says what still
@@ -42,10 +43,12 @@
 // Either way the cover's pieces that the polar balls join are joined again, each by the path
 // through the fewest polar balls in their overlap graph, and balls are then added back (those
 // containing the selected union's deepest dents, and around defects) until the topology is the
-// surface's again. With max_balls, the cover's share of the N is searched for (down by what the
-// bridges lacked, then by bisection; six covers at most, the converged one nearest the surface
-// kept), and balls left to spare grow the union by its neighbours that bring the most check
-// points within the bound, kept when the topology holds. The result is ordered largest first. A topology that cannot be kept within N balls is reported, not hidden.
+// surface's again. With max_balls, balls added back must touch the selection (a ball apart
+// would be a new piece), the cover's share of the N is searched for (down by what the bridges
+// lacked, then by bisection; six measured covers at most, the converged one nearest the
+// surface kept), and balls left to spare grow the union by its neighbours that bring the most
+// check points within the bound, kept when the topology holds. The result is ordered largest
+// first. A topology that cannot be kept within N balls is reported, not hidden.
 //
 // Point sets, and meshes that are not closed: one round with the power crust's labelling (or
 // the normals); the surface's topology is unknown, so the union's is reported, and
@@ -169,9 +172,9 @@ struct SurfaceBallReport {
 // surface_balls() gives with simplify or max_balls, bit for bit, when its rounds kept their
 // check points (its report.check_points == options.check_points: rounds that stall draw more,
 // and the fewer-balls stage then measures on those; here it measures on options.check_points
-// drawn as the first round draws them). The report has no rounds and
-// no samples; polar_balls, polar_topology and polar_distance describe the given balls (measured
-// again). InvalidArgument for bad options or balls; otherwise as surface_balls().
+// drawn as the first round draws them). The report has no rounds and no samples; polar_balls,
+// polar_topology and polar_distance describe the given balls (measured again). InvalidArgument
+// for bad options or balls; otherwise as surface_balls().
 [[nodiscard]] Status fewer_surface_balls(Context& context, const SurfaceInput& surface, const Balls& polar_balls,
                                          const SurfaceBallOptions& options, Balls& out,
                                          SurfaceBallReport* report = nullptr) noexcept;
