@@ -300,7 +300,8 @@ std::string surface_balls_json(const importers::SurfaceBallReport& sb) {
        ", \"polar_topology\": " + topology_json(sb.polar_topology) + ", \"union_topology\": " + topology_json(sb.union_topology);
   o += ", \"tolerance\": " + num(sb.tolerance) + ", \"measure_tolerance\": " + num(sb.measure_tolerance) +
        ", \"surface_to_union\": " + num(sb.surface_to_union) + ", \"union_to_surface\": " + num(sb.union_to_surface) +
-       ", \"polar_distance\": " + num(sb.polar_distance) + ", \"check_points\": " + std::to_string(sb.check_points);
+       ", \"polar_distance\": " + num(sb.polar_distance) + ", \"check_points\": " + std::to_string(sb.check_points) +
+       ", \"check_vertices\": " + std::to_string(sb.check_vertices);
   o += ", \"topology_matches\": " + std::string(sb.topology_matches ? "true" : "false") + ", \"within_tolerance\": " +
        std::string(sb.within_tolerance ? "true" : "false") + ", \"converged\": " + std::string(sb.converged ? "true" : "false");
   o += ", \"differences\": [";
@@ -364,7 +365,8 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
     if (sb.has_target) out << (sb.topology_matches ? ", as the surface" : ", the surface " + topology_words(sb.surface_topology));
     else out << " (the surface's is unknown: --expect-genus sets one)";
     out << "\ndistance:   surface to union " << brief(sb.surface_to_union) << ", union to surface " << brief(sb.union_to_surface)
-        << " (bound " << brief(sb.tolerance) << ", measured at " << sb.check_points << " surface points and every vertex of a union mesh within "
+        << " (bound " << brief(sb.tolerance) << ", measured at " << sb.check_points << " surface points, "
+        << sb.check_vertices << " surface vertices and every vertex of a union mesh within "
         << brief(sb.measure_tolerance) << ")\n"
         << "time:       sampling " << brief(sb.seconds_sampling) << " s, measuring " << brief(sb.seconds_measure) << " s"
         << (sb.seconds_simplify > 0 ? ", fewer balls " + brief(sb.seconds_simplify) + " s" : std::string()) << ", total "

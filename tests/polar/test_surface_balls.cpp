@@ -167,11 +167,39 @@ TEST_CASE("tips thinner than the bound leave no stray piece: bunny-1500's union 
   CHECK(r.distance() <= 2 * r.tolerance);
 }
 
-TEST_CASE("adaptive polar balls of a drilled block have its genus and stay within a 1e-2 bound", "[surface][adaptive]") {
-  // Sharp edges and corners: at the default 5e-3 the corners need more samples than 40
-  // rounds give (see the README); at 1e-2 it converges.
+TEST_CASE("a tunnel the surface lacks is found in a box of its own and sampled away: snakie", "[surface][adaptive][shared]") {
+  // The second round of the snake's union has a tunnel the surface lacks. Its genus alone could
+  // not place it (the whole shell was refined, and the rounds stalled at 2 tunnels with 16,000
+  // balls); cut into cubes, the union's genus and the surface's differ in one cube, which the
+  // report names. The rounds then reach the surface's topology within the bound.
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/sph/snakie.obj", s).ok());
+  importers::SurfaceBallOptions stop;
+  stop.max_samples = 2000;  // the second round
+  importers::SurfaceBallReport early;
+  surface_balls(s, stop, early);
+  REQUIRE_FALSE(early.converged);
+  CHECK(same(early.union_topology, Topology{1, 1, 0}));
+  bool boxed = false;
+  for (const std::string& d : early.differences) boxed = boxed || d.find(": a tunnel the surface does not have around (") != std::string::npos;
+  CHECK(boxed);
+
+  importers::SurfaceBallReport r;
+  const Balls balls = surface_balls(s, importers::SurfaceBallOptions{}, r);
+  for (const std::string& d : r.differences) INFO(d);
+  REQUIRE(r.converged);
+  CHECK(same(r.surface_topology, Topology{1, 0, 0}));
+  CHECK(same(r.union_topology, r.surface_topology));
+  CHECK(r.distance() + r.measure_tolerance <= r.tolerance);
+  check_union_meshes(balls, mesh_of(s), r.surface_topology, r.tolerance);
+}
+
+TEST_CASE("adaptive polar balls of a drilled block have its genus and stay within the bound", "[surface][adaptive]") {
+  // Sharp edges and corners. Near them a sample can have both poles outside, and a ball that
+  // is the pole of several samples was shrunk towards one: the rounds stalled at the corners
+  // (this test was at a 1e-2 bound). Samples around such a sample, and a shrunk copy of the
+  // ball towards each of its samples, bring it within the default bound.
   importers::SurfaceBallOptions o;
-  o.surface_tolerance = 1e-2;
   importers::SurfaceBallReport r;
   const Mesh block = test::drilled_block_mesh();
   const Balls balls = surface_balls(surface_of(block), o, r);

@@ -29,11 +29,14 @@ struct Request {
   std::uint64_t order;  // ties: the order the requests were made in
 };
 
+using Owners = std::vector<std::vector<std::uint32_t>>;
+
 // The polar balls of `samples`, and per sample the local feature size its poles estimate
 // (its distance to the nearer finite pole; infinity without one).
-// `owner`: per ball, the lowest sample whose inner pole it is.
+// `owner`: per ball, the samples whose inner pole it is, lowest first (a Voronoi vertex is the
+// pole of up to four samples).
 Status polar_round(const SamplingInput& input, const polar::Samples& samples, Balls& balls, PolarBallReport& report,
-                   std::vector<double>& lfs, std::vector<std::uint32_t>& owner) {
+                   std::vector<double>& lfs, Owners& owner) {
   report = {};
   report.inside = input.test;
   report.samples = samples.size();
@@ -45,12 +48,15 @@ Status polar_round(const SamplingInput& input, const polar::Samples& samples, Ba
   report.diagonal = polar::bounding_diagonal(samples.points);
   std::vector<std::uint32_t> cell_of_ball;
   polar::collect_balls(poles, inner, input.min_radius, balls, report, &cell_of_ball);
-  std::vector<std::int64_t> owner_of_cell(poles.cells.size(), -1);
+  std::vector<std::int64_t> ball_of_cell(poles.cells.size(), -1);
+  for (std::size_t b = 0; b < cell_of_ball.size(); ++b) ball_of_cell[cell_of_ball[b]] = std::int64_t(b);
+  owner.assign(cell_of_ball.size(), {});
   for (std::size_t s = 0; s < samples.size(); ++s)
     for (const std::int32_t p : {poles.samples[s].plus, poles.samples[s].minus})
-      if (p >= 0 && inner[std::size_t(p)] && owner_of_cell[std::size_t(p)] < 0) owner_of_cell[std::size_t(p)] = std::int64_t(s);
-  owner.resize(cell_of_ball.size());
-  for (std::size_t b = 0; b < cell_of_ball.size(); ++b) owner[b] = std::uint32_t(owner_of_cell[cell_of_ball[b]]);
+      if (p >= 0 && inner[std::size_t(p)] && ball_of_cell[std::size_t(p)] >= 0) {
+        std::vector<std::uint32_t>& o = owner[std::size_t(ball_of_cell[std::size_t(p)])];
+        if (o.empty() || o.back() != s) o.push_back(std::uint32_t(s));
+      }
   if (balls.xyzr.empty())
     return {StatusCode::DegenerateInput,
             "no inner polar ball was found" + std::string(report.dropped_small ? " above the minimum radius" : "")};
@@ -66,28 +72,39 @@ Status polar_round(const SamplingInput& input, const polar::Samples& samples, Ba
 
 // Where the surface has a sharp convex edge, a polar ball through samples on both faces
 // crosses them steeply and reaches out of the solid by about the sample spacing. Such a ball
-// (reaching out by more than half the allowed distance) is shrunk towards the sample whose
-// pole it is, by the largest factor found (bisection, 16 steps) that brings its reach within
-// that half: the shrunk ball lies inside the old one, still passes through the sample and
-// still holds no sample (it misses the sample by a thousandth of its radius), and the union never lies farther outside the surface than the half
-// (a ball centred inside at distance d from the surface reaches out by r - d at most). Only
-// with the mesh inside test, which puts every centre inside. Returns how many were shrunk.
+// (reaching out by more than half the allowed distance) is shrunk towards a sample whose pole
+// it is, by the largest factor found (bisection, 16 steps) that brings its reach within that
+// half: the shrunk ball lies inside the old one, still passes through the sample and still
+// holds no sample (it misses the sample by a thousandth of its radius), and the union never
+// lies farther outside the surface than the half (a ball centred inside at distance d from
+// the surface reaches out by r - d at most). A ball that is the pole of several samples is
+// shrunk towards each of them in turn (the copies after the first go at the end): shrunk
+// towards one only, it leaves the others, and near a corner nothing else may reach them.
+// Only with the mesh inside test, which puts every centre inside. Returns how many balls
+// were shrunk.
 std::size_t clip_to_surface(const ContextHooks& hooks, const SamplingInput& input, const Target& target,
-                            const polar::Samples& samples, const std::vector<std::uint32_t>& owner, Balls& balls) {
+                            const polar::Samples& samples, Owners& owner, Balls& balls) {
   if (input.test != InsideTest::Mesh || !target.closest) return 0;
   const double reach = 0.5 * (target.tolerance - target.measure_tolerance);
   std::vector<double> centres;
   centres.reserve(3 * balls.size());
   for (std::size_t b = 0; b < balls.size(); ++b) centres.insert(centres.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 3);
   const std::vector<Closest> closest = target.closest->query(hooks, centres);
-  std::vector<std::uint32_t> too_far;
+  struct Shrink {
+    std::uint32_t ball, sample;
+  };
+  std::vector<Shrink> jobs;
+  std::size_t too_far = 0;
   for (std::size_t b = 0; b < balls.size(); ++b)
-    if (balls.xyzr[4 * b + 3] > closest[b].distance + reach) too_far.push_back(std::uint32_t(b));
-  std::vector<double> shrunk(4 * too_far.size());
-  detail::parallel_for(hooks, too_far.size(), 16, [&](std::size_t begin, std::size_t end) {
+    if (!owner[b].empty() && balls.xyzr[4 * b + 3] > closest[b].distance + reach) {
+      ++too_far;
+      for (const std::uint32_t s : owner[b]) jobs.push_back({std::uint32_t(b), s});
+    }
+  std::vector<double> shrunk(4 * jobs.size());
+  detail::parallel_for(hooks, jobs.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      const double* ball = &balls.xyzr[4 * std::size_t(too_far[k])];
-      const double* s = &samples.points[3 * std::size_t(owner[too_far[k]])];
+      const double* ball = &balls.xyzr[4 * std::size_t(jobs[k].ball)];
+      const double* s = &samples.points[3 * std::size_t(jobs[k].sample)];
       double lo = 0, hi = 1;
       std::vector<double> c(3);
       for (int step = 0; step < 16; ++step) {
@@ -102,9 +119,17 @@ std::size_t clip_to_surface(const ContextHooks& hooks, const SamplingInput& inpu
       shrunk[4 * k + 3] = lo * ball[3] * (1 - 1e-3);
     }
   });
-  for (std::size_t k = 0; k < too_far.size(); ++k)
-    std::copy(&shrunk[4 * k], &shrunk[4 * k] + 4, &balls.xyzr[4 * std::size_t(too_far[k])]);
-  return too_far.size();
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const bool first = k == 0 || jobs[k - 1].ball != jobs[k].ball;
+    if (first) {
+      std::copy(&shrunk[4 * k], &shrunk[4 * k] + 4, &balls.xyzr[4 * std::size_t(jobs[k].ball)]);
+      owner[jobs[k].ball] = {jobs[k].sample};
+    } else {
+      balls.xyzr.insert(balls.xyzr.end(), &shrunk[4 * k], &shrunk[4 * k] + 4);
+      owner.push_back({jobs[k].sample});
+    }
+  }
+  return too_far;
 }
 
 // A ball that reaches out of a larger one by at most `slack` (|c_i - c_j| + r_j - r_i <=
@@ -112,7 +137,7 @@ std::size_t clip_to_surface(const ContextHooks& hooks, const SamplingInput& inpu
 // faces of a flat-sided solid come in crowds of nearly equal ones whose slivers defeat the
 // mesher. Such balls are left out (the union shrinks by at most `slack`, and is measured
 // after). The larger ball is kept; among equals the lower index. Returns how many went.
-std::size_t prune_near_duplicates(Balls& balls, std::vector<std::uint32_t>& owner, double slack, double cell) {
+std::size_t prune_near_duplicates(Balls& balls, Owners& owner, double slack, double cell) {
   const std::size_t n = balls.size();
   std::vector<std::uint32_t> order(n);
   for (std::size_t b = 0; b < n; ++b) order[b] = std::uint32_t(b);
@@ -135,11 +160,11 @@ std::size_t prune_near_duplicates(Balls& balls, std::vector<std::uint32_t>& owne
   }
   if (!dropped) return 0;
   Balls out;
-  std::vector<std::uint32_t> out_owner;
+  Owners out_owner;
   for (std::size_t b = 0; b < n; ++b)
     if (kept[b]) {
       out.xyzr.insert(out.xyzr.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 4);
-      out_owner.push_back(owner[b]);
+      out_owner.push_back(std::move(owner[b]));
     }
   balls = std::move(out);
   owner = std::move(out_owner);
@@ -149,17 +174,17 @@ std::size_t prune_near_duplicates(Balls& balls, std::vector<std::uint32_t>& owne
 // Leaves out the small stray pieces of the union (ball_bridges.h) when it has more pieces than
 // the surface has components: pieces within twice the bound's size that come within the bound
 // of another piece. The round's measurement then checks that the surface stays within the bound.
-std::size_t leave_out_stray_pieces(const Target& target, Balls& balls, std::vector<std::uint32_t>& owner) {
+std::size_t leave_out_stray_pieces(const Target& target, Balls& balls, Owners& owner) {
   const double want = target.tolerance - target.measure_tolerance;
   const std::vector<bool> stray = stray_pieces(balls.xyzr, target.topology.components, 2 * target.tolerance, want);
   const std::size_t dropped = std::size_t(std::count(stray.begin(), stray.end(), true));
   if (dropped == 0) return 0;
   Balls kept;
-  std::vector<std::uint32_t> kept_owner;
+  Owners kept_owner;
   for (std::size_t b = 0; b < balls.size(); ++b)
     if (!stray[b]) {
       kept.xyzr.insert(kept.xyzr.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 4);
-      kept_owner.push_back(owner[b]);
+      kept_owner.push_back(std::move(owner[b]));
     }
   balls = std::move(kept);
   owner = std::move(kept_owner);
@@ -167,11 +192,13 @@ std::size_t leave_out_stray_pieces(const Target& target, Balls& balls, std::vect
 }
 
 // Grows the check points to `count` (a new draw: the old ones are replaced).
-Status redraw_check_points(const Mesh& mesh, std::uint32_t count, std::uint64_t seed, Target& target) {
+Status redraw_check_points(const Mesh& mesh, std::uint32_t count, std::uint64_t seed, std::size_t vertices_at_most,
+                           Target& target) {
   SurfaceSamples drawn;
   if (Status st = sample_surface(mesh, count, seed, drawn); !st.ok()) return st;
   target.check = std::move(drawn.positions);
   target.check_triangle = std::move(drawn.triangle);
+  add_vertex_check_points(target, vertices_at_most);
   return Status::success();
 }
 
@@ -193,7 +220,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       return {StatusCode::Cancelled, "cancelled"};
     const auto t0 = Clock::now();
     std::vector<double> lfs;
-    std::vector<std::uint32_t> owner;
+    Owners owner;
     if (Status st = polar_round(input, samples, out.balls, out.polar, lfs, owner); !st.ok()) return st;
     const std::size_t pruned = input.adaptive ? prune_near_duplicates(out.balls, owner, target.measure_tolerance / 4,
                                                                       target.diagonal / 64) : 0;
@@ -239,7 +266,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       if (m.vertex_closest[v].distance > want)
         requests.push_back({m.vertex_closest[v].distance, m.vertex_closest[v].point, m.vertex_closest[v].triangle, order++});
     if (target.has_topology && !m.topology_matches) {
-      // The sampling condition, and twice the density near each defect. Priorities stay
+      // The sampling condition, and more samples near each defect. Priorities stay
       // below every distance request's (those exceed `want` > 0).
       std::vector<double> spacing(n);
       for (std::size_t s = 0; s < n; ++s) spacing[s] = std::sqrt(sample_grid.nearest(&samples.points[3 * s], std::int64_t(s)).second);
@@ -247,7 +274,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
         const auto [s, d2] = sample_grid.nearest(&target.check[3 * i]);
         const double h = std::sqrt(d2);
         const double f = lfs[std::size_t(s)];
-        bool near_defect = false;
+        bool near_defect = false, near_local = false;
         for (const Defect& d : m.defects) {
           const double margin = std::max(tol, 0.25 * std::sqrt(distance2(d.lo.data(), d.hi.data())));
           bool inside = true;
@@ -255,9 +282,22 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
             inside = inside && target.check[3 * i + std::size_t(a)] >= d.lo[std::size_t(a)] - margin &&
                      target.check[3 * i + std::size_t(a)] <= d.hi[std::size_t(a)] + margin;
           near_defect = near_defect || inside;
+          near_local = near_local || (inside && d.local);
         }
-        if (near_defect && h > 0.5 * spacing[std::size_t(s)]) requests.push_back({-1.0 / (1 + h), check_point(i), target.check_triangle[i], order++});
+        // Around a defect found in a box of its own, down to the spacing floor (which halves
+        // when rounds stall); around a whole shell, twice the density.
+        if (near_defect && h > (near_local ? spacing_floor : 0.5 * spacing[std::size_t(s)]))
+          requests.push_back({-1.0 / (1 + h), check_point(i), target.check_triangle[i], order++});
         else if (h > epsilon * f) requests.push_back({-2.0 / (1 + h / f), check_point(i), target.check_triangle[i], order++});
+      }
+      // The check points in a defect's box soon are samples themselves; the surface points
+      // nearest the union's vertices there go on where they run out.
+      for (const Defect& d : m.defects) {
+        if (!d.local || !target.closest) continue;
+        for (const Closest& c : target.closest->query(hooks, d.vertices)) {
+          const double h = std::sqrt(sample_grid.nearest(c.point.data()).second);
+          if (h > spacing_floor) requests.push_back({-1.0 / (1 + h), c.point, c.triangle, order++});
+        }
       }
     }
     std::stable_sort(requests.begin(), requests.end(), [](const Request& a, const Request& b) {
@@ -270,9 +310,28 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     std::map<std::uint64_t, std::vector<std::array<double, 3>>> accepted;
     std::size_t added = 0;
     const double floor2 = spacing_floor * spacing_floor;
-    for (const Request& r : requests) {
+    // A surface point too far from the union that is a sample already (or nearly) is a sample
+    // whose poles both lie outside, as near a sharp tip or edge: the samples around it, on its
+    // triangle towards each corner, four floors away, change its Voronoi cell (and the floor
+    // halves when rounds stall, so they close in).
+    constexpr double kRing = -3;  // below every other priority
+    for (std::size_t q = 0; q < requests.size(); ++q) {
       if (added >= cap) break;
-      if (sample_grid.nearest(r.point.data()).second < floor2) continue;
+      const Request r = requests[q];
+      if (sample_grid.nearest(r.point.data()).second < floor2) {
+        if (r.priority > 0) {
+          const std::uint32_t* corner = &input.mesh->triangles[3 * std::size_t(r.triangle)];
+          for (int k = 0; k < 3; ++k) {
+            const double* v = &input.mesh->positions[3 * std::size_t(corner[k])];
+            const double d = std::sqrt(distance2(v, r.point.data()));
+            if (!(d > 0)) continue;
+            const double t = std::min(1.0, 4 * spacing_floor / d);
+            requests.push_back({kRing, {r.point[0] + t * (v[0] - r.point[0]), r.point[1] + t * (v[1] - r.point[1]),
+                                        r.point[2] + t * (v[2] - r.point[2])}, r.triangle, order++});
+          }
+        }
+        continue;
+      }
       const std::int64_t cx = keys.coord(r.point[0], 0), cy = keys.coord(r.point[1], 1), cz = keys.coord(r.point[2], 2);
       bool close = false;
       for (std::int64_t x = cx - 1; x <= cx + 1 && !close; ++x)
@@ -299,7 +358,8 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       spacing_floor /= 2;
       if (stalls >= 2 && check_count < 8 * options.check_points) {
         check_count *= 2;
-        if (Status st = redraw_check_points(*input.mesh, check_count, options.polar.seed + 7919 * std::uint64_t(stalls), target);
+        if (Status st = redraw_check_points(*input.mesh, check_count, options.polar.seed + 7919 * std::uint64_t(stalls),
+                                                10 * std::size_t(options.check_points), target);
             !st.ok())
           return st;
       }

@@ -110,6 +110,7 @@ Status prepare(const SurfaceInput& surface, const SurfaceBallOptions& options, S
     if (Status st = sample_surface(mesh, options.check_points, options.polar.seed + 1, check); !st.ok()) return st;
     target.check = std::move(check.positions);
     target.check_triangle = std::move(check.triangle);
+    surface::add_vertex_check_points(target, 10 * std::size_t(options.check_points));  // as in the rounds' redraws
     if (closed) {
       target.shells = surface::find_shells(mesh);
       target.topology = surface::solid_topology(*target.shells);
@@ -172,7 +173,8 @@ Status finish(Context& context, const surface::Target& target, const SurfaceBall
   report.union_topology = m.topology;
   report.surface_to_union = m.surface_to_union;
   report.union_to_surface = m.union_to_surface;
-  report.check_points = target.check.size() / 3;
+  report.check_points = target.check.size() / 3 - target.check_vertices;
+  report.check_vertices = target.check_vertices;
   report.topology_matches = target.has_topology && m.topology_matches;
   report.within_tolerance = m.within;
   report.converged = converged;

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "detail/parallel.h"
+#include "surface_balls/local_genus.h"
 
 namespace ballmesh::importers::surface {
 namespace {
@@ -89,8 +90,22 @@ void find_defects(const Target& target, UnionMeasure& m) {
       m.defects.push_back(std::move(d));
     } else if (mine.shells[std::size_t(match)].genus() != want.genus()) {
       const Shell& got = mine.shells[std::size_t(match)];
-      m.defects.push_back(defect_of(m.mesh, got, "genus " + std::to_string(got.genus()) + " where the surface's shell has " +
-                                                     std::to_string(want.genus())));
+      const std::string genus = "genus " + std::to_string(got.genus()) + " where the surface's shell has " + std::to_string(want.genus());
+      // Where: the cubes whose genus differs, the smaller cubes first (local_genus.h).
+      std::vector<GenusCell> cells;
+      for (const double side : {8 * target.tolerance, 32 * target.tolerance})
+        if (cells.empty() && target.mesh) cells = genus_differences(m.mesh, got.triangles, *target.mesh, want.triangles, side);
+      for (GenusCell& c : cells) {
+        Defect d;
+        d.lo = c.lo;
+        d.hi = c.hi;
+        d.vertices = std::move(c.vertices);
+        d.local = true;
+        d.what = genus + (c.genus > c.other_genus ? ": a tunnel the surface does not have around " : ": a tunnel closed around ") +
+                 point_text(centre(c.lo, c.hi));
+        m.defects.push_back(std::move(d));
+      }
+      if (cells.empty()) m.defects.push_back(defect_of(m.mesh, got, genus));
     }
   }
   // Shells no surface shell claimed (no vertex had a closest point: an empty surface tree).
@@ -99,6 +114,24 @@ void find_defects(const Target& target, UnionMeasure& m) {
 }
 
 }  // namespace
+
+void add_vertex_check_points(Target& target, std::size_t at_most) {
+  target.check_vertices = 0;
+  const Mesh& mesh = *target.mesh;
+  if (mesh.vertex_count() > at_most) return;
+  std::vector<std::int64_t> triangle_of(mesh.vertex_count(), -1);
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::int64_t& first = triangle_of[mesh.triangles[3 * t + std::size_t(k)]];
+      if (first < 0) first = std::int64_t(t);
+    }
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (triangle_of[v] < 0) continue;  // on no triangle: not on the surface
+    target.check.insert(target.check.end(), &mesh.positions[3 * v], &mesh.positions[3 * v] + 3);
+    target.check_triangle.push_back(std::uint32_t(triangle_of[v]));
+    ++target.check_vertices;
+  }
+}
 
 std::string topology_text(const Topology& t) {
   return std::to_string(t.components) + (t.components == 1 ? " component, " : " components, ") + std::to_string(t.tunnels) +

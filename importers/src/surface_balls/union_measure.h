@@ -30,6 +30,7 @@ struct Target {
   std::optional<Shells> shells;             // when the mesh is closed and oriented
   std::vector<double> check;                // check points, 3 doubles each
   std::vector<std::uint32_t> check_triangle;  // the mesh triangle each lies on (a mesh only)
+  std::size_t check_vertices = 0;           // the mesh's vertices, at the end of `check`
   std::unique_ptr<PointGrid> point_grid;    // over `check`, for a point set
   bool has_topology = false;
   Topology topology;
@@ -43,6 +44,7 @@ struct Defect {
   std::string what;
   std::array<double, 3> lo{}, hi{};  // its box
   std::vector<double> vertices;      // union mesh vertices on it (3 doubles each)
+  bool local = false;                // a box around the defect alone, not a whole shell's
 };
 
 struct UnionMeasure {
@@ -63,6 +65,11 @@ struct UnionMeasure {
 // it cannot mesh (an Internal or MeshCheckFailed status) is taken out of `balls` and the
 // rest built again, up to 16 times (each recorded in out.left_out); other errors are returned.
 [[nodiscard]] Status measure_union(Context& context, const Target& target, Balls& balls, UnionMeasure& out);
+
+// Appends the mesh's vertices to the check points (target.check_vertices), when there are at
+// most `at_most` of them: a sharp corner is a vertex, a narrow place that points by area
+// seldom hit, and where the union falls farthest behind the surface.
+void add_vertex_check_points(Target& target, std::size_t at_most);
 
 // "b0 components, b1 tunnels, b2 voids".
 std::string topology_text(const Topology& t);

@@ -7,19 +7,26 @@
 // inside test; with another test asked for, one round is taken and reported): the first
 // round takes `polar.samples` points by area. Each round computes the inner polar balls, the
 // union's Betti numbers (ballmesh::union_topology) and its mesh at a quarter of the bound, and
-// measures the two-sided distance at `check_points` points by area on the surface and at every
-// vertex of the union's mesh (exact closest points, CGAL AABB trees). Samples are added
+// measures the two-sided distance at `check_points` points by area on the surface, at the
+// surface's vertices (where there are at most ten times as many) and at every vertex of the
+// union's mesh (exact closest points, CGAL AABB trees). Samples are added
 //   - at surface points farther from the union than the bound,
 //   - at the surface points closest to union points farther from the surface than the bound,
 //   - while the topology differs: at surface points whose nearest sample is farther than
 //     `epsilon` times the local feature size that the sample's poles estimate (the power
 //     crust's epsilon-sampling condition), and at every surface point near a component, void
 //     or tunnel that the union has and the surface does not (the union's shells are matched to
-//     the surface's by closest points), where local spacing is halved each round.
+//     the surface's by closest points), where local spacing is halved each round. A tunnel
+//     is placed by cutting the union's shell and the surface's into cubes of 8 (then 32)
+//     times the bound and comparing each cube's genus; in such a cube samples go down to a
+//     spacing floor that halves when rounds stall, at the surface points nearest the union's
+//     vertices there too,
+//   - around a surface point that is too far from the union although it is a sample (both
+//     its poles lie outside, as at a sharp tip): on its triangle, towards each corner.
 // With the mesh inside test, a ball that reaches out of the surface by more than half the
-// bound (at sharp convex edges, where polar balls cross the surface steeply) is shrunk to
-// reach out that far: its centre stays, its radius becomes the centre's distance to the
-// surface plus that half; the report counts them.
+// bound (at sharp convex edges, where polar balls cross the surface steeply) is shrunk
+// towards the sample whose pole it is until it reaches out that far, and towards each of the
+// samples when it is the pole of several (one copy each); the report counts them.
 // Adaptive rounds also leave out a ball that reaches out of a larger one by at most a
 // sixteenth of the bound (flat faces give crowds of nearly equal balls, whose slivers the
 // mesher cannot always mesh).
@@ -136,7 +143,8 @@ struct SurfaceBallReport {
   // Measured two-sided distance, surface to union and union to surface (the balls given out).
   double surface_to_union = 0, union_to_surface = 0;
   double polar_distance = 0;           // the same, max of both, before simplification
-  std::size_t check_points = 0;        // surface points the distances were measured at
+  std::size_t check_points = 0;        // surface points by area the distances were measured at
+  std::size_t check_vertices = 0;      // and the surface's vertices (all, when at most ten times check_points)
   std::size_t uncovered_points = 0;    // check points no grown ball covers (simplify)
   double cover_slack = 0;              // max_balls: the slack the cover was found with
   std::size_t cover_balls = 0;         // fewer balls: the cover's, before the repairs below
