@@ -37,8 +37,9 @@
 // measurement checks).
 // It stops when the union's Betti numbers equal the surface's (components: outward shells,
 // voids: inward shells, tunnels: total genus) and the measured distance plus the measuring
-// mesh's tolerance is within the bound, or at `max_samples`: the report then says what still
-// differs and where, and `converged` is false.
+// mesh's tolerance is within the bound, or at `max_samples`, after 40 rounds or after nine in
+// a row that add no sample: the report then says what still differs and where, and
+// `converged` is false.
 //
 // Fewer balls: `simplify` S > 1 is the scale axis transform (Giesen, Miklos, Pauly and
 // Wormser 2009) in the discrete form of Miklos et al. 2010: the balls grown by S, the fewest
