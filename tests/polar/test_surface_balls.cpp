@@ -167,7 +167,7 @@ TEST_CASE("tips thinner than the bound leave no stray piece: bunny-1500's union 
   CHECK(r.distance() <= 2 * r.tolerance);
 }
 
-TEST_CASE("a tunnel the surface lacks is found in a box of its own and sampled away: snakie", "[surface][adaptive][shared]") {
+TEST_CASE("a tunnel the surface lacks is named in a box of its own, and snakie's rounds converge", "[surface][adaptive][shared]") {
   // The second round of the snake's union has a tunnel the surface lacks. Its genus alone could
   // not place it (the whole shell was refined, and the rounds stalled at 2 tunnels with 16,000
   // balls); cut into cubes, the union's genus and the surface's differ in one cube, which the
@@ -198,7 +198,9 @@ TEST_CASE("adaptive polar balls of a drilled block have its genus and stay withi
   // Sharp edges and corners. Near them a sample can have both poles outside, and a ball that
   // is the pole of several samples was shrunk towards one: the rounds stalled at the corners
   // (this test was at a 1e-2 bound). Samples around such a sample, and a shrunk copy of the
-  // ball towards each of its samples, bring it within the default bound.
+  // ball towards each of its samples, bring it within the default bound; the surface's
+  // vertices among the check points make the rounds see the corners (without them the
+  // independent distance check below found a corner 1.26 times the bound away).
   importers::SurfaceBallOptions o;
   importers::SurfaceBallReport r;
   const Mesh block = test::drilled_block_mesh();
