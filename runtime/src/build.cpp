@@ -140,7 +140,9 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
                         s.balls, merge, diagonal, cleanup);
   stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
   stats.filled_voids = detail::fill_tiny_voids(s.positions, s.triangles, s.triangle_ball, vertex_balls,
-                                               s.balls, detail::void_fill_scale(merge.cap), diagonal);
+                                               s.balls, detail::void_fill_scale(merge.cap), diagonal,
+                                               &stats.filled_void_boxes);
+  for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k) stats.filled_void_boxes[k] += origin[int(k % 3)];
 
   // The mesh must be the union's boundary before it is returned (always on; linear).
   const auto t_check = std::chrono::steady_clock::now();

@@ -293,7 +293,7 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill, double diagonal) {
+                              const MergeScale& fill, double diagonal, std::vector<double>* boxes) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
   // Only a shell with a sliver is filled: most shells have none and need no sums.
   std::vector<std::uint32_t> slivers;
@@ -353,6 +353,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     if (glm::length(s.hi - s.lo) < void_fill_width(fill, s.rmax)) {
       drop[s.root] = 1;
       ++filled;
+      if (boxes) boxes->insert(boxes->end(), {s.lo.x, s.lo.y, s.lo.z, s.hi.x, s.hi.y, s.hi.z});
     }
   if (filled == 0) return 0;
   std::size_t w = 0;

@@ -203,6 +203,14 @@ TEST_CASE("a void of slivers is filled and counted, a larger one is kept", "[run
       CHECK(b.stats.topology.components == 1);
       CHECK(b.stats.topology.voids == 1);
       CHECK(b.stats.filled_voids == size.filled);
+      // Where: a box around the centre, about the void's width across.
+      REQUIRE(b.stats.filled_void_boxes.size() == 6 * size.filled);
+      for (std::size_t k = 0; k < b.stats.filled_void_boxes.size(); k += 6)
+        for (std::size_t a = 0; a < 3; ++a) {
+          CHECK(b.stats.filled_void_boxes[k + a] <= 0);
+          CHECK(b.stats.filled_void_boxes[k + 3 + a] >= 0);
+          CHECK(b.stats.filled_void_boxes[k + 3 + a] - b.stats.filled_void_boxes[k + a] <= 8 * R * size.gap);
+        }
       const MeshTopologyReport topo = analyze_mesh_topology(b.mesh);
       CHECK(topo.closed_manifold());
       CHECK(topo.shells == size.shells);

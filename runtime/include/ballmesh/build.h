@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <ballmesh/balls.h>
 #include <ballmesh/context.h>
@@ -59,6 +60,8 @@ struct BuildStats {
   // than half the tolerance) are filled: their triangles cannot be made bigger. The mesh then has
   // topology.voids - filled_voids inner shells.
   std::uint32_t filled_voids = 0;
+  // Where: per filled void, the box of its shell's vertices (lo x, y, z, hi x, y, z).
+  std::vector<double> filled_void_boxes;
   Topology topology;                 // of the dual complex (equal to the union's)
   double tolerance_used = 0.0;       // absolute tolerance applied (0 in paper mode)
   double diagonal = 0.0;             // bounding-box diagonal of the union

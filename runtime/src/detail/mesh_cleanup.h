@@ -63,11 +63,13 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
 // its nearly flat triangles make its volume's sign (the self-check's shell counts would catch
 // it otherwise). Such a void is below what the
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
-// less than that distance (at most half the tolerance). Returns the number of voids filled.
+// less than that distance (at most half the tolerance). Returns the number of voids filled;
+// `boxes`, when given, receives each filled shell's box (lo x, y, z, hi x, y, z), in the
+// order of their first sliver.
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill, double diagonal);
+                              const MergeScale& fill, double diagonal, std::vector<double>* boxes = nullptr);
 
 struct CleanupStats {
   std::uint32_t merged_vertices = 0;
