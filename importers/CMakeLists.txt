@@ -6,7 +6,7 @@ set(ballmesh_importer_sources
   src/mesh/mesh_import.cpp src/polar/polar_balls.cpp src/polar/polar_stages.cpp src/polar/delaunay_poles.cpp src/polar/power_crust.cpp
   src/surface_balls/surface_balls.cpp src/surface_balls/adaptive_sampling.cpp src/surface_balls/ball_cover.cpp src/surface_balls/ball_bridges.cpp
   src/surface_balls/union_measure.cpp src/surface_balls/closest_points.cpp src/surface_balls/shells.cpp
-  src/surface_balls/local_genus.cpp)
+  src/surface_balls/local_genus.cpp src/surface_balls/touching_balls.cpp)
 add_library(ballmesh_importers ${ballmesh_importer_sources})
 add_library(ballmesh::importers ALIAS ballmesh_importers)
 target_include_directories(ballmesh_importers

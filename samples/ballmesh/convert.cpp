@@ -287,12 +287,14 @@ std::string surface_balls_json(const importers::SurfaceBallReport& sb) {
     const importers::SurfaceBallRound& rd = sb.rounds[k];
     o += (k ? ", " : "") + std::string("{\"samples\": ") + std::to_string(rd.samples) + ", \"balls\": " +
          std::to_string(rd.balls) + ", \"topology\": " + topology_json(rd.topology) + ", \"distance\": " + num(rd.distance) +
-         ", \"added\": " + std::to_string(rd.added) + ", \"stray\": " + std::to_string(rd.stray) + ", \"seconds\": " +
+         ", \"added\": " + std::to_string(rd.added) + ", \"stray\": " + std::to_string(rd.stray) +
+         ", \"touching\": " + std::to_string(rd.touching) + ", \"void_fills\": " + std::to_string(rd.void_fills) + ", \"seconds\": " +
          num(rd.seconds) + "}";
   }
   o += "], \"samples\": " + std::to_string(sb.samples) + ", \"polar_balls\": " + std::to_string(sb.polar_balls) +
        ", \"clipped_balls\": " + std::to_string(sb.clipped_balls) + ", \"pruned_balls\": " + std::to_string(sb.pruned_balls) +
-       ", \"stray_balls\": " + std::to_string(sb.stray_balls) +
+       ", \"stray_balls\": " + std::to_string(sb.stray_balls) + ", \"touching_balls\": " + std::to_string(sb.touching_balls) +
+       ", \"void_balls\": " + std::to_string(sb.void_balls) +
        ", \"balls\": " + std::to_string(sb.balls) + ", \"cover_balls\": " + std::to_string(sb.cover_balls) +
        ", \"bridging_balls\": " + std::to_string(sb.bridging_balls) + ", \"added_back_balls\": " +
        std::to_string(sb.added_back_balls);
@@ -357,7 +359,9 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
         << importers::inside_test_name(p.inside) << (p.dropped_small ? ", " + std::to_string(p.dropped_small) + " small dropped" : std::string())
         << (sb.clipped_balls ? ", " + std::to_string(sb.clipped_balls) + " shrunk to the surface" : std::string())
         << (sb.pruned_balls ? ", " + std::to_string(sb.pruned_balls) + " near duplicates left out" : std::string())
-        << (sb.stray_balls ? ", " + std::to_string(sb.stray_balls) + " in stray pieces left out" : std::string()) << ")\n";
+        << (sb.stray_balls ? ", " + std::to_string(sb.stray_balls) + " in stray pieces left out" : std::string())
+        << (sb.touching_balls ? ", " + std::to_string(sb.touching_balls) + " touching the surface where none reaches" : std::string())
+        << (sb.void_balls ? ", " + std::to_string(sb.void_balls) + " over voids" : std::string()) << ")\n";
     if (sb.balls != sb.polar_balls)
       out << "fewer:      " << sb.polar_balls << " -> " << sb.balls << " balls (cover " << sb.cover_balls << ", bridges "
           << sb.bridging_balls << ", added back " << sb.added_back_balls << ")\n";

@@ -96,7 +96,7 @@ void check_union_meshes(const Balls& balls, const Mesh& surface, const Topology&
   }
 }
 
-void check_keeps_surface(const Mesh& mesh, std::uint32_t genus) {
+importers::SurfaceBallReport check_keeps_surface(const Mesh& mesh, std::uint32_t genus) {
   importers::SurfaceBallReport r;
   const Balls balls = surface_balls(surface_of(mesh), importers::SurfaceBallOptions{}, r);
   INFO(r.samples << " samples, " << r.rounds.size() << " rounds, " << r.balls << " balls; first round: "
@@ -111,6 +111,19 @@ void check_keeps_surface(const Mesh& mesh, std::uint32_t genus) {
   CHECK(r.distance() + r.measure_tolerance <= r.tolerance);
   CHECK(r.differences.empty());
   check_union_meshes(balls, mesh, r.surface_topology, r.tolerance);
+  return r;
+}
+
+std::size_t total(const std::vector<importers::SurfaceBallRound>& rounds, std::size_t importers::SurfaceBallRound::*field) {
+  std::size_t sum = 0;
+  for (const importers::SurfaceBallRound& round : rounds) sum += round.*field;
+  return sum;
+}
+
+Mesh shared_mesh(const std::string& file) {
+  importers::SurfaceInput s;
+  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/" + file, s).ok());
+  return mesh_of(s);
 }
 
 }  // namespace
@@ -142,29 +155,33 @@ TEST_CASE("adaptive polar balls of shared meshes have their genus and stay withi
   }
 }
 
-TEST_CASE("tips thinner than the bound leave no stray piece: bunny-1500's union is one piece", "[surface][adaptive][shared]") {
-  // The 1,500-triangle bunny's ears end in tips thinner than the bound, whose polar balls stand
-  // apart from the rest (three pieces, then a void, without the rule). Its rounds still stall
-  // a few percent over the bound (README): the topology is what this checks.
-  importers::SurfaceInput s;
-  REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/sph/bunny-1500.obj", s).ok());
-  importers::SurfaceBallReport r;
-  const Balls balls = surface_balls(s, importers::SurfaceBallOptions{}, r);
-  INFO(r.samples << " samples, " << r.rounds.size() << " rounds, distance " << r.distance() << ", bound " << r.tolerance);
+TEST_CASE("an ear tip thinner than the samples' spacing is reached by a ball touching it, and bunny-1500 converges", "[surface][adaptive][shared]") {
+  // The 1,500-triangle bunny's ears end in tips thinner than the bound. Samples there have
+  // both poles outside: no polar ball reaches them and a sample already sits on the point
+  // that is too far, so the rounds stalled 12% over the bound. A ball inside that comes
+  // within half the bound of the point, joined to the nearest polar ball by a chain of inside
+  // balls (alone it is a piece of its own, which the stray rule leaves out), reaches it.
+  const importers::SurfaceBallReport r = check_keeps_surface(shared_mesh("sph/bunny-1500.obj"), 0);
   CHECK(r.welded);
-  CHECK(same(r.surface_topology, Topology{1, 0, 0}));
-  CHECK(same(r.union_topology, r.surface_topology));
-  std::size_t stray = 0;
-  for (const importers::SurfaceBallRound& round : r.rounds) stray += round.stray;
-  CHECK(stray > 0);
-  // The union's own mesh says so too, independently of the report.
-  Context context;
-  BuildStats stats;
-  Mesh mesh;
-  REQUIRE(build_mesh(context, balls.view(), BuildOptions{}, mesh, &stats).ok());
-  CHECK(same(stats.topology, Topology{1, 0, 0}));
-  // What is left out stays near the rest: the distance is the bound's order, not a missing ear.
-  CHECK(r.distance() <= 2 * r.tolerance);
+  CHECK(total(r.rounds, &importers::SurfaceBallRound::touching) > 0);
+}
+
+TEST_CASE("a rim's corners are reached by balls in the wedge, and lamp600 converges", "[surface][adaptive][shared]") {
+  // The lamp's shade ends in a rim whose faces meet at about 60 degrees. Every ball tangent to
+  // a face at a corner of the rim is a point; the ball touching the surface sits in the wedge
+  // instead, on the ray against the mean normal there. Without it the rounds stalled at the
+  // rim 13% over the bound with the topology right.
+  const importers::SurfaceBallReport r = check_keeps_surface(shared_mesh("sph/lamp600.obj"), 2);
+  CHECK(total(r.rounds, &importers::SurfaceBallRound::touching) > 0);
+}
+
+TEST_CASE("a void too small for the mesh is placed and filled, and cow-5000 converges", "[surface][adaptive][shared]") {
+  // Where several polar balls nearly pass through one sample they close a void far below the
+  // mesh's resolution, which build_mesh fills (BuildStats::filled_void_boxes): the union had a
+  // void no shell of its mesh showed, so nothing placed it, and the rounds stalled at 1/0/1.
+  // The filled void's box places it, and a ball over it closes it.
+  const importers::SurfaceBallReport r = check_keeps_surface(shared_mesh("sph/cow-5000.obj"), 0);
+  CHECK(total(r.rounds, &importers::SurfaceBallRound::void_fills) > 0);
 }
 
 TEST_CASE("a tunnel the surface lacks is named in a box of its own, and snakie's rounds converge", "[surface][adaptive][shared]") {

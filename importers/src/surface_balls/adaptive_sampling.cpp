@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <ballmesh/surface.h>
@@ -14,6 +15,7 @@
 #include "polar/delaunay_poles.h"
 #include "surface_balls/ball_bridges.h"
 #include "surface_balls/point_grid.h"
+#include "surface_balls/touching_balls.h"
 
 namespace ballmesh::importers::surface {
 namespace {
@@ -191,6 +193,53 @@ std::size_t leave_out_stray_pieces(const Target& target, Balls& balls, Owners& o
   return dropped;
 }
 
+// Appends the balls touching the surface (TouchingBalls::near, kept from round to round) to
+// this round's `balls`, each joined to the nearest of them when it overlaps none
+// (TouchingBalls::join): the polar balls change from round to round, and so do the joins.
+// Returns how many balls it added.
+std::size_t join_touching(const TouchingBalls& toucher, const std::vector<double>& touching, Balls& balls) {
+  const std::size_t n = balls.size();
+  for (std::size_t t = 0; t < touching.size(); t += 4) {
+    const std::array<double, 4> ball{touching[t], touching[t + 1], touching[t + 2], touching[t + 3]};
+    std::size_t nearest = n;
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b < n; ++b) {
+      const double g = std::sqrt(distance2(&balls.xyzr[4 * b], ball.data())) - balls.xyzr[4 * b + 3] - ball[3];
+      if (g < gap) gap = g, nearest = b;
+    }
+    if (nearest < n && gap >= 0) {
+      const std::array<double, 4> to{balls.xyzr[4 * nearest], balls.xyzr[4 * nearest + 1], balls.xyzr[4 * nearest + 2],
+                                     balls.xyzr[4 * nearest + 3]};
+      toucher.join(ball, to.data(), balls.xyzr);  // when it cannot, the stray rule decides
+    }
+    balls.xyzr.insert(balls.xyzr.end(), ball.begin(), ball.end());
+  }
+  return balls.size() - n;
+}
+
+// A ball over each void of the union the surface does not have (Defect::fill_radius at the
+// centre of its box), when it reaches out of the surface by at most what clip_to_surface
+// allows: holding every vertex of the void's shell, it holds the void (a ball is convex), and
+// it meets the balls around the void, so it neither splits the void nor floats in it. Such
+// voids are pockets between polar balls, or voids too small for the mesh (build_mesh filled
+// them) where several polar balls nearly pass through one sample; more samples seldom close
+// either. Appends the balls to `filling`; returns how many.
+std::size_t fill_voids(const Target& target, const polar::MeshSide& side, const UnionMeasure& m,
+                       std::vector<double>& filling) {
+  const double reach = 0.5 * (target.tolerance - target.measure_tolerance);
+  std::size_t filled = 0;
+  for (const Defect& d : m.defects) {
+    if (!d.extra_void) continue;
+    const std::vector<double> c = {(d.lo[0] + d.hi[0]) / 2, (d.lo[1] + d.hi[1]) / 2, (d.lo[2] + d.hi[2]) / 2};
+    const double r = d.fill_radius, dc = target.closest->query(ContextHooks{}, c)[0].distance;
+    // How far the ball reaches out of the surface, at most.
+    if ((side.inside({c[0], c[1], c[2]}) ? r - dc : r + dc) > reach) continue;
+    filling.insert(filling.end(), {c[0], c[1], c[2], r});
+    ++filled;
+  }
+  return filled;
+}
+
 // Grows the check points to `count` (a new draw: the old ones are replaced).
 Status redraw_check_points(const Mesh& mesh, std::uint32_t count, std::uint64_t seed, std::size_t vertices_at_most,
                            Target& target) {
@@ -215,6 +264,13 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
   std::uint32_t check_count = std::uint32_t(target.check.size() / 3);
   constexpr int kMaxRounds = 40;
   const ContextHooks& hooks = context.hooks();
+  // Balls touching the surface where no polar ball reaches (TouchingBalls::near), and the
+  // surface points they were made for; balls over voids the surface does not have
+  // (fill_voids). Both are kept from round to round.
+  std::vector<double> touching, touched, filling;
+  std::optional<TouchingBalls> toucher;
+  if (input.test == InsideTest::Mesh && input.side && target.closest && target.mesh)
+    toucher.emplace(*target.mesh, *target.closest, *input.side, target.diagonal);
   for (int round = 0;; ++round) {
     if (hooks.progress && !hooks.progress(hooks.progress_user, "surface sampling", double(round) / kMaxRounds))
       return {StatusCode::Cancelled, "cancelled"};
@@ -225,7 +281,14 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     const std::size_t pruned = input.adaptive ? prune_near_duplicates(out.balls, owner, target.measure_tolerance / 4,
                                                                       target.diagonal / 64) : 0;
     const std::size_t clipped = input.adaptive ? clip_to_surface(hooks, input, target, samples, owner, out.balls) : 0;
-    const std::size_t stray = input.adaptive && target.has_topology ? leave_out_stray_pieces(target, out.balls, owner) : 0;
+    // Stray pieces of the polar balls go before the balls touching the surface join the rest
+    // (a stray ball must not be what one joins to), and after, for those that could not join.
+    const bool strays = input.adaptive && target.has_topology;
+    std::size_t stray = strays ? leave_out_stray_pieces(target, out.balls, owner) : 0;
+    const std::size_t touching_balls = toucher ? join_touching(*toucher, touching, out.balls) : 0;
+    out.balls.xyzr.insert(out.balls.xyzr.end(), filling.begin(), filling.end());
+    owner.resize(out.balls.size());
+    if (strays && touching_balls) stray += leave_out_stray_pieces(target, out.balls, owner);
     out.seconds_sampling += since(t0);
     const auto t1 = Clock::now();
     if (Status st = measure_union(context, target, out.balls, out.measure); !st.ok())
@@ -241,6 +304,8 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     record.clipped = clipped;
     record.pruned = pruned;
     record.stray = stray;
+    record.touching = touching_balls;
+    record.void_fills = filling.size() / 4;
     out.clipped = clipped;
     out.pruned = pruned;
     out.stray = stray;
@@ -251,6 +316,8 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       out.rounds.push_back(record);
       break;
     }
+
+    const std::size_t filled = toucher ? fill_voids(target, *input.side, m, filling) : 0;
 
     // What to add. The samples' grid answers "how far is the nearest sample".
     const std::size_t n = samples.size();
@@ -308,17 +375,30 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
     const std::size_t cap = std::min<std::size_t>(std::max<std::size_t>(n, 1000), options.max_samples - n);
     const CellKeys keys({0, 0, 0}, spacing_floor);
     std::map<std::uint64_t, std::vector<std::array<double, 3>>> accepted;
-    std::size_t added = 0;
     const double floor2 = spacing_floor * spacing_floor;
+    std::size_t added = 0, touched_now = 0;
     // A surface point too far from the union that is a sample already (or nearly) is a sample
-    // whose poles both lie outside, as near a sharp tip or edge: the samples around it, on its
-    // triangle towards each corner, four floors away, change its Voronoi cell (and the floor
-    // halves when rounds stall, so they close in).
+    // whose poles both lie outside, as near a sharp tip or edge, or at a part thinner than the
+    // spacing: a ball touching the surface there goes in (TouchingBalls), and samples around
+    // it, on its triangle towards each corner, four floors away, change its Voronoi cell (the
+    // floor halves when rounds stall, so they close in).
     constexpr double kRing = -3;  // below every other priority
     for (std::size_t q = 0; q < requests.size(); ++q) {
       if (added >= cap) break;
       const Request r = requests[q];
       if (sample_grid.nearest(r.point.data()).second < floor2) {
+        // A ball inside that comes within half the bound of it, once per point (within the
+        // floor), joined to the union each round.
+        if (r.priority > 0 && toucher) {
+          bool near = false;
+          for (std::size_t k = 0; k < touched.size() && !near; k += 3) near = distance2(&touched[k], r.point.data()) < floor2;
+          std::array<double, 4> ball;
+          if (!near && toucher->near(r.point, r.triangle, want / 2, ball)) {
+            touching.insert(touching.end(), ball.begin(), ball.end());
+            touched.insert(touched.end(), r.point.begin(), r.point.end());
+            ++touched_now;
+          }
+        }
         if (r.priority > 0) {
           const std::uint32_t* corner = &input.mesh->triangles[3 * std::size_t(r.triangle)];
           for (int k = 0; k < 3; ++k) {
@@ -351,7 +431,7 @@ Status sample_adaptively(Context& context, const SamplingInput& input, polar::Sa
       ++added;
     }
     record.added = added;
-    if (added == 0) {
+    if (added + touched_now + filled == 0) {
       // Nothing left to add at this resolution: look finer.
       ++stalls;
       epsilon /= 2;

@@ -242,6 +242,10 @@ Status surface_balls(Context& context, const SurfaceInput& surface, const Surfac
     report.clipped_balls = sampled.clipped;
     report.pruned_balls = sampled.pruned;
     report.stray_balls = sampled.stray;
+    if (!sampled.rounds.empty()) {
+      report.touching_balls = sampled.rounds.back().touching;
+      report.void_balls = sampled.rounds.back().void_fills;
+    }
     for (const std::string& why : sampled.measure.left_out) report.notes.push_back("a polar ball was left out: " + why);
     report.seconds_sampling = sampled.seconds_sampling;
     report.seconds_measure = sampled.seconds_measure;

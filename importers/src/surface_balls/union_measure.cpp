@@ -38,6 +38,17 @@ Defect defect_of(const Mesh& mesh, const Shell& shell, std::string what) {
   return d;
 }
 
+// Marks `d` (a shell of the union's mesh) as a void the surface does not have, with the
+// radius of a ball at its box's centre that holds every vertex of it, and room for the mesh's
+// tolerance (the true boundary lies within it).
+void mark_void(Defect& d, double tolerance) {
+  d.extra_void = true;
+  const std::array<double, 3> c = centre(d.lo, d.hi);
+  double r2 = 0;
+  for (std::size_t k = 0; k < d.vertices.size(); k += 3) r2 = std::max(r2, distance2(&d.vertices[k], c.data()));
+  d.fill_radius = std::sqrt(r2) + 2 * tolerance;
+}
+
 // The union's shells against the surface's: each union shell belongs to the surface shell
 // most of its vertices are closest to; per surface shell, the largest union shell of its
 // orientation is its match and every other one a defect, as is a match of another genus.
@@ -69,16 +80,20 @@ void find_defects(const Target& target, UnionMeasure& m) {
       if ((got.volume > 0) != outward) {
         m.defects.push_back(defect_of(m.mesh, got, got.volume > 0 ? "a component the surface does not have"
                                                                  : "a void the surface does not have"));
+        if (got.volume < 0) mark_void(m.defects.back(), target.measure_tolerance);
         continue;
       }
       if (match < 0 || std::abs(got.volume) > std::abs(mine.shells[std::size_t(match)].volume)) {
-        if (match >= 0)
+        if (match >= 0) {
           m.defects.push_back(defect_of(m.mesh, mine.shells[std::size_t(match)],
                                         outward ? "a component the surface does not have" : "a void the surface does not have"));
+          if (!outward) mark_void(m.defects.back(), target.measure_tolerance);
+        }
         match = std::int64_t(u);
       } else {
         m.defects.push_back(defect_of(m.mesh, got, outward ? "a component the surface does not have"
                                                            : "a void the surface does not have"));
+        if (!outward) mark_void(m.defects.back(), target.measure_tolerance);
       }
     }
     if (match < 0) {
@@ -107,6 +122,20 @@ void find_defects(const Target& target, UnionMeasure& m) {
       }
       if (cells.empty()) m.defects.push_back(defect_of(m.mesh, got, genus));
     }
+  }
+  // Voids too small for the mesh, which build_mesh filled (BuildStats::filled_void_boxes):
+  // the union has them all the same. A ball as wide as the box's diagonal holds one (its
+  // vertices are on the union's boundary, and arcs bulge out of their box by far less); at
+  // least a quarter of the measuring tolerance, since a ball as small as the void would make
+  // slivers of its own.
+  for (std::size_t k = 0; k + 6 <= m.filled_void_boxes.size(); k += 6) {
+    Defect d;
+    d.lo = {m.filled_void_boxes[k], m.filled_void_boxes[k + 1], m.filled_void_boxes[k + 2]};
+    d.hi = {m.filled_void_boxes[k + 3], m.filled_void_boxes[k + 4], m.filled_void_boxes[k + 5]};
+    d.what = "a void too small for the mesh around " + point_text(centre(d.lo, d.hi));
+    d.extra_void = true;
+    d.fill_radius = std::max(std::sqrt(distance2(d.lo.data(), d.hi.data())), target.measure_tolerance / 4);
+    m.defects.push_back(std::move(d));
   }
   // Shells no surface shell claimed (no vertex had a closest point: an empty surface tree).
   for (std::size_t u = 0; u < mine.shells.size(); ++u)
@@ -166,6 +195,7 @@ Status measure_union(Context& context, const Target& target, Balls& balls, Union
     m.left_out.push_back(st.message);
   }
   m.topology = stats.topology;
+  m.filled_void_boxes = std::move(stats.filled_void_boxes);
 
   // Surface to union: every check point to the union's mesh.
   const ClosestPoints on_union(m.mesh);

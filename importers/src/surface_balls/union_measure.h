@@ -45,6 +45,8 @@ struct Defect {
   std::array<double, 3> lo{}, hi{};  // its box
   std::vector<double> vertices;      // union mesh vertices on it (3 doubles each)
   bool local = false;                // a box around the defect alone, not a whole shell's
+  bool extra_void = false;           // a void of the union the surface does not have
+  double fill_radius = 0;            // extra_void: a ball this large at the box's centre holds it
 };
 
 struct UnionMeasure {
@@ -57,6 +59,7 @@ struct UnionMeasure {
   bool topology_matches = false;  // false without a target
   bool within = false;            // max distance + measure tolerance <= tolerance
   std::vector<Defect> defects;
+  std::vector<double> filled_void_boxes;  // build_mesh's (BuildStats), 6 doubles each
   std::vector<std::string> left_out;    // build_mesh's message for each ball taken out
   double distance() const noexcept { return surface_to_union > union_to_surface ? surface_to_union : union_to_surface; }
 };

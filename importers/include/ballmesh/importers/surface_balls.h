@@ -22,7 +22,18 @@
 //     spacing floor that halves when rounds stall, at the surface points nearest the union's
 //     vertices there too,
 //   - around a surface point that is too far from the union although it is a sample (both
-//     its poles lie outside, as at a sharp tip): on its triangle, towards each corner.
+//     its poles lie outside, as at a sharp tip or rim, or where the part is thinner than the
+//     spacing): on its triangle, towards each corner.
+// Such a point also gets a ball that is not a polar ball: the largest found inside the surface
+// on a ray from the point into the solid that comes within half the bound of it (the shrinking
+// ball of Ma et al. 2012 on a smooth part; in the wedge at a rim or corner). It is kept from
+// round to round, and each round joined to the nearest polar ball, when apart from all, by a
+// chain of inside balls along the segment between their centres (at an ear tip thinner than
+// the bound the ball is a piece of its own otherwise).
+// A void of the union the surface does not have (a pocket between polar balls, or one too
+// small for the mesh, which build_mesh fills and reports in BuildStats::filled_void_boxes)
+// gets a ball that holds it, when that ball reaches out of the surface by at most half the
+// bound; it is kept from round to round too.
 // With the mesh inside test, a ball that reaches out of the surface by more than half the
 // bound (at sharp convex edges, where polar balls cross the surface steeply) is shrunk
 // towards the sample whose pole it is until it reaches out that far, and towards each of the
@@ -118,6 +129,8 @@ struct SurfaceBallRound {
   std::size_t pruned = 0;   // balls within a sixteenth of the bound of a larger one, left out
   std::size_t clipped = 0;  // balls shrunk to reach out of the surface by at most half the bound
   std::size_t stray = 0;    // balls of small stray pieces left out (see above)
+  std::size_t touching = 0;    // balls touching the surface where no polar ball reaches, with their joins
+  std::size_t void_fills = 0;  // balls over voids the surface does not have
   std::size_t added = 0;  // samples added after it
   double seconds = 0;
 };
@@ -131,6 +144,8 @@ struct SurfaceBallReport {
   std::size_t clipped_balls = 0;       // of those, shrunk to the surface (sharp edges)
   std::size_t pruned_balls = 0;        // polar balls left out as near duplicates of larger ones
   std::size_t stray_balls = 0;         // polar balls of small stray pieces left out
+  std::size_t touching_balls = 0;      // of the last round: balls touching the surface (see above)
+  std::size_t void_balls = 0;          // of the last round: balls over voids (see above)
   std::size_t balls = 0;               // given out
   bool has_target = false;             // the surface's topology is known (or expected)
   bool target_from_mesh = false;       // known from a closed mesh (else from expect_genus)
