@@ -113,6 +113,7 @@ int load(const std::string& input, const ConvertSettings& s, Balls& balls, impor
       return kExitInput;
     }
     const importers::SurfaceBallReport& sb = surface.balls;
+    report.balls = balls.size();
     // Required after adaptive sampling or --expect-genus; one round asked for (--fixed-samples,
     // another inside test) is reported and kept.
     const bool required = sb.adaptive || s.surface.expect_genus >= 0;
@@ -123,7 +124,6 @@ int load(const std::string& input, const ConvertSettings& s, Balls& balls, impor
       for (const std::string& note : sb.notes) err << "  (" << note << ")\n";
       if (required) return kExitBuild;
     }
-    report.balls = balls.size();
     if (!in.triangles.empty()) {
       surface.mesh.positions = std::move(in.positions);
       surface.mesh.triangles = std::move(in.triangles);
@@ -511,7 +511,11 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
   ConvertSettings one = s;
   one.progress = s.progress && !s.quiet && ::isatty(2);
   const Result r = convert_one(s.input, s.output, one, err);
-  if (r.code && r.code != kExitInvalid) return r.code;
+  // Balls from a surface that missed the topology or the bound fail the build, and what
+  // differs and where is what a script needs: --json and --report give it (exit_code 3, no
+  // output file); the text stays on stderr.
+  const bool failed_surface = r.code == kExitBuild && r.surface.points;
+  if (r.code && r.code != kExitInvalid && !failed_surface) return r.code;
   if (!s.report.empty()) {
     if (Status st = exporters::write_file(s.report, result_json(s.input, s.output, r) + "\n"); !st.ok()) {
       err << "ballmesh: error: " << st.message << "\n";
@@ -519,7 +523,7 @@ int convert(const ConvertSettings& s, std::ostream& out, std::ostream& err) {
     }
   }
   if (s.json) out << result_json(s.input, s.output, r) << "\n";
-  else if (!s.quiet) print_human(r, s.output, s, out);
+  else if (!s.quiet && !failed_surface) print_human(r, s.output, s, out);
   return r.code;
 }
 

@@ -131,6 +131,9 @@ add_test(NAME "cli convert --from-surface writes the same bytes twice"
 ballmesh_cli_test("cli convert --from-surface fails saying what differs when adaptive sampling runs out" 0
   "does not keep the surface:.*distance: a (surface|union) point [0-9.e-]+ from the (union|surface) at \\(.*exit-3-no-output"
   "rm -f ${out}/short.glb; ${bm} convert ${spot} ${out}/short.glb --from-surface --max-samples 1100 --surface-tolerance 1e-3 2>&1; test $? -eq 3 && test ! -e ${out}/short.glb && echo exit-3-no-output")
+ballmesh_cli_test("cli convert --from-surface --json says what differs when adaptive sampling runs out" 0
+  "\"exit_code\": 3.*\"converged\": false, \"differences\": \\[.*\"distance: a (surface|union) point .*exit-3-no-output"
+  "rm -f ${out}/short-j.glb; ${bm} convert ${spot} ${out}/short-j.glb --from-surface --max-samples 1100 --surface-tolerance 1e-3 --json 2>/dev/null; test $? -eq 3 && test ! -e ${out}/short-j.glb && echo exit-3-no-output")
 ballmesh_cli_test("cli convert --from-surface --max-balls writes sphere colliders that read back" 0
   "\"balls\": 400, \"cover_balls\": [0-9]+, \"bridging_balls\": [0-9]+, \"added_back_balls\": [0-9]+, \"surface_topology\": \\{\"components\": 1, \"tunnels\": 0, \"voids\": 0\\}.*\"converged\": true.*file: .*colliders.glb \\(gltf\\).*balls: +400 "
   "rm -f ${out}/colliders.glb; ${bm} convert ${spot} ${out}/few.glb --from-surface --max-balls 400 --balls-out ${out}/colliders.glb --json && ${bm} info ${out}/colliders.glb && ${gltf_validator} ${out}/colliders.glb")
