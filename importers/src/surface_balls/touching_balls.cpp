@@ -39,24 +39,31 @@ TouchingBalls::TouchingBalls(const Mesh& mesh, const ClosestPoints& closest, con
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) triangles_[fill[mesh.triangles[k]]++] = std::uint32_t(k / 3);
 }
 
+std::uint32_t TouchingBalls::vertex_at(const std::array<double, 3>& p, std::uint32_t t) const {
+  const std::uint32_t* corner = &mesh_.triangles[3 * std::size_t(t)];
+  for (int k = 0; k < 3; ++k) {
+    const double* v = &mesh_.positions[3 * std::size_t(corner[k])];
+    const double d[3] = {p[0] - v[0], p[1] - v[1], p[2] - v[2]};
+    if (std::sqrt(dot(d, d)) <= kAt * diagonal_) return corner[k];
+  }
+  return kNoVertex;
+}
+
 std::array<double, 3> TouchingBalls::normal_at(const std::array<double, 3>& p, std::uint32_t t) const {
   const std::uint32_t* corner = &mesh_.triangles[3 * std::size_t(t)];
-  const double eta = 1e-7 * diagonal_;  // "at" an edge or vertex
   std::array<double, 3> sum{};
   auto add = [&](std::uint32_t f) {
     const std::array<double, 3> n = unit(polar::face_normal(mesh_.positions, &mesh_.triangles[3 * std::size_t(f)]));
     for (int a = 0; a < 3; ++a) sum[std::size_t(a)] += n[std::size_t(a)];
   };
-  for (int k = 0; k < 3; ++k) {
-    const double* v = &mesh_.positions[3 * std::size_t(corner[k])];
-    const double d[3] = {p[0] - v[0], p[1] - v[1], p[2] - v[2]};
-    if (std::sqrt(dot(d, d)) > eta) continue;
-    for (std::uint32_t i = offsets_[corner[k]]; i < offsets_[corner[k] + 1]; ++i) add(triangles_[i]);
+  if (const std::uint32_t v = vertex_at(p, t); v != kNoVertex) {
+    for (std::uint32_t i = offsets_[v]; i < offsets_[v + 1]; ++i) add(triangles_[i]);
     return unit(sum);
   }
   for (int k = 0; k < 3; ++k) {
     const std::uint32_t a = corner[k], b = corner[(k + 1) % 3];
-    if (segment_distance(p.data(), &mesh_.positions[3 * std::size_t(a)], &mesh_.positions[3 * std::size_t(b)]) > eta) continue;
+    if (segment_distance(p.data(), &mesh_.positions[3 * std::size_t(a)], &mesh_.positions[3 * std::size_t(b)]) > kAt * diagonal_)
+      continue;
     for (std::uint32_t i = offsets_[a]; i < offsets_[a + 1]; ++i) {
       const std::uint32_t* c = &mesh_.triangles[3 * std::size_t(triangles_[i])];
       if (c[0] == b || c[1] == b || c[2] == b) add(triangles_[i]);
@@ -73,24 +80,22 @@ bool TouchingBalls::near(const std::array<double, 3>& p, std::uint32_t t, double
   if (dot(n.data(), n.data()) > 0) rays.insert(rays.end(), {{-n[0], -n[1], -n[2]}, n});
   // At a vertex, also towards the mean of its neighbours: at a thin spike the normals nearly
   // cancel, and their mean points across the spike, not along it.
-  const std::uint32_t* corner = &mesh_.triangles[3 * std::size_t(t)];
-  for (int k = 0; k < 3; ++k) {
-    const double* v = &mesh_.positions[3 * std::size_t(corner[k])];
-    const double d[3] = {p[0] - v[0], p[1] - v[1], p[2] - v[2]};
-    if (std::sqrt(dot(d, d)) > 1e-7 * diagonal_) continue;
+  if (const std::uint32_t v = vertex_at(p, t); v != kNoVertex) {
     std::array<double, 3> mean{};
     std::size_t count = 0;
-    for (std::uint32_t i = offsets_[corner[k]]; i < offsets_[corner[k] + 1]; ++i)
+    for (std::uint32_t i = offsets_[v]; i < offsets_[v + 1]; ++i)
       for (int j = 0; j < 3; ++j) {
         const std::uint32_t w = mesh_.triangles[3 * std::size_t(triangles_[i]) + std::size_t(j)];
-        if (w == corner[k]) continue;
+        if (w == v) continue;
         for (int a = 0; a < 3; ++a) mean[std::size_t(a)] += mesh_.positions[3 * std::size_t(w) + std::size_t(a)];
         ++count;
       }
-    if (count == 0) break;
-    const std::array<double, 3> towards = unit({mean[0] / double(count) - v[0], mean[1] / double(count) - v[1], mean[2] / double(count) - v[2]});
-    if (dot(towards.data(), towards.data()) > 0) rays.push_back(towards);
-    break;
+    const double* at = &mesh_.positions[3 * std::size_t(v)];
+    const double k = double(count);
+    if (count) {
+      const std::array<double, 3> towards = unit({mean[0] / k - at[0], mean[1] / k - at[1], mean[2] / k - at[2]});
+      if (dot(towards.data(), towards.data()) > 0) rays.push_back(towards);
+    }
   }
   bool found = false;
   std::vector<double> c(3);

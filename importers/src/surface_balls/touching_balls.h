@@ -46,6 +46,10 @@ class TouchingBalls {
   bool join(const std::array<double, 4>& from, const double* to, std::vector<double>& out) const;
 
  private:
+  static constexpr double kAt = 1e-7;  // of the diagonal: p is "at" a vertex or edge this near
+  static constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+  // The vertex of triangle t that p is at, or kNoVertex.
+  std::uint32_t vertex_at(const std::array<double, 3>& p, std::uint32_t t) const;
   std::array<double, 3> normal_at(const std::array<double, 3>& p, std::uint32_t t) const;
 
   const Mesh& mesh_;
