@@ -147,7 +147,9 @@ TEST_CASE("the first round of a torus knot is wrong, which is why rounds are add
 }
 
 TEST_CASE("adaptive polar balls of shared meshes have their genus and stay within the bound", "[surface][adaptive][shared]") {
-  for (const auto& [file, genus] : {std::pair<const char*, std::uint32_t>{"meshes/spot.obj", 0}, {"meshes/rocker-arm.obj", 1}}) {
+  // The closed ones (stanford-bunny.obj has holes); fandisk has sharp CAD edges.
+  for (const auto& [file, genus] : {std::pair<const char*, std::uint32_t>{"meshes/spot.obj", 0}, {"meshes/rocker-arm.obj", 1},
+                                    {"meshes/fandisk.obj", 0}}) {
     INFO(file);
     importers::SurfaceInput s;
     REQUIRE(importers::import_surface_file(std::string(BALLMESH_SHARED_DATA) + "/" + file, s).ok());
