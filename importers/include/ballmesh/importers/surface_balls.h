@@ -24,7 +24,8 @@
 //   - around a surface point that is too far from the union although it is a sample (both
 //     its poles lie outside, as at a sharp tip or rim, or where the part is thinner than the
 //     spacing): on its triangle, towards each corner.
-// Such a point also gets a ball that is not a polar ball: the largest found inside the surface
+// With the mesh inside test, such a point also gets a ball that is not a polar ball: the
+// largest found inside the surface
 // on a ray from the point into the solid that comes within half the bound of it (the shrinking
 // ball of Ma et al. 2012 on a smooth part; in the wedge at a rim or corner). It is kept from
 // round to round, and each round joined to the nearest polar ball, when apart from all, by a
@@ -45,7 +46,8 @@
 // the bound's size that comes within the bound of another piece is left out: tips thinner
 // than the bound (a low-poly ear) leave single polar balls apart, which more samples do not
 // join, and the surface there stays within about the bound of the rest (the round's
-// measurement checks).
+// measurement checks). This is done before the touching balls join the polar balls, so that
+// none joins a stray piece, and again after, for those that could not join.
 // It stops when the union's Betti numbers equal the surface's (components: outward shells,
 // voids: inward shells, tunnels: total genus) and the measured distance plus the measuring
 // mesh's tolerance is within the bound, or at `max_samples`, after 40 rounds or after nine in
