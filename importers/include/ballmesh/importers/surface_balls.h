@@ -25,12 +25,11 @@
 //     its poles lie outside, as at a sharp tip or rim, or where the part is thinner than the
 //     spacing): on its triangle, towards each corner.
 // With the mesh inside test, such a point also gets a ball that is not a polar ball: the
-// largest found inside the surface
-// on a ray from the point into the solid that comes within half the bound of it (the shrinking
-// ball of Ma et al. 2012 on a smooth part; in the wedge at a rim or corner). It is kept from
-// round to round, and each round joined to the nearest polar ball, when apart from all, by a
-// chain of inside balls along the segment between their centres (at an ear tip thinner than
-// the bound the ball is a piece of its own otherwise).
+// largest found inside the surface on a ray from the point into the solid that comes within
+// half the bound of it (the shrinking ball of Ma et al. 2012 on a smooth part; in the wedge at
+// a rim or corner). It is kept from round to round, and each round joined to the nearest polar
+// ball, when apart from all, by a chain of inside balls along the segment between their
+// centres (at an ear tip thinner than the bound the ball is a piece of its own otherwise).
 // A void of the union the surface does not have (a pocket between polar balls, or one too
 // small for the mesh, which build_mesh fills and reports in BuildStats::filled_void_boxes)
 // gets a ball that holds it, when that ball reaches out of the surface by at most half the
