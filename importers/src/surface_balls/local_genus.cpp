@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <unordered_map>
+
+#include "detail/union_find.h"
 
 namespace ballmesh::importers::surface {
 namespace {
@@ -13,11 +14,6 @@ namespace {
 using CellKey = std::array<std::int64_t, 3>;
 
 std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
-
-std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
 
 // One shell's triangles with the triangle across each directed edge.
 struct ShellEdges {
@@ -58,18 +54,14 @@ std::map<CellKey, CellPatch> cell_patches(const ShellEdges& shell, double cell, 
       for (int k = 0; k < 3; ++k) c += mesh.positions[3 * std::size_t(shell.corner(l, k)) + std::size_t(a)];
       key[l][std::size_t(a)] = std::int64_t(std::floor((c / 3 - origin[std::size_t(a)]) / cell));
     }
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
+  detail::UnionFind pieces_of(n);
   std::vector<std::array<std::int64_t, 3>> across(n);
   for (std::uint32_t l = 0; l < n; ++l)
     for (int k = 0; k < 3; ++k) {
       std::int64_t t = shell.across(l, k);
       if (t >= 0 && key[std::size_t(t)] != key[l]) t = -1;  // the twin is in another cube: a boundary edge here
       across[l][std::size_t(k)] = t;
-      if (t >= 0) {
-        const std::uint32_t a = find(parent, l), b = find(parent, std::uint32_t(t));
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
+      if (t >= 0) pieces_of.unite(l, std::uint32_t(t));
     }
   // Per piece: faces, boundary half-edges, and per vertex its boundary half-edges going out.
   struct Piece {
@@ -77,28 +69,29 @@ std::map<CellKey, CellPatch> cell_patches(const ShellEdges& shell, double cell, 
     std::map<std::uint32_t, std::int64_t> out;  // vertex -> boundary half-edges starting there
   };
   std::map<std::uint32_t, Piece> pieces;
-  std::map<std::uint64_t, bool> seen;  // boundary half-edge (local triangle, k) -> walked
+  // Per half-edge (4 * local triangle + k): not on the boundary, on it and not walked, walked.
+  enum : std::uint8_t { kInside, kBoundary, kWalked };
+  std::vector<std::uint8_t> half_edge(4 * std::size_t(n), kInside);
   for (std::uint32_t l = 0; l < n; ++l) {
-    Piece& p = pieces[find(parent, l)];
+    Piece& p = pieces[pieces_of.find(l)];
     ++p.faces;
     for (int k = 0; k < 3; ++k) {
       p.out[shell.corner(l, k)];  // every vertex of the piece is listed
       if (across[l][std::size_t(k)] >= 0) continue;
       ++p.boundary;
       ++p.out[shell.corner(l, k)];
-      seen[(std::uint64_t(l) << 2) | std::uint64_t(k)] = false;
+      half_edge[4 * std::size_t(l) + std::size_t(k)] = kBoundary;
     }
   }
   // Boundary loops: from a boundary half-edge u -> v, turn around v inside the piece to the
   // next boundary half-edge leaving v.
-  for (auto& [id, walked] : seen) {
-    if (walked) continue;
-    const std::uint32_t root = find(parent, std::uint32_t(id >> 2));
-    ++pieces[root].loops;
+  for (std::size_t id = 0; id < half_edge.size(); ++id) {
+    if (half_edge[id] != kBoundary) continue;
+    ++pieces[pieces_of.find(std::uint32_t(id >> 2))].loops;
     std::uint32_t t = std::uint32_t(id >> 2);
     int k = int(id & 3);
     for (std::size_t steps = 0; steps <= 3 * std::size_t(n); ++steps) {
-      seen[(std::uint64_t(t) << 2) | std::uint64_t(k)] = true;
+      half_edge[4 * std::size_t(t) + std::size_t(k)] = kWalked;
       const std::uint32_t v = shell.corner(t, k + 1);
       int j = (k + 1) % 3;  // the edge of t leaving v
       std::size_t turns = 0;
@@ -110,8 +103,7 @@ std::map<CellKey, CellPatch> cell_patches(const ShellEdges& shell, double cell, 
       }
       if (j == 3) break;
       k = j;
-      const auto it = seen.find((std::uint64_t(t) << 2) | std::uint64_t(k));
-      if (it == seen.end() || it->second) break;
+      if (half_edge[4 * std::size_t(t) + std::size_t(k)] != kBoundary) break;
     }
   }
   std::map<CellKey, CellPatch> out;
