@@ -33,6 +33,9 @@ struct Request {
 
 using Owners = std::vector<std::vector<std::uint32_t>>;
 
+// How far a ball may reach out of the surface: half of what the measured distance may reach.
+double allowed_reach(const Target& target) { return 0.5 * (target.tolerance - target.measure_tolerance); }
+
 // The polar balls of `samples`, and per sample the local feature size its poles estimate
 // (its distance to the nearer finite pole; infinity without one).
 // `owner`: per ball, the samples whose inner pole it is, lowest first (a Voronoi vertex is the
@@ -87,7 +90,7 @@ Status polar_round(const SamplingInput& input, const polar::Samples& samples, Ba
 std::size_t clip_to_surface(const ContextHooks& hooks, const SamplingInput& input, const Target& target,
                             const polar::Samples& samples, Owners& owner, Balls& balls) {
   if (input.test != InsideTest::Mesh || !target.closest) return 0;
-  const double reach = 0.5 * (target.tolerance - target.measure_tolerance);
+  const double reach = allowed_reach(target);
   std::vector<double> centres;
   centres.reserve(3 * balls.size());
   for (std::size_t b = 0; b < balls.size(); ++b) centres.insert(centres.end(), &balls.xyzr[4 * b], &balls.xyzr[4 * b] + 3);
@@ -226,7 +229,7 @@ std::size_t join_touching(const TouchingBalls& toucher, const std::vector<double
 // either. Appends the balls to `filling`; returns how many.
 std::size_t fill_voids(const Target& target, const polar::MeshSide& side, const UnionMeasure& m,
                        std::vector<double>& filling) {
-  const double reach = 0.5 * (target.tolerance - target.measure_tolerance);
+  const double reach = allowed_reach(target);
   std::size_t filled = 0;
   for (const Defect& d : m.defects) {
     if (!d.extra_void) continue;
