@@ -20,6 +20,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)  # glTF JSON and GLB container
 find_package(draco REQUIRED)     # KHR_draco_mesh_compression
+find_package(meshoptimizer REQUIRED)  # render order and EXT_meshopt_compression
 find_package(embree 3 REQUIRED)  # ray queries of the validator
 find_package(TBB REQUIRED)       # ballmesh::tbb_parallel_for (both cores for patches and validation)
 

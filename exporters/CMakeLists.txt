@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(ballmesh_exporters
   src/atomic_file.cpp src/ply.cpp src/obj.cpp src/vertex_streams.cpp src/stored_mesh_check.cpp src/gltf.cpp src/rig_nodes.cpp src/png.cpp src/xyzr.cpp
-  src/ball_colliders.cpp)
+  src/ball_colliders.cpp src/render_order.cpp src/meshopt_views.cpp)
 add_library(ballmesh::exporters ALIAS ballmesh_exporters)
 target_include_directories(ballmesh_exporters PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(ballmesh_exporters PUBLIC ballmesh::runtime ballmesh::importers PRIVATE TinyGLTF::TinyGLTF draco::draco stb glm::glm)
+target_link_libraries(ballmesh_exporters PUBLIC ballmesh::runtime ballmesh::importers PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer stb glm::glm)
 ballmesh_set_warnings(ballmesh_exporters)

@@ -18,6 +18,7 @@ packages=(
   libtinygltf-dev   # glTF JSON and GLB container
   nlohmann-json3-dev  # tinygltf's JSON library
   libdraco-dev      # KHR_draco_mesh_compression payloads
+  libmeshoptimizer-dev  # vertex-cache and vertex-fetch order, EXT_meshopt_compression
   libembree-dev     # ray queries of the validator and the preview renderer
   libstb-dev        # PNG writing (stb_image_write) and the renderer's labels (stb_easy_font)
   clang-14          # the importers' sanitizer and libFuzzer builds

@@ -57,7 +57,7 @@ find_program(BALLMESH_NODE_EXECUTABLE node REQUIRED)
 add_subdirectory(cli)
 add_executable(test_gltf main.cpp gltf/test_gltf.cpp gltf/tinygltf_with_draco.cpp)
 target_link_libraries(test_gltf PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
-  TinyGLTF::TinyGLTF draco::draco Catch2::Catch2)
+  TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer Catch2::Catch2)
 target_compile_definitions(test_gltf PRIVATE
   BALLMESH_NODE="${BALLMESH_NODE_EXECUTABLE}"
   BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"

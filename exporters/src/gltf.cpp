@@ -7,6 +7,7 @@
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
+#include <meshoptimizer.h>
 #include <tiny_gltf.h>
 
 #include <sys/stat.h>
@@ -20,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <new>
+#include <set>
 #include <sstream>
 
 #include <ballmesh/mesh_topology.h>
@@ -29,6 +31,8 @@
 
 #include "atomic_file.h"
 #include "gltf_buffers.h"
+#include "meshopt_views.h"
+#include "render_order.h"
 #include "rig_nodes.h"
 #include "stored_mesh_check.h"
 #include "vertex_streams.h"
@@ -62,6 +66,8 @@ std::vector<unsigned char> strided(const std::vector<T>& values) {
 
 struct Ids {
   int position = -1, normal = -1, ball = -1, indices = -1, joints = -1, weights = -1;
+  double scale = 1;                // the node's uniform scale of the stored positions
+  std::set<int> octahedral_views;  // views written by meshopt_encodeFilterOct
 };
 
 // JOINTS_0 and WEIGHTS_0 per stored vertex (a split vertex keeps its mesh vertex's weights).
@@ -134,7 +140,8 @@ bool balls_fit_short(const detail::VertexStreams& vs) {
 }
 
 Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs, const SkinStreams& skin,
-                 const MeshTopologyReport& topology, const GltfOptions& o, Ids& ids, double& bound) {
+                 const MeshTopologyReport& topology, const GltfOptions& o, double max_error, Ids& ids,
+                 double& bound) {
   std::vector<double> lo, hi;
   const std::size_t n = vs.vertex_count();
   if (o.encoding == Encoding::Float) {
@@ -148,40 +155,71 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
     for (int k = 0; k < 3; ++k) bound = std::max(bound, std::max(std::fabs(lo[k]), std::fabs(hi[k])));
     bound *= 5.97e-8 * std::sqrt(3.0);  // half a float32 ulp (2^-24 relative) per axis
   } else {
-    // Normalized int16 in [-1, 1] times the node's uniform scale s.
+    // int16 times the node's uniform scale: KHR_mesh_quantization's normalized [-1, 1] of the
+    // half extent, or, for meshopt, integers on a grid whose step the error bound chooses
+    // (fewer distinct values compress better; the step is never finer than int16 can span).
     const double s = vs.half_extent > 0 ? vs.half_extent : 1.0;
+    const double finest = s / 32767.0;
+    const bool grid = o.encoding == Encoding::Meshopt;
+    // The grid step whose rounding (half a step per axis) and float32 input stay within the
+    // bound below.
+    double quantum = grid ? std::max(finest, 2.0 * (max_error / std::sqrt(3.0) - 6e-8 * s)) : finest;
     std::vector<std::int16_t> q(vs.positions.size());
-    std::vector<double> qlo(3, 32767), qhi(3, -32767);
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const double c = std::round(double(vs.positions[i]) / s * 32767.0);
-      q[i] = std::int16_t(std::clamp(c, -32767.0, 32767.0));
-      qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
-      qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+    std::vector<double> qlo, qhi;
+    for (;;) {
+      qlo.assign(3, 32767);
+      qhi.assign(3, -32767);
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const double c = std::round(double(vs.positions[i]) / quantum);
+        q[i] = std::int16_t(std::clamp(c, -32767.0, 32767.0));
+        qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
+        qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+      }
+      // Vertices closer than the quantum become one point. On a grid coarser than int16's
+      // finest, the step is halved until the mesh survives (as Draco's bits are raised); at
+      // the finest, the triangles that collapse makes flat are dropped when the rest is still
+      // the mesh (closed, manifold, its shells and genus); else the file would not be this mesh.
+      const std::vector<double> stored(q.begin(), q.end());
+      const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
+      if (check.ok()) break;
+      if (quantum > finest) {
+        quantum = std::max(finest, 0.5 * quantum);
+        continue;
+      }
+      if (!detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus))
+        return {StatusCode::Unsupported,
+                std::string(grid ? "EXT_meshopt_compression's" : "KHR_mesh_quantization's") +
+                    " 16-bit positions (a step of " + std::to_string(finest) +
+                    ") are too coarse for this mesh: " + check.describe() +
+                    "; write it with Draco (its bits are raised until the mesh survives) or as float"};
+      break;
     }
-    // Vertices closer than the quantum become one point. int16 has no more bits to give:
-    // the triangles that collapses make flat are dropped when the rest is still the mesh
-    // (closed, manifold, its shells and genus); else the file would not be this mesh.
-    const std::vector<double> stored(q.begin(), q.end());
-    const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
-    if (!check.ok() && !detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus))
-      return {StatusCode::Unsupported,
-              "KHR_mesh_quantization's 16-bit positions (a step of " + std::to_string(s / 32767.0) +
-                  ") are too coarse for this mesh: " + check.describe() +
-                  "; write it with Draco (its bits are raised until the mesh survives) or as float"};
+    ids.scale = grid ? quantum : s;
     const auto packed = strided<std::int16_t, 3, 8>(q);
     ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
-                                TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, true, qlo, qhi);
+                                TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, !grid, qlo, qhi);
     if (!vs.normals.empty()) {
-      std::vector<std::int8_t> nq(vs.normals.size());
-      for (std::size_t i = 0; i < nq.size(); ++i)
-        nq[i] = std::int8_t(std::clamp(std::round(double(vs.normals[i]) * 127.0), -127.0, 127.0));
-      const auto npacked = strided<std::int8_t, 3, 4>(nq);
-      ids.normal = add_accessor(model, buf.add_view(npacked.data(), npacked.size(), 4, kArrayBuffer),
-                                TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_TYPE_VEC3, n, true);
+      std::vector<std::int8_t> nq(4 * n);
+      if (grid) {
+        // meshoptimizer's octahedral filter: 8-bit X/Y of the octahedral map, decoded to
+        // normalized int8 normals by the OCTAHEDRAL filter.
+        std::vector<float> n4(4 * n, 0.0f);
+        for (std::size_t i = 0; i < n; ++i)
+          for (int k = 0; k < 3; ++k) n4[4 * i + std::size_t(k)] = vs.normals[3 * i + std::size_t(k)];
+        meshopt_encodeFilterOct(nq.data(), n, 4, 8, n4.data());
+      } else {
+        for (std::size_t i = 0; i < n; ++i)
+          for (int k = 0; k < 3; ++k)
+            nq[4 * i + std::size_t(k)] =
+                std::int8_t(std::clamp(std::round(double(vs.normals[3 * i + std::size_t(k)]) * 127.0), -127.0, 127.0));
+      }
+      const int view = buf.add_view(nq.data(), nq.size(), 4, kArrayBuffer);
+      if (grid) ids.octahedral_views.insert(view);
+      ids.normal = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_TYPE_VEC3, n, true);
     }
-    // Rounding moves each coordinate by at most half a step of s / 32767; float32 adds a
-    // little on the way in.
-    bound = std::sqrt(3.0) * (0.5 * s / 32767.0 + 6e-8 * s);
+    // Rounding moves each coordinate by at most half a step; float32 adds a little on the
+    // way in.
+    bound = std::sqrt(3.0) * (0.5 * quantum + 6e-8 * s);
   }
   if (o.ball_attribute) {
     if (balls_fit_short(vs)) {
@@ -195,7 +233,7 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n, false);
     }
   }
-  if (!skin.empty()) add_skin_plain(model, buf, skin, o.encoding == Encoding::Quantized, ids);
+  if (!skin.empty()) add_skin_plain(model, buf, skin, o.encoding != Encoding::Float, ids);
   if (n <= 65535) {
     std::vector<std::uint16_t> idx(vs.indices.begin(), vs.indices.end());
     ids.indices = add_accessor(model, buf.add_view(idx.data(), idx.size() * 2, 0, kElementArrayBuffer),
@@ -216,8 +254,8 @@ int bits_for(double range, double error) {
 }
 
 Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs, const SkinStreams& skin,
-                 const GltfOptions& o, double max_error, tinygltf::Primitive& prim, Ids& ids,
-                 double& bound, std::size_t& points) {
+                 const GltfOptions& o, double max_error, std::size_t vertex_bytes, tinygltf::Primitive& prim,
+                 Ids& ids, double& bound, std::size_t& points, RenderOrderReport& order) {
   const std::size_t nt = vs.indices.size() / 3;
   draco::TriangleSoupMeshBuilder builder;
   builder.Start(int(nt));
@@ -306,6 +344,12 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
   }
   bound = std::sqrt(3.0) * 0.5 * range / (std::pow(2.0, bits) - 1.0);
   points = decoded->num_points();
+  {
+    std::vector<std::uint32_t> faces(3 * std::size_t(decoded->num_faces()));
+    for (draco::FaceIndex f(0); f < decoded->num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) faces[3 * f.value() + k] = decoded->face(f)[k].value();
+    order.after = detail::render_order_stats(faces, points, vertex_bytes);
+  }
   const draco::PointAttribute* dpos = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
   std::vector<double> lo(3, HUGE_VAL), hi(3, -HUGE_VAL);
   for (draco::PointIndex p(0); p < decoded->num_points(); ++p) {
@@ -391,6 +435,16 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
         if (j >= skinning->rig->joints.size())
           return {StatusCode::InvalidArgument, "a skin weight names joint " + std::to_string(j) + " of a rig with " +
                                                    std::to_string(skinning->rig->joints.size())};
+    // One stored vertex's bytes, for the fetch figure: positions and normals as stored.
+    const bool small = o.encoding != Encoding::Float;
+    const std::size_t vertex_bytes = (small ? 8 : 12) + (vs.normals.empty() ? 0 : small ? 4 : 12);
+    RenderOrderReport order;
+    if (o.optimize_order && o.encoding != Encoding::Draco) {
+      detail::optimize_render_order(vs, vertex_bytes, order);
+    } else {
+      order.before = order.after = detail::render_order_stats(vs.indices, vs.vertex_count(), vertex_bytes);
+    }
+    // After the order: the skin streams follow the stored vertices.
     const SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
 
     tinygltf::Model model;
@@ -402,18 +456,23 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     std::size_t stored_vertices = vs.vertex_count();
     const std::size_t mesh_triangles = vs.indices.size() / 3;
     if (o.encoding == Encoding::Draco) {
-      if (Status st = add_draco(model, buf, vs, skin, o, max_error, prim, ids, bound, stored_vertices); !st.ok())
+      if (Status st = add_draco(model, buf, vs, skin, o, max_error, vertex_bytes, prim, ids, bound, stored_vertices,
+                                order);
+          !st.ok())
         return st;
       model.extensionsUsed.push_back("KHR_draco_mesh_compression");
       model.extensionsRequired.push_back("KHR_draco_mesh_compression");
     } else {
       // The mesh's shells and genus, which a quantized file must keep.
-      const MeshTopologyReport topology =
-          o.encoding == Encoding::Quantized ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
-      if (Status st = add_plain(model, buf, vs, skin, topology, o, ids, bound); !st.ok()) return st;
-      if (o.encoding == Encoding::Quantized) {
+      const MeshTopologyReport topology = small ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
+      if (Status st = add_plain(model, buf, vs, skin, topology, o, max_error, ids, bound); !st.ok()) return st;
+      if (small) {
         model.extensionsUsed.push_back("KHR_mesh_quantization");
         model.extensionsRequired.push_back("KHR_mesh_quantization");
+      }
+      if (o.encoding == Encoding::Meshopt) {
+        model.extensionsUsed.push_back("EXT_meshopt_compression");
+        model.extensionsRequired.push_back("EXT_meshopt_compression");
       }
     }
     prim.attributes["POSITION"] = ids.position;
@@ -431,7 +490,8 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     model.meshes.push_back(gmesh);
     // Stored positions are (world - origin) / scale: float relative to the box centre,
     // normalized int16 of the half extent.
-    const double scale = o.encoding == Encoding::Quantized ? (vs.half_extent > 0 ? vs.half_extent : 1.0) : 1.0;
+    const bool scaled = o.encoding == Encoding::Quantized || o.encoding == Encoding::Meshopt;
+    const double scale = scaled ? ids.scale : 1.0;
     if (skinning) {
       // A skinned mesh's node transform is ignored: the skin's inverse bind matrices place it.
       detail::add_rig(model, buf, *skinning->rig, vs.origin, scale, skinning->keep_colliders);
@@ -440,7 +500,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       node.name = "ballmesh";
       node.mesh = 0;
       node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
-      if (o.encoding == Encoding::Quantized) node.scale = {scale, scale, scale};
+      if (scaled) node.scale = {scale, scale, scale};
       model.nodes.push_back(node);
       tinygltf::Scene scene;
       scene.name = "ballmesh";
@@ -451,12 +511,16 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
 
     tinygltf::Buffer buffer;
     buffer.data = buf.take();
+    std::size_t fallback_bytes = 0;
+    if (o.encoding == Encoding::Meshopt)
+      if (Status st = detail::pack_meshopt_views(model, buffer.data, ids.octahedral_views, fallback_bytes); !st.ok())
+        return st;
     model.buffers.push_back(std::move(buffer));
 
     model.asset.version = "2.0";
     model.asset.generator = std::string("ballmesh ") + version_string();
     tinygltf::Value::Object extras;
-    const char* encodings[] = {"float", "quantized", "draco"};
+    const char* encodings[] = {"float", "quantized", "draco", "meshopt"};
     const char* normals[] = {"exact", "smooth", "none"};
     extras["encoding"] = tinygltf::Value(std::string(encodings[int(o.encoding)]));
     extras["normals"] = tinygltf::Value(std::string(normals[int(o.normals)]));
@@ -473,7 +537,8 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       std::ostringstream glb;
       if (!writer.WriteGltfSceneToStream(&model, glb, false, true))
         return {StatusCode::Internal, path + ": tinygltf could not serialise the model"};
-      const std::string bytes = glb.str();
+      const std::string bytes =
+          o.encoding == Encoding::Meshopt ? detail::finish_meshopt_glb(glb.str(), fallback_bytes) : glb.str();
       if (Status st = detail::write_file_atomically(path, bytes); !st.ok()) return st;
       total = bytes.size();
     } else {
@@ -506,6 +571,14 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
         std::ostringstream text;
         text << in.rdbuf();
         whole = nlohmann::json::accept(text.str());
+        if (whole && o.encoding == Encoding::Meshopt) {
+          // The extension objects tinygltf cannot write, put in by hand and checked again.
+          nlohmann::json doc = nlohmann::json::parse(text.str());
+          detail::finish_meshopt_json(doc, fallback_bytes);
+          const std::string finished = doc.dump(2);
+          whole = detail::write_file_atomically(tmp_gltf, finished).ok() && ::stat(tmp_gltf.c_str(), &st) == 0 &&
+                  std::size_t(st.st_size) == finished.size();
+        }
       }
       if (!whole) {
         clean();
@@ -526,6 +599,8 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       report->collapsed_triangles = mesh_triangles - vs.indices.size() / 3;
       report->bytes = total;
       report->position_error_bound = bound;
+      report->order = order;
+      report->uncompressed_bytes = fallback_bytes;
     }
     return Status::success();
   } catch (const std::bad_alloc&) {

@@ -16,6 +16,7 @@ set(BALLMESH_FUZZ_SECONDS 5 CACHE STRING "how long each fuzzer runs in ctest")
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(glm REQUIRED)
 find_package(Catch2 2 REQUIRED)
@@ -33,7 +34,8 @@ list(FILTER importer_sources EXCLUDE REGEX "/polar/|/surface_balls/")
 add_library(importers_checked STATIC ${importer_sources} ${root}/runtime/src/skinning/linear_blend.cpp)
 target_include_directories(importers_checked PUBLIC ${root}/importers/include ${root}/runtime/include
   PRIVATE ${root}/importers/src)
-target_link_libraries(importers_checked PRIVATE TinyGLTF::TinyGLTF glm::glm draco::draco nlohmann_json::nlohmann_json)
+target_link_libraries(importers_checked PRIVATE TinyGLTF::TinyGLTF glm::glm draco::draco meshoptimizer::meshoptimizer
+  nlohmann_json::nlohmann_json)
 target_compile_options(importers_checked PRIVATE ${sanitize} -fsanitize=fuzzer-no-link)
 
 add_executable(test_importers_sanitized ${root}/tests/main.cpp ${root}/tests/importers/test_importers.cpp
@@ -58,14 +60,15 @@ foreach(format Xyzr Csv Pqr Pdb SphereTree SofaSph MedialAxis Gltf Json Auto)
 endforeach()
 
 # The mesh and surface readers, one fuzzer per extension, seeded with small meshes of every
-# encoding (plain, quantized and Draco GLB, embedded .gltf, ASCII and binary PLY, OBJ, OFF)
+# encoding (plain, quantized, Draco and meshopt GLB, embedded .gltf, ASCII and binary PLY, OBJ, OFF)
 # and a point set with normals.
 foreach(extension obj ply off glb gltf xyz)
   add_executable(fuzz_mesh_${extension} fuzz_mesh.cpp)
   target_compile_definitions(fuzz_mesh_${extension} PRIVATE BALLMESH_FUZZ_EXTENSION=${extension})
   target_compile_options(fuzz_mesh_${extension} PRIVATE ${sanitize} -fsanitize=fuzzer)
   target_link_options(fuzz_mesh_${extension} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_mesh_${extension} PRIVATE importers_checked TinyGLTF::TinyGLTF draco::draco)
+  target_link_libraries(fuzz_mesh_${extension} PRIVATE importers_checked TinyGLTF::TinyGLTF draco::draco
+    meshoptimizer::meshoptimizer)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/mesh-${extension})
   add_test(NAME "fuzz mesh reader .${extension} for ${BALLMESH_FUZZ_SECONDS} s"
     COMMAND sh -c "mkdir -p ${corpus} && cp ${root}/tests/data/meshes/* ${root}/tests/data/bad/gltf-truncated.glb ${corpus}/ && $<TARGET_FILE:fuzz_mesh_${extension}> -max_total_time=${BALLMESH_FUZZ_SECONDS} -seed=1 -rss_limit_mb=2048 -timeout=10 ${corpus}")

@@ -344,6 +344,16 @@ std::string result_json(const std::string& input, const std::string& output, con
          ", \"blended_vertices\": " + std::to_string(r.weights.blended_vertices) + ", \"truncated_vertices\": " +
          std::to_string(r.weights.truncated_vertices) + ", \"seconds\": " + num(r.weights.seconds) + "}";
   if (r.gltf.bytes) o += ", \"bytes\": " + std::to_string(r.gltf.bytes) + ", \"position_error_bound\": " + num(r.gltf.position_error_bound);
+  if (r.gltf.bytes) {
+    auto stats = [&](const exporters::RenderOrderStats& x) {
+      return "{\"acmr\": " + num(x.acmr) + ", \"atvr\": " + num(x.atvr) + ", \"overfetch\": " + num(x.overfetch) +
+             ", \"overdraw\": " + num(x.overdraw) + "}";
+    };
+    const exporters::RenderOrderReport& ord = r.gltf.order;
+    o += ", \"render_order\": {\"optimized\": " + std::string(ord.optimized ? "true" : "false") +
+         ", \"overdraw_pass\": " + std::string(ord.overdraw_order ? "true" : "false") + ", \"before\": " +
+         stats(ord.before) + ", \"after\": " + stats(ord.after) + "}";
+  }
   if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
   return o + "}";
 }
@@ -405,6 +415,13 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
   if (r.gltf.bytes)
     out << "file bytes: " << r.gltf.bytes << " (" << r.gltf.vertices << " stored vertices, position error <= "
         << r.gltf.position_error_bound << ")\n";
+  if (r.gltf.bytes && r.gltf.order.after.acmr > 0) {
+    const exporters::RenderOrderReport& ord = r.gltf.order;
+    out << "order:      ACMR " << ord.before.acmr << " -> " << ord.after.acmr << ", ATVR " << ord.before.atvr << " -> "
+        << ord.after.atvr << " (cache of 16)"
+        << (ord.optimized ? std::string(ord.overdraw_order ? ", overdraw pass kept" : "") : ", build order kept")
+        << "\n";
+  }
   if (r.validated)
     out << "validation: " << (r.validation.passed ? "passed" : "FAILED") << " (deviation max "
         << r.validation.deviation_max << ", p99 " << r.validation.deviation_p99 << ", threshold "

@@ -139,10 +139,17 @@ int main(int argc, char** argv) {
   std::string normals = "exact";
   convert->add_option("--normals", normals, "glTF normals: exact (sphere normals, sharp creases; default), smooth, none")
       ->check(CLI::IsMember({"exact", "smooth", "none"}));
-  bool quantize = false, draco = false;
+  bool quantize = false, draco = false, meshopt = false, no_optimize = false;
   auto* q = convert->add_flag("--quantize", quantize, "glTF with KHR_mesh_quantization (int16 positions)");
   auto* d = convert->add_flag("--draco", draco, "glTF with KHR_draco_mesh_compression");
+  auto* m = convert->add_flag("--meshopt", meshopt,
+                              "glTF with EXT_meshopt_compression over KHR_mesh_quantization (int16 positions on a grid "
+                              "whose step adds at most a tenth of the tolerance, octahedral normals)");
   q->excludes(d);
+  m->excludes(q);
+  m->excludes(d);
+  convert->add_flag("--no-optimize", no_optimize,
+                    "glTF: keep the build's triangle and vertex order (default: vertex-cache and vertex-fetch order)");
   convert->add_flag("--ball-attribute", settings.gltf.ball_attribute,
                     "glTF per-vertex _BALL: the index of the ball each vertex lies on");
   convert->add_option("--draco-bits", settings.gltf.draco_position_bits,
@@ -278,6 +285,8 @@ int main(int argc, char** argv) {
                                                : BlendRule::Smooth;
   settings.gltf.encoding = draco      ? exporters::Encoding::Draco
                            : quantize ? exporters::Encoding::Quantized
+                           : meshopt  ? exporters::Encoding::Meshopt
                                       : exporters::Encoding::Float;
+  settings.gltf.optimize_order = !no_optimize;
   return cli::convert(settings, std::cout, std::cerr);
 }

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // glTF output: every variant passes the Khronos validator with no error and no warning,
-// reads back with tinygltf, decodes (Draco) or dequantizes within its stated bound, and keeps
-// the volume and the orientation.
+// reads back with tinygltf (meshopt: with meshoptimizer's decoders, here and not through the
+// importer), decodes (Draco, meshopt) or dequantizes within its stated bound, keeps the
+// volume and the orientation, and stores the mesh's own triangles in render order.
 #include <catch2/catch.hpp>
 
 #include <draco/compression/decode.h>
+#include <meshoptimizer.h>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -100,8 +103,93 @@ struct Loaded {
   std::vector<double> balls;
 };
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// An EXT_meshopt_compression file read without tinygltf (which cannot load a fallback buffer
+// that holds no data): every view of the primitive decoded with meshoptimizer.
+Loaded load_meshopt(const std::string& file, bool binary) {
+  const std::string bytes = slurp(file);
+  nlohmann::json doc;
+  std::string bin;
+  if (binary) {
+    std::uint32_t json_length = 0, bin_length = 0;
+    REQUIRE(bytes.size() > 28);
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    std::memcpy(&bin_length, bytes.data() + 20 + json_length, 4);
+    bin = bytes.substr(28 + json_length, bin_length);
+  } else {
+    doc = nlohmann::json::parse(bytes);
+    bin = slurp(file.substr(0, file.find_last_of('/') + 1) + doc["buffers"][0]["uri"].get<std::string>());
+  }
+  REQUIRE(doc["buffers"].size() == 2);
+  CHECK(doc["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"] == true);
+  CHECK(!doc["buffers"][1].contains("uri"));
+  auto accessor = [&](int index) {
+    const nlohmann::json& a = doc["accessors"][index];
+    const nlohmann::json& v = doc["bufferViews"][a["bufferView"].get<int>()];
+    REQUIRE(v["buffer"] == 1);
+    const nlohmann::json& e = v["extensions"]["EXT_meshopt_compression"];
+    const std::size_t count = e["count"], stride = e["byteStride"], length = e["byteLength"];
+    const std::size_t offset = e.value("byteOffset", std::size_t(0));
+    REQUIRE(offset + length <= bin.size());
+    CHECK(count * stride == v["byteLength"].get<std::size_t>());
+    std::vector<unsigned char> data(count * stride);
+    const auto* stream = reinterpret_cast<const unsigned char*>(bin.data()) + offset;
+    if (e["mode"] == "ATTRIBUTES") {
+      REQUIRE(meshopt_decodeVertexBuffer(data.data(), count, stride, stream, length) == 0);
+      if (e.value("filter", std::string("NONE")) == "OCTAHEDRAL") meshopt_decodeFilterOct(data.data(), count, stride);
+    } else {
+      REQUIRE(e["mode"] == "TRIANGLES");
+      REQUIRE(meshopt_decodeIndexBuffer(data.data(), count, stride, stream, length) == 0);
+    }
+    const int type = a["componentType"];
+    const bool normalized = a.value("normalized", false);
+    const int comps = a["type"] == "VEC3" ? 3 : 1;
+    std::vector<double> out;
+    for (std::size_t i = 0; i < a["count"].get<std::size_t>(); ++i)
+      for (int c = 0; c < comps; ++c) {
+        const unsigned char* p = data.data() + i * stride +
+                                 std::size_t(c * tinygltf::GetComponentSizeInBytes(std::uint32_t(type)));
+        double x = 0;
+        switch (type) {
+          case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t q; std::memcpy(&q, p, 2); x = normalized ? std::max(q / 32767.0, -1.0) : q; break; }
+          case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t q; std::memcpy(&q, p, 1); x = normalized ? std::max(q / 127.0, -1.0) : q; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t q; std::memcpy(&q, p, 2); x = q; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t q; std::memcpy(&q, p, 4); x = q; break; }
+          case TINYGLTF_COMPONENT_TYPE_FLOAT: { float q; std::memcpy(&q, p, 4); x = q; break; }
+          default: FAIL("unexpected component type");
+        }
+        out.push_back(x);
+      }
+    return out;
+  };
+  REQUIRE(doc["nodes"].size() == 1);
+  const nlohmann::json& node = doc["nodes"][0];
+  const nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+  const double s = node.contains("scale") ? node["scale"][0].get<double>() : 1.0;
+  CHECK(prim["attributes"].contains("POSITION"));
+  Loaded out;
+  const std::vector<double> local = accessor(prim["attributes"]["POSITION"]);
+  for (std::size_t i = 0; i < local.size(); ++i) out.positions.push_back(node["translation"][i % 3].get<double>() + s * local[i]);
+  for (const double i : accessor(prim["indices"])) out.triangles.push_back(std::uint32_t(i));
+  if (prim["attributes"].contains("_BALL")) out.balls = accessor(prim["attributes"]["_BALL"]);
+  if (prim["attributes"].contains("NORMAL")) {
+    // Octahedral int8 normals decode to unit vectors within about a degree.
+    const std::vector<double> n = accessor(prim["attributes"]["NORMAL"]);
+    for (std::size_t i = 0; i < n.size(); i += 3) CHECK(std::abs(std::hypot(n[i], n[i + 1], n[i + 2]) - 1) < 0.03);
+  }
+  return out;
+}
+
 // Positions and triangles of the file's primitive, in world coordinates.
 Loaded load(const std::string& file, bool binary, Encoding encoding, std::string& error) {
+  if (encoding == Encoding::Meshopt) return load_meshopt(file, binary);
   tinygltf::TinyGLTF reader;
   tinygltf::Model model;
   std::string warn;
@@ -203,6 +291,7 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
     Encoding encoding;
     NormalMode normals;
     bool binary, ball;
+    bool optimize = true;  // render order (false: the build's order, checked corner by corner)
   };
   const std::vector<Variant> variants = {
       {Encoding::Float, NormalMode::Exact, true, false},      {Encoding::Float, NormalMode::Exact, false, true},
@@ -210,8 +299,11 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       {Encoding::Quantized, NormalMode::Exact, true, true},   {Encoding::Quantized, NormalMode::Smooth, false, false},
       {Encoding::Quantized, NormalMode::None, true, false},   {Encoding::Draco, NormalMode::Exact, true, true},
       {Encoding::Draco, NormalMode::Smooth, false, false},    {Encoding::Draco, NormalMode::None, true, true},
+      {Encoding::Meshopt, NormalMode::Exact, true, true},     {Encoding::Meshopt, NormalMode::Smooth, false, false},
+      {Encoding::Meshopt, NormalMode::None, true, false},     {Encoding::Float, NormalMode::Exact, true, false, false},
+      {Encoding::Meshopt, NormalMode::Exact, false, true, false},
   };
-  const char* enc_name[] = {"float", "quantized", "draco"};
+  const char* enc_name[] = {"float", "quantized", "draco", "meshopt"};
   const char* nrm_name[] = {"exact", "smooth", "none"};
   int n = 0;
   for (const Built& b : meshes()) {
@@ -226,9 +318,11 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       o.mode = "tolerance";
       o.tolerance = b.stats.tolerance_used;
       o.max_position_error = 0.1 * b.stats.tolerance_used;
+      o.optimize_order = v.optimize;
       const std::string file = dir + "/m" + std::to_string(n++) + (v.binary ? ".glb" : ".gltf");
       INFO(b.name << ": " << enc_name[int(v.encoding)] << ", normals " << nrm_name[int(v.normals)]
-                  << (v.binary ? ", glb" : ", gltf+bin") << (v.ball ? ", _BALL" : "") << " -> " << file);
+                  << (v.binary ? ", glb" : ", gltf+bin") << (v.ball ? ", _BALL" : "")
+                  << (v.optimize ? "" : ", build order") << " -> " << file);
       exporters::GltfReport report;
       const Status s = exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report);
       INFO(s.message);
@@ -238,6 +332,19 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       CHECK(report.collapsed_triangles <= b.mesh.triangle_count() / 1000);
       CHECK(report.triangles + report.collapsed_triangles == b.mesh.triangle_count());
       CHECK(report.position_error_bound <= o.max_position_error);
+      // The render order: meshoptimizer's cache figures, better than the build's, or the
+      // build's kept (Draco stores its own order).
+      const exporters::RenderOrderReport& order = report.order;
+      CHECK(order.optimized == (v.optimize && v.encoding != Encoding::Draco));
+      CHECK(order.before.acmr > 0.5);
+      CHECK(order.before.atvr >= 1.0);
+      if (order.optimized) {
+        CHECK(order.after.acmr < 0.95 * order.before.acmr);
+        CHECK(order.after.atvr < 0.95 * order.before.atvr);
+      } else if (v.encoding != Encoding::Draco) {
+        CHECK(order.after.acmr == order.before.acmr);
+      }
+      if (v.encoding == Encoding::Meshopt) CHECK(report.uncompressed_bytes > report.bytes / 2);
 
       const auto [code, text] = validate(file);
       INFO(text);
@@ -260,19 +367,28 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
         CHECK(got.total_genus == want.total_genus);
         CHECK(flat_triangles(l) == 0);
       }
-      if (v.encoding != Encoding::Draco && report.collapsed_triangles == 0) {
-        // Stored triangles are the mesh's, in order: compare corner by corner.
+      if (!v.optimize) {
+        // Stored triangles are the mesh's, in order: compare corner by corner (meshopt's
+        // index codec may start a triangle at another corner: the best of the rotations).
         double worst = 0;
-        for (std::size_t c = 0; c < l.triangles.size(); ++c) {
-          const std::uint32_t a = l.triangles[c], m = b.mesh.triangles[c];
-          double d2 = 0;
-          for (int k = 0; k < 3; ++k) d2 += std::pow(l.positions[3 * a + k] - b.mesh.positions[3 * m + k], 2);
-          worst = std::max(worst, std::sqrt(d2));
+        for (std::size_t t = 0; t < l.triangles.size(); t += 3) {
+          double best = HUGE_VAL;
+          for (int r = 0; r < (v.encoding == Encoding::Meshopt ? 3 : 1); ++r) {
+            double corner_worst = 0;
+            for (int c = 0; c < 3; ++c) {
+              const std::uint32_t a = l.triangles[t + std::size_t((c + r) % 3)], m = b.mesh.triangles[t + std::size_t(c)];
+              double d2 = 0;
+              for (int k = 0; k < 3; ++k) d2 += std::pow(l.positions[3 * a + k] - b.mesh.positions[3 * m + k], 2);
+              corner_worst = std::max(corner_worst, std::sqrt(d2));
+            }
+            best = std::min(best, corner_worst);
+          }
+          worst = std::max(worst, best);
         }
         CHECK(worst <= bound);
       } else {
-        // Draco reorders, and int16 may leave triangles out: every decoded point must lie
-        // within the bound of a mesh vertex.
+        // Draco and the render order reorder, and int16 may leave triangles out: every
+        // decoded point must lie within the bound of a mesh vertex.
         std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
         const double cell = std::max(bound, 1e-9) * 2;
         auto key = [&](const double* p) {
@@ -313,7 +429,7 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
 TEST_CASE("glTF output is deterministic", "[exporters][gltf][determinism]") {
   const Built& b = meshes()[0];
   const std::string dir = temp_dir();
-  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco}) {
+  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco, Encoding::Meshopt}) {
     exporters::GltfOptions o;
     o.encoding = e;
     o.ball_attribute = true;
@@ -388,7 +504,7 @@ TEST_CASE("_BALL above 65,535 balls is stored as FLOAT and names the ball each v
     if (b != Mesh::no_ball) b += kOffset;
   const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
   const std::string dir = temp_dir();
-  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco}) {
+  for (const Encoding e : {Encoding::Float, Encoding::Quantized, Encoding::Draco, Encoding::Meshopt}) {
     exporters::GltfOptions o;
     o.encoding = e;
     o.ball_attribute = true;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -28,7 +29,8 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 TEST_CASE("every encoding of one mesh reads back as its 14 vertices and 24 triangles", "[importers][mesh]") {
-  for (const char* file : {"two-balls.glb", "two-balls-quantized.glb", "two-balls-draco.glb", "two-balls-embedded.gltf",
+  for (const char* file : {"two-balls.glb", "two-balls-quantized.glb", "two-balls-draco.glb", "two-balls-meshopt.glb",
+                           "two-balls-embedded.gltf",
                            "two-balls-ascii.ply", "two-balls-binary.ply", "two-balls.obj", "two-balls.off"}) {
     INFO(file);
     Mesh from_file;
@@ -47,6 +49,32 @@ TEST_CASE("every encoding of one mesh reads back as its 14 vertices and 24 trian
     CHECK(from_memory.positions == from_file.positions);
     CHECK(from_memory.triangles == from_file.triangles);
   }
+}
+
+TEST_CASE("a meshopt stream that does not decode is an error naming its buffer view", "[importers][mesh][meshopt]") {
+  const std::string good = slurp(kMeshes + "two-balls-meshopt.glb");
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, good.data() + 12, 4);
+  const std::size_t bin = 28 + json_length;  // after the JSON chunk and the BIN chunk's header
+  REQUIRE(good.size() > bin + 16);
+  Mesh m;
+  // Every stream starts with its codec's header byte: a wrong one does not decode.
+  std::string bad = good;
+  bad[bin] = char(0x7f);
+  Status s = importers::import_mesh_bytes(bad, "bad.glb", "glb", m);
+  INFO(s.message);
+  CHECK(s.code == StatusCode::ParseError);
+  CHECK(s.message.find("bad.glb: bufferView 0 (EXT_meshopt_compression)") != std::string::npos);
+  CHECK(m.triangle_count() == 0);
+  // A stream that claims more bytes than the buffer holds.
+  bad = good;
+  const std::size_t at = bad.find("\"byteLength\":", bad.find("EXT_meshopt_compression"));
+  REQUIRE(at < json_length + 20);
+  bad.replace(at, 14, "\"byteLength\":9");
+  s = importers::import_mesh_bytes(bad, "long.glb", "glb", m);
+  INFO(s.message);
+  CHECK(s.code == StatusCode::ParseError);
+  CHECK(s.message.find("long.glb: bufferView") != std::string::npos);
 }
 
 TEST_CASE("a point set with normals reads as points and outward normals", "[importers][mesh]") {

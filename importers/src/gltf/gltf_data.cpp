@@ -13,6 +13,7 @@
 
 #include "common/parsers.h"
 #include "common/text.h"
+#include "gltf/meshopt_decode.h"
 
 namespace ballmesh::importers::detail {
 namespace {
@@ -113,6 +114,11 @@ void load_gltf_model(std::string_view bytes, const std::string& name, tinygltf::
   if (bytes.size() >= 4 && bytes.substr(0, 4) == "glTF") {
     check_glb(bytes, name);
     bytes = bytes.substr(0, read_u32(bytes, 8));
+  }
+  std::string decoded;
+  if (bytes.find("EXT_meshopt_compression") != std::string_view::npos) {
+    decoded = decode_meshopt_views(bytes, name);
+    bytes = decoded;
   }
   std::string patched;
   std::vector<std::vector<int>> draco_indices;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// glTF 2.0 output: GLB or .gltf + .bin; plain float, KHR_mesh_quantization, or
-// KHR_draco_mesh_compression. One mesh, one TRIANGLES primitive, one node.
+// glTF 2.0 output: GLB or .gltf + .bin; plain float, KHR_mesh_quantization,
+// KHR_draco_mesh_compression or EXT_meshopt_compression. One mesh, one TRIANGLES primitive,
+// one node; triangles and vertices in vertex-cache and vertex-fetch order unless asked not to.
 #pragma once
 
 #include <cstddef>
@@ -28,6 +29,26 @@ enum class Encoding : std::uint8_t {
   Float,      // float32 positions (relative to the node's translation), float32 normals
   Quantized,  // KHR_mesh_quantization: int16 positions dequantized by the node, int8 normals
   Draco,      // KHR_draco_mesh_compression, encoded with libdraco
+  // EXT_meshopt_compression (meshoptimizer's lossless vertex and index codecs) over
+  // KHR_mesh_quantization: int16 positions on a grid chosen from max_position_error (node
+  // scale = the grid step), octahedral int8 normals (the OCTAHEDRAL filter). The fallback
+  // buffer holds no data, so the extension is required.
+  Meshopt,
+};
+
+// How well a triangle order uses a GPU's caches, in meshoptimizer's models.
+struct RenderOrderStats {
+  double acmr = 0;       // vertices transformed per triangle, FIFO cache of 16 (0.5 best, 3 worst)
+  double atvr = 0;       // vertices transformed per vertex, same cache (1 best)
+  double overfetch = 0;  // vertex bytes fetched per byte stored (1 best)
+  double overdraw = 0;   // pixels shaded per pixel covered, software raster (1 best)
+};
+
+struct RenderOrderReport {
+  bool optimized = false;       // the order was optimized (off with optimize_order = false)
+  bool overdraw_order = false;  // the overdraw pass was kept (it drew fewer pixels)
+  RenderOrderStats before;      // the build's order
+  RenderOrderStats after;       // the order stored (equal to before when not optimized)
 };
 
 struct GltfOptions {
@@ -35,8 +56,12 @@ struct GltfOptions {
   NormalMode normals = NormalMode::Exact;
   Encoding encoding = Encoding::Float;
   bool ball_attribute = false;  // per-vertex _BALL: index of the ball the vertex lies on
-  // Largest position error the encoding may add, in mesh units. Draco chooses its
-  // quantization bits from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
+  // Triangles in vertex-cache order (meshopt_optimizeVertexCache, then meshopt_optimizeOverdraw
+  // where it draws fewer pixels) and vertices in first-use order (meshopt_optimizeVertexFetch).
+  // false keeps the build's order. Draco stores its own order, so it ignores this.
+  bool optimize_order = true;
+  // Largest position error the encoding may add, in mesh units. Draco and meshopt choose
+  // their quantization from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
   double max_position_error = 0;
   int draco_position_bits = 0;  // [Limit: 0 = from max_position_error, else 1..30]
   int draco_normal_bits = 10;   // [Limit: 1..30]
@@ -57,6 +82,8 @@ struct GltfReport {
   std::size_t collapsed_triangles = 0;
   std::size_t bytes = 0;                    // total file bytes (.glb, or .gltf + .bin)
   double position_error_bound = 0;          // worst position error the encoding adds
+  RenderOrderReport order;                  // the stored order's cache figures
+  std::size_t uncompressed_bytes = 0;       // meshopt: the fallback buffer's size (decoded views)
 };
 
 // Writes `mesh` to `path`. Exact and smooth normals need the balls the mesh was built from
