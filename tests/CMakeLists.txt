@@ -61,6 +61,7 @@ target_link_libraries(test_gltf PRIVATE ballmesh_test_support ballmesh::importer
 target_compile_definitions(test_gltf PRIVATE
   BALLMESH_NODE="${BALLMESH_NODE_EXECUTABLE}"
   BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"
+  BALLMESH_THREEJS_MESH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/threejs_mesh.mjs"
   BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm"
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)

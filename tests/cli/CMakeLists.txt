@@ -63,7 +63,8 @@ add_test(NAME "cli convert leaves no output when the input is bad"
 add_test(NAME "cli convert exits 4 when the output cannot be written"
   COMMAND sh -c "$<TARGET_FILE:ballmesh> convert -q ${sample} ${out}/no-such-dir/x.ply; test $? -eq 4")
 
-foreach(variant "default" "--quantize" "--draco;--ball-attribute" "--normals;smooth" "--normals;none;--quantize")
+foreach(variant "default" "--quantize" "--draco;--ball-attribute" "--normals;smooth" "--normals;none;--quantize"
+        "--meshopt;--ball-attribute" "--meshopt;--no-optimize")
   string(REPLACE ";" " " label "${variant}")
   string(MAKE_C_IDENTIFIER "${label}" id)
   ballmesh_cli_test("cli convert writes a valid GLB (${label})" 0 "errors 0 warnings 0"
@@ -156,8 +157,8 @@ endfunction()
 set(threejs "${BALLMESH_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/gltf/threejs_load.mjs ${CMAKE_BINARY_DIR}/npm")
 foreach(rig limb finger humanoid)
   ballmesh_rig_test("cli convert writes a skinned GLB of the ${rig} rig in every encoding, valid and loaded by three.js" 0
-    "skin: +[0-9]+ joints, 1 animation.*validation: passed.*errors 0 warnings 0 .*three.js: SkinnedMesh with [0-9]+ bones.*quantize.*errors 0 warnings 0 .*three.js: SkinnedMesh.*draco.*errors 0 warnings 0 .*three.js: SkinnedMesh"
-    "rm -f RIGS/${rig}-*.glb && ${bm} convert RIGS/${rig}.glb RIGS/${rig}-float.glb --validate && ${gltf_validator} RIGS/${rig}-float.glb | head -1 && ${threejs} RIGS/${rig}-float.glb && echo quantize && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-quantize.glb --quantize --normals smooth && ${gltf_validator} RIGS/${rig}-quantize.glb | head -1 && ${threejs} RIGS/${rig}-quantize.glb && echo draco && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-draco.glb --draco --keep-colliders && ${gltf_validator} RIGS/${rig}-draco.glb | head -1 && ${threejs} RIGS/${rig}-draco.glb")
+    "skin: +[0-9]+ joints, 1 animation.*validation: passed.*errors 0 warnings 0 .*three.js: SkinnedMesh with [0-9]+ bones.*quantize.*errors 0 warnings 0 .*three.js: SkinnedMesh.*draco.*errors 0 warnings 0 .*three.js: SkinnedMesh.*meshopt.*errors 0 warnings 0 .*three.js: SkinnedMesh"
+    "rm -f RIGS/${rig}-*.glb && ${bm} convert RIGS/${rig}.glb RIGS/${rig}-float.glb --validate && ${gltf_validator} RIGS/${rig}-float.glb | head -1 && ${threejs} RIGS/${rig}-float.glb && echo quantize && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-quantize.glb --quantize --normals smooth && ${gltf_validator} RIGS/${rig}-quantize.glb | head -1 && ${threejs} RIGS/${rig}-quantize.glb && echo draco && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-draco.glb --draco --keep-colliders && ${gltf_validator} RIGS/${rig}-draco.glb | head -1 && ${threejs} RIGS/${rig}-draco.glb && echo meshopt && ${bm} convert -q RIGS/${rig}.glb RIGS/${rig}-meshopt.glb --meshopt && ${gltf_validator} RIGS/${rig}-meshopt.glb | head -1 && ${threejs} RIGS/${rig}-meshopt.glb")
 endforeach()
 
 ballmesh_rig_test("cli validate --animations reports every animation frame by frame" 0

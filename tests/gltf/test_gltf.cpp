@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <vector>
 
 #include <ballmesh/build.h>
@@ -421,6 +422,57 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       if (v.ball) {
         REQUIRE(l.balls.size() == l.positions.size() / 3);
         for (const double ball : l.balls) CHECK(ball < double(b.stats.balls));
+      }
+    }
+  }
+}
+
+TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exporters][gltf][threejs]") {
+  const std::string dir = temp_dir();
+  struct Variant {
+    Encoding encoding;
+    bool binary;
+  };
+  const std::vector<Variant> variants = {{Encoding::Float, true},   {Encoding::Quantized, false}, {Encoding::Draco, true},
+                                         {Encoding::Meshopt, true}, {Encoding::Meshopt, false}};
+  int n = 0;
+  for (std::size_t which : {std::size_t(0), std::size_t(1)}) {
+    const Built& b = meshes()[which];
+    const double volume = mesh_signed_volume(b.mesh);
+    for (const Variant& v : variants) {
+      exporters::GltfOptions o;
+      o.encoding = v.encoding;
+      o.binary = v.binary;
+      o.max_position_error = 0.1 * b.stats.tolerance_used;
+      const std::string file = dir + "/t" + std::to_string(n++) + (v.binary ? ".glb" : ".gltf");
+      exporters::GltfReport report;
+      REQUIRE(exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report).ok());
+      const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_THREEJS_MESH_SCRIPT + " " + BALLMESH_NPM_PREFIX +
+                              " '" + file + "' 2>&1";
+      std::string out;
+      FILE* p = popen(cmd.c_str(), "r");
+      REQUIRE(p != nullptr);
+      char line[4096];
+      while (fgets(line, sizeof line, p)) out += line;
+      const int status = pclose(p);
+      INFO(b.name << ", encoding " << int(v.encoding) << ", " << file << ": " << out);
+      REQUIRE(WIFEXITED(status));
+      REQUIRE(WEXITSTATUS(status) == 0);
+      const nlohmann::json got = nlohmann::json::parse(out);
+      CHECK(got["triangles"] == report.triangles);
+      CHECK(got["closed"] == true);
+      CHECK(got["normals"] == true);
+      CHECK(std::abs(got["volume"].get<double>() - volume) <= 1e-3 * volume);
+      // The bounds three.js computes are the mesh's within the encoding's bound.
+      for (int k = 0; k < 3; ++k) {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (std::size_t i = std::size_t(k); i < b.mesh.positions.size(); i += 3) {
+          lo = std::min(lo, b.mesh.positions[i]);
+          hi = std::max(hi, b.mesh.positions[i]);
+        }
+        const double slack = report.position_error_bound * (1 + 1e-6) + 1e-6 * (hi - lo);
+        CHECK(std::abs(got["min"][k].get<double>() - lo) <= slack);
+        CHECK(std::abs(got["max"][k].get<double>() - hi) <= slack);
       }
     }
   }

@@ -2,68 +2,26 @@
 // Loads a skinned glTF with three.js's GLTFLoader under Node, as a web engine would, and
 // prints what it made: a SkinnedMesh with its skeleton and animations, and how far the
 // animation moves the skinned vertices (three.js's own skinning, getVertexPosition).
-// Draco primitives are decoded with Google's draco3d decoder through a small adapter in the
-// shape GLTFLoader expects of a DRACOLoader (whose worker pool does not run in Node).
+// Draco primitives are decoded with Google's draco3d decoder (threejs_draco.mjs), meshopt
+// views with three.js's MeshoptDecoder.
 // Usage: node threejs_load.mjs NPM_PREFIX FILE. Exit code 0 when the checks hold.
 import fs from 'fs';
 import path from 'path';
 import { pathToFileURL } from 'url';
+import { dracoAdapter } from './threejs_draco.mjs';
 
 const [prefix, file] = process.argv.slice(2);
 const load = (p) => import(pathToFileURL(path.join(prefix, 'node_modules', p)).href);
 const THREE = await load('three/build/three.module.js');
 const { GLTFLoader } = await load('three/examples/jsm/loaders/GLTFLoader.js');
 const draco3d = (await load('draco3d/draco3d.js')).default;
-
-// decodeDracoFile(buffer, callback, attributeIDs, attributeTypes): attributeIDs maps three.js
-// attribute names to the Draco unique ids the glTF extension gives, attributeTypes to typed
-// array names.
-function dracoAdapter(decoderModule) {
-  return {
-    preload() { return this; },
-    decodeDracoFile(buffer, callback, attributeIDs, attributeTypes, colorSpace, onError) {
-      const draco = decoderModule;
-      const decoder = new draco.Decoder();
-      const mesh = new draco.Mesh();
-      try {
-        const array = new Int8Array(buffer);
-        const status = decoder.DecodeArrayToMesh(array, array.byteLength, mesh);
-        if (!status.ok() || mesh.ptr === 0) throw new Error('draco: ' + status.error_msg());
-        const geometry = new THREE.BufferGeometry();
-        const points = mesh.num_points();
-        for (const name in attributeIDs) {
-          const attribute = decoder.GetAttributeByUniqueId(mesh, attributeIDs[name]);
-          const Type = globalThis[attributeTypes[name]];
-          const n = attribute.num_components();
-          const bytes = points * n * Type.BYTES_PER_ELEMENT;
-          const dataType = { Float32Array: draco.DT_FLOAT32, Uint8Array: draco.DT_UINT8, Uint16Array: draco.DT_UINT16,
-            Int8Array: draco.DT_INT8, Int16Array: draco.DT_INT16, Uint32Array: draco.DT_UINT32 }[attributeTypes[name]];
-          const ptr = draco._malloc(bytes);
-          decoder.GetAttributeDataArrayForAllPoints(mesh, attribute, dataType, bytes, ptr);
-          const values = new Type(draco.HEAPF32.buffer, ptr, points * n).slice();
-          draco._free(ptr);
-          geometry.setAttribute(name, new THREE.BufferAttribute(values, n));
-        }
-        const faces = mesh.num_faces();
-        const ptr = draco._malloc(faces * 12);
-        decoder.GetTrianglesUInt32Array(mesh, faces * 12, ptr);
-        geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(draco.HEAPF32.buffer, ptr, faces * 3).slice(), 1));
-        draco._free(ptr);
-        callback(geometry);
-      } catch (e) {
-        onError(e);
-      } finally {
-        draco.destroy(mesh);
-        draco.destroy(decoder);
-      }
-    },
-  };
-}
+const { MeshoptDecoder } = await load('three/examples/jsm/libs/meshopt_decoder.module.js');
 
 const fail = (why) => { console.log(`three.js: FAILED: ${why}`); process.exit(1); };
 const bytes = fs.readFileSync(file);
 const loader = new GLTFLoader();
-if (bytes.includes('KHR_draco_mesh_compression')) loader.setDRACOLoader(dracoAdapter(await draco3d.createDecoderModule({})));
+loader.setMeshoptDecoder(MeshoptDecoder);
+if (bytes.includes('KHR_draco_mesh_compression')) loader.setDRACOLoader(dracoAdapter(THREE, await draco3d.createDecoderModule({})));
 const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
 const gltf = await new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject)).catch((e) => fail(e.message || e));
 

@@ -63,7 +63,8 @@ TEST_CASE("skinned files of every test rig pass the Khronos validator in every e
       {"limb", test::two_bone_limb()}, {"finger", test::three_joint_finger()}, {"humanoid", test::humanoid()}};
   for (const auto& [name, r] : rigs) {
     const test::BuiltRig b = build_rig(r);
-    for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco})
+    for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco,
+                                        exporters::Encoding::Meshopt})
       for (const exporters::NormalMode n : {exporters::NormalMode::Exact, exporters::NormalMode::Smooth, exporters::NormalMode::None}) {
         const std::string path = dir + "/" + name + "-" + std::to_string(int(e)) + std::to_string(int(n)) + ".glb";
         INFO(path);
@@ -106,7 +107,8 @@ TEST_CASE("the skinned file's bind pose is the static mesh bit for bit, its rig 
 TEST_CASE("a skinned file read back and posed at rest is the mesh, in every encoding") {
   const std::string dir = test::TempDirs::make("skinned");
   const test::BuiltRig b = build_rig(test::three_joint_finger());
-  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco}) {
+  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco,
+                                        exporters::Encoding::Meshopt}) {
     const std::string path = dir + "/f.glb";
     exporters::GltfReport report;
     REQUIRE(exporters::write_skinned_gltf(path, b.mesh, b.balls.view(), b.weights, b.rig, options(e), false, &report).ok());
@@ -224,7 +226,8 @@ TEST_CASE("keeping the colliders writes the balls back on their joints: the file
 TEST_CASE("at the bind pose the skinned file's deviation is the static file's") {
   const std::string dir = test::TempDirs::make("skinned");
   const test::BuiltRig b = build_rig(test::humanoid());
-  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco}) {
+  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Quantized, exporters::Encoding::Draco,
+                                        exporters::Encoding::Meshopt}) {
     const std::string stat = dir + "/static.glb", skin = dir + "/skinned.glb";
     exporters::GltfReport written;
     REQUIRE(exporters::write_gltf(stat, b.mesh, b.balls.view(), options(e), &written).ok());
