@@ -139,11 +139,11 @@ bool balls_fit_short(const detail::VertexStreams& vs) {
   return true;
 }
 
-Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs, const SkinStreams& skin,
+Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs, SkinStreams& skin,
                  const MeshTopologyReport& topology, const GltfOptions& o, double max_error, Ids& ids,
                  double& bound) {
   std::vector<double> lo, hi;
-  const std::size_t n = vs.vertex_count();
+  std::size_t n = vs.vertex_count();  // less when collapse leaves vertices unused
   if (o.encoding == Encoding::Float) {
     float_bounds(vs.positions, lo, hi);
     ids.position = add_accessor(model, buf.add_view(vs.positions.data(), vs.positions.size() * 4, 12, kArrayBuffer),
@@ -165,36 +165,47 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
     // bound below.
     double quantum = grid ? std::max(finest, 2.0 * (max_error / std::sqrt(3.0) - 6e-8 * s)) : finest;
     std::vector<std::int16_t> q(vs.positions.size());
-    std::vector<double> qlo, qhi;
     for (;;) {
-      qlo.assign(3, 32767);
-      qhi.assign(3, -32767);
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        const double c = std::round(double(vs.positions[i]) / quantum);
-        q[i] = std::int16_t(std::clamp(c, -32767.0, 32767.0));
-        qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
-        qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
-      }
-      // Vertices closer than the quantum become one point. On a grid coarser than int16's
-      // finest, the step is halved until the mesh survives (as Draco's bits are raised); at
-      // the finest, the triangles that collapse makes flat are dropped when the rest is still
-      // the mesh (closed, manifold, its shells and genus); else the file would not be this mesh.
+      for (std::size_t i = 0; i < q.size(); ++i)
+        q[i] = std::int16_t(std::clamp(std::round(double(vs.positions[i]) / quantum), -32767.0, 32767.0));
+      // Vertices closer than the quantum become one point. The triangles that collapse makes
+      // flat are dropped when the rest is still the mesh (closed, manifold, its shells and
+      // genus); else, on a grid coarser than int16's finest, the step shrinks by a quarter bit
+      // (as Draco's bits are raised, but finer: each bit costs about a bit per coordinate)
+      // and at the finest the file would not be this mesh.
       const std::vector<double> stored(q.begin(), q.end());
       const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
       if (check.ok()) break;
+      if (detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus)) {
+        if (o.optimize_order) {
+          // A dropped triangle may have been a vertex's first use: first-use order again
+          // (meshopt's codecs count on it; vertices left unused go).
+          const detail::VertexRemap remap = detail::first_use_remap(vs.indices, vs.vertex_count());
+          for (auto* stream : {&vs.positions, &vs.normals}) remap.apply(*stream, 3);
+          remap.apply(vs.balls, 1);
+          remap.apply(vs.source, 1);
+          remap.apply(q, 3);
+          remap.apply(skin.joints, 4);
+          remap.apply(skin.weights, 4);
+        }
+        break;
+      }
       if (quantum > finest) {
-        quantum = std::max(finest, 0.5 * quantum);
+        quantum = std::max(finest, quantum * 0.8408964152537145);  // 2^(-1/4)
         continue;
       }
-      if (!detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus))
-        return {StatusCode::Unsupported,
-                std::string(grid ? "EXT_meshopt_compression's" : "KHR_mesh_quantization's") +
-                    " 16-bit positions (a step of " + std::to_string(finest) +
-                    ") are too coarse for this mesh: " + check.describe() +
-                    "; write it with Draco (its bits are raised until the mesh survives) or as float"};
-      break;
+      return {StatusCode::Unsupported,
+              std::string(grid ? "EXT_meshopt_compression's" : "KHR_mesh_quantization's") +
+                  " 16-bit positions (a step of " + std::to_string(finest) + ") are too coarse for this mesh: " +
+                  check.describe() + "; write it with Draco (its bits are raised until the mesh survives) or as float"};
     }
     ids.scale = grid ? quantum : s;
+    n = vs.vertex_count();
+    std::vector<double> qlo(3, 32767), qhi(3, -32767);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
+      qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+    }
     const auto packed = strided<std::int16_t, 3, 8>(q);
     ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
                                 TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, !grid, qlo, qhi);
@@ -440,12 +451,12 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     const std::size_t vertex_bytes = (small ? 8 : 12) + (vs.normals.empty() ? 0 : small ? 4 : 12);
     RenderOrderReport order;
     if (o.optimize_order && o.encoding != Encoding::Draco) {
-      detail::optimize_render_order(vs, vertex_bytes, order);
+      detail::optimize_render_order(vs, vertex_bytes, o.encoding == Encoding::Meshopt, order);
     } else {
       order.before = order.after = detail::render_order_stats(vs.indices, vs.vertex_count(), vertex_bytes);
     }
     // After the order: the skin streams follow the stored vertices.
-    const SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
+    SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
 
     tinygltf::Model model;
     BufferBuilder buf(model);
@@ -466,6 +477,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       // The mesh's shells and genus, which a quantized file must keep.
       const MeshTopologyReport topology = small ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
       if (Status st = add_plain(model, buf, vs, skin, topology, o, max_error, ids, bound); !st.ok()) return st;
+      stored_vertices = vs.vertex_count();
       if (small) {
         model.extensionsUsed.push_back("KHR_mesh_quantization");
         model.extensionsRequired.push_back("KHR_mesh_quantization");

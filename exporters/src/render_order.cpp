@@ -12,23 +12,30 @@ namespace {
 // The cache the report quotes (the and gltfpack's figure): a FIFO of 16 vertices.
 constexpr unsigned kCacheSize = 16;
 
-template <typename T>
-void permute(std::vector<T>& values, std::size_t per_vertex, const std::vector<unsigned>& remap,
-             std::size_t unique) {
-  if (values.empty()) return;
-  std::vector<T> out(unique * per_vertex);
-  for (std::size_t v = 0; v < remap.size(); ++v)
-    if (remap[v] != ~0u)
-      for (std::size_t k = 0; k < per_vertex; ++k) out[remap[v] * per_vertex + k] = values[v * per_vertex + k];
-  values = std::move(out);
-}
-
 double overdraw_of(const std::vector<std::uint32_t>& indices, const VertexStreams& vs) {
   return meshopt_analyzeOverdraw(indices.data(), indices.size(), vs.positions.data(), vs.vertex_count(),
                                  3 * sizeof(float)).overdraw;
 }
 
+// The overdraw pass may give up to 5% of the cache's gain for fewer shaded pixels; it is kept
+// only where it draws fewer (a closed union seen from outside often gains nothing).
+void optimize_overdraw(VertexStreams& vs, std::vector<std::uint32_t>& cache_order, RenderOrderReport& report) {
+  std::vector<std::uint32_t> overdraw_order(cache_order.size());
+  meshopt_optimizeOverdraw(overdraw_order.data(), cache_order.data(), cache_order.size(), vs.positions.data(),
+                           vs.vertex_count(), 3 * sizeof(float), 1.05f);
+  report.overdraw_order = overdraw_of(overdraw_order, vs) < overdraw_of(cache_order, vs);
+  vs.indices = report.overdraw_order ? std::move(overdraw_order) : std::move(cache_order);
+}
+
 }  // namespace
+
+VertexRemap first_use_remap(std::vector<std::uint32_t>& indices, std::size_t vertex_count) {
+  VertexRemap r;
+  r.old_to_new.resize(vertex_count);
+  r.unique = meshopt_optimizeVertexFetchRemap(r.old_to_new.data(), indices.data(), indices.size(), vertex_count);
+  meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), r.old_to_new.data());
+  return r;
+}
 
 RenderOrderStats render_order_stats(const std::vector<std::uint32_t>& indices, std::size_t vertex_count,
                                     std::size_t vertex_bytes) {
@@ -42,7 +49,8 @@ RenderOrderStats render_order_stats(const std::vector<std::uint32_t>& indices, s
   return s;
 }
 
-void optimize_render_order(VertexStreams& vs, std::size_t vertex_bytes, RenderOrderReport& report) {
+void optimize_render_order(VertexStreams& vs, std::size_t vertex_bytes, bool for_compression,
+                           RenderOrderReport& report) {
   const std::size_t n = vs.vertex_count();
   report.before = render_order_stats(vs.indices, n, vertex_bytes);
   report.before.overdraw = vs.indices.empty() ? 0 : overdraw_of(vs.indices, vs);
@@ -50,25 +58,25 @@ void optimize_render_order(VertexStreams& vs, std::size_t vertex_bytes, RenderOr
   if (vs.indices.empty()) return;
 
   std::vector<std::uint32_t> cache_order(vs.indices.size());
-  meshopt_optimizeVertexCache(cache_order.data(), vs.indices.data(), vs.indices.size(), n);
-  // The overdraw pass may give up to 5% of the cache's gain for fewer shaded pixels; it is
-  // kept only where it draws fewer (a closed union seen from outside often gains nothing).
-  std::vector<std::uint32_t> overdraw_order(vs.indices.size());
-  meshopt_optimizeOverdraw(overdraw_order.data(), cache_order.data(), cache_order.size(), vs.positions.data(), n,
-                           3 * sizeof(float), 1.05f);
-  const double cache_overdraw = overdraw_of(cache_order, vs);
-  const double reordered_overdraw = overdraw_of(overdraw_order, vs);
-  report.overdraw_order = reordered_overdraw < cache_overdraw;
-  vs.indices = report.overdraw_order ? std::move(overdraw_order) : std::move(cache_order);
+  report.strip_order = for_compression;
+  if (for_compression) {
+    // meshopt's codecs store a triangle that shares an edge with the one before in a few
+    // bits: the strip-like order gives up a little of the cache's gain (ACMR 0.78 against
+    // 0.74 on the sample) for 2% smaller files than the cache order, and 1% than the overdraw
+    // order, whose jumps the codecs pay for (measured on ubiquitin, README).
+    meshopt_optimizeVertexCacheStrip(cache_order.data(), vs.indices.data(), vs.indices.size(), n);
+    vs.indices = std::move(cache_order);
+  } else {
+    meshopt_optimizeVertexCache(cache_order.data(), vs.indices.data(), vs.indices.size(), n);
+    optimize_overdraw(vs, cache_order, report);
+  }
 
   // Vertices in the order the triangles first use them.
-  std::vector<unsigned> remap(n);
-  const std::size_t unique = meshopt_optimizeVertexFetchRemap(remap.data(), vs.indices.data(), vs.indices.size(), n);
-  meshopt_remapIndexBuffer(vs.indices.data(), vs.indices.data(), vs.indices.size(), remap.data());
-  permute(vs.positions, 3, remap, unique);
-  permute(vs.normals, 3, remap, unique);
-  permute(vs.balls, 1, remap, unique);
-  permute(vs.source, 1, remap, unique);
+  const VertexRemap remap = first_use_remap(vs.indices, n);
+  remap.apply(vs.positions, 3);
+  remap.apply(vs.normals, 3);
+  remap.apply(vs.balls, 1);
+  remap.apply(vs.source, 1);
 
   report.after = render_order_stats(vs.indices, vs.vertex_count(), vertex_bytes);
   report.after.overdraw = overdraw_of(vs.indices, vs);

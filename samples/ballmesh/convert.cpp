@@ -351,7 +351,8 @@ std::string result_json(const std::string& input, const std::string& output, con
     };
     const exporters::RenderOrderReport& ord = r.gltf.order;
     o += ", \"render_order\": {\"optimized\": " + std::string(ord.optimized ? "true" : "false") +
-         ", \"overdraw_pass\": " + std::string(ord.overdraw_order ? "true" : "false") + ", \"before\": " +
+         ", \"overdraw_pass\": " + std::string(ord.overdraw_order ? "true" : "false") +
+         ", \"strip_order\": " + std::string(ord.strip_order ? "true" : "false") + ", \"before\": " +
          stats(ord.before) + ", \"after\": " + stats(ord.after) + "}";
   }
   if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
@@ -419,7 +420,10 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
     const exporters::RenderOrderReport& ord = r.gltf.order;
     out << "order:      ACMR " << ord.before.acmr << " -> " << ord.after.acmr << ", ATVR " << ord.before.atvr << " -> "
         << ord.after.atvr << " (cache of 16)"
-        << (ord.optimized ? std::string(ord.overdraw_order ? ", overdraw pass kept" : "") : ", build order kept")
+        << (!ord.optimized      ? ", build order kept"
+            : ord.strip_order   ? ", strip order for compression"
+            : ord.overdraw_order ? ", overdraw pass kept"
+                                 : "")
         << "\n";
   }
   if (r.validated)

@@ -148,6 +148,10 @@ int main(int argc, char** argv) {
   q->excludes(d);
   m->excludes(q);
   m->excludes(d);
+  convert->add_option("--max-position-error", settings.gltf.max_position_error,
+                      "glTF: the most the encoding may move a vertex (Draco's bits, meshopt's grid; default: a tenth "
+                      "of the tolerance)")
+      ->check(CLI::PositiveNumber);
   convert->add_flag("--no-optimize", no_optimize,
                     "glTF: keep the build's triangle and vertex order (default: vertex-cache and vertex-fetch order)");
   convert->add_flag("--ball-attribute", settings.gltf.ball_attribute,

@@ -328,8 +328,9 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       const Status s = exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report);
       INFO(s.message);
       REQUIRE(s.ok());
-      // Only int16 may leave out triangles its quantum collapsed (a few, checked below).
-      if (v.encoding != Encoding::Quantized) CHECK(report.collapsed_triangles == 0);
+      // Only int16 grids (quantized, meshopt) may leave out triangles their quantum
+      // collapsed (a few, checked below).
+      if (v.encoding == Encoding::Float || v.encoding == Encoding::Draco) CHECK(report.collapsed_triangles == 0);
       CHECK(report.collapsed_triangles <= b.mesh.triangle_count() / 1000);
       CHECK(report.triangles + report.collapsed_triangles == b.mesh.triangle_count());
       CHECK(report.position_error_bound <= o.max_position_error);
@@ -368,7 +369,7 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
         CHECK(got.total_genus == want.total_genus);
         CHECK(flat_triangles(l) == 0);
       }
-      if (!v.optimize) {
+      if (!v.optimize && report.collapsed_triangles == 0) {
         // Stored triangles are the mesh's, in order: compare corner by corner (meshopt's
         // index codec may start a triangle at another corner: the best of the rotations).
         double worst = 0;

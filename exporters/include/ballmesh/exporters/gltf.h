@@ -47,6 +47,7 @@ struct RenderOrderStats {
 struct RenderOrderReport {
   bool optimized = false;       // the order was optimized (off with optimize_order = false)
   bool overdraw_order = false;  // the overdraw pass was kept (it drew fewer pixels)
+  bool strip_order = false;     // meshopt: the strip-like cache order, which compresses best
   RenderOrderStats before;      // the build's order
   RenderOrderStats after;       // the order stored (equal to before when not optimized)
 };
@@ -57,8 +58,10 @@ struct GltfOptions {
   Encoding encoding = Encoding::Float;
   bool ball_attribute = false;  // per-vertex _BALL: index of the ball the vertex lies on
   // Triangles in vertex-cache order (meshopt_optimizeVertexCache, then meshopt_optimizeOverdraw
-  // where it draws fewer pixels) and vertices in first-use order (meshopt_optimizeVertexFetch).
-  // false keeps the build's order. Draco stores its own order, so it ignores this.
+  // where it draws fewer pixels; for Encoding::Meshopt meshopt_optimizeVertexCacheStrip, whose
+  // order its codecs store in fewer bytes) and vertices in first-use order
+  // (meshopt_optimizeVertexFetch). false keeps the build's order. Draco stores its own order,
+  // so it ignores this.
   bool optimize_order = true;
   // Largest position error the encoding may add, in mesh units. Draco and meshopt choose
   // their quantization from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
