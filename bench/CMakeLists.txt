@@ -10,6 +10,13 @@ target_link_libraries(bench_gltf PRIVATE ballmesh::runtime ballmesh::importers b
 target_include_directories(bench_gltf PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 ballmesh_set_warnings(bench_gltf)
 
+# ballmesh's --meshopt against npm's gltfpack on the same meshes (scripts/bench-gltfpack.sh).
+add_executable(bench_gltfpack bench_gltfpack.cpp)
+target_link_libraries(bench_gltfpack PRIVATE ballmesh::runtime ballmesh::importers ballmesh::exporters)
+target_include_directories(bench_gltfpack PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(bench_gltfpack PRIVATE BALLMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ballmesh_set_warnings(bench_gltfpack)
+
 add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE ballmesh::runtime)
 target_include_directories(bench_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

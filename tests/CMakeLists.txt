@@ -62,6 +62,7 @@ target_compile_definitions(test_gltf PRIVATE
   BALLMESH_NODE="${BALLMESH_NODE_EXECUTABLE}"
   BALLMESH_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs"
   BALLMESH_THREEJS_MESH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf/threejs_mesh.mjs"
+  BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   BALLMESH_NPM_PREFIX="${CMAKE_BINARY_DIR}/npm"
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_gltf PROPERTIES TIMEOUT 900)

@@ -21,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <new>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -31,6 +32,7 @@
 
 #include "atomic_file.h"
 #include "gltf_buffers.h"
+#include "turned_triangles.h"
 #include "meshopt_views.h"
 #include "render_order.h"
 #include "rig_nodes.h"
@@ -67,7 +69,8 @@ std::vector<unsigned char> strided(const std::vector<T>& values) {
 struct Ids {
   int position = -1, normal = -1, ball = -1, indices = -1, joints = -1, weights = -1;
   double scale = 1;                // the node's uniform scale of the stored positions
-  std::set<int> octahedral_views;  // views written by meshopt_encodeFilterOct
+  bool float_positions = false;    // meshopt fell back to float32 positions
+  std::map<int, std::string> view_filters;  // views written by a meshopt filter encoder
 };
 
 // JOINTS_0 and WEIGHTS_0 per stored vertex (a split vertex keeps its mesh vertex's weights).
@@ -139,21 +142,69 @@ bool balls_fit_short(const detail::VertexStreams& vs) {
   return true;
 }
 
+// Half a float32 ulp (2^-24 relative) per axis of positions within [lo, hi].
+double add_float_error(const std::vector<double>& lo, const std::vector<double>& hi) {
+  double bound = 0;
+  for (int k = 0; k < 3; ++k) bound = std::max(bound, std::max(std::fabs(lo[k]), std::fabs(hi[k])));
+  return bound * 5.97e-8 * std::sqrt(3.0);
+}
+
+// float32 positions relative to the bounding-box centre; returns the error they add.
+double add_float_positions(tinygltf::Model& model, BufferBuilder& buf, const detail::VertexStreams& vs, Ids& ids) {
+  std::vector<double> lo, hi;
+  float_bounds(vs.positions, lo, hi);
+  ids.position = add_accessor(model, buf.add_view(vs.positions.data(), vs.positions.size() * 4, 12, kArrayBuffer),
+                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vs.vertex_count(), false, lo, hi);
+  return add_float_error(lo, hi);
+}
+
+// float32 positions through meshopt's EXPONENTIAL filter: a shared exponent per vertex and
+// K mantissa bits, K from 12 up until the error is within the budget and the stored mesh is
+// still the mesh (merges, flat and
+// turned-over triangles checked as for int16, and the collapse's triangles dropped when the
+// rest keeps the topology); plain float32 when no K < 24 does. Returns the largest position
+// error, measured on the decoded values.
+double add_exponential_positions(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs,
+                                 const MeshTopologyReport& topology, double max_error, Ids& ids) {
+  const std::size_t n = vs.vertex_count();
+  std::vector<std::uint32_t> indices = vs.indices;
+  for (int bits = 12; bits < 24; ++bits) {
+    std::vector<std::uint32_t> encoded(3 * n);
+    meshopt_encodeFilterExp(encoded.data(), n, 12, bits, vs.positions.data());
+    std::vector<float> decoded(3 * n);
+    std::memcpy(decoded.data(), encoded.data(), decoded.size() * 4);
+    meshopt_decodeFilterExp(decoded.data(), n, 12);
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      worst = std::max(worst, std::hypot(double(decoded[3 * i]) - vs.positions[3 * i],
+                                         double(decoded[3 * i + 1]) - vs.positions[3 * i + 1],
+                                         double(decoded[3 * i + 2]) - vs.positions[3 * i + 2]));
+    if (worst > max_error) continue;
+    const std::vector<double> stored(decoded.begin(), decoded.end());
+    const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, indices);
+    if (!check.ok() && !detail::drop_collapsed_triangles(vs.positions, stored, indices, topology.shells,
+                                                         topology.total_genus))
+      continue;
+    vs.indices = indices;
+    std::vector<double> lo, hi;
+    float_bounds(decoded, lo, hi);
+    const int view = buf.add_view(encoded.data(), encoded.size() * 4, 12, kArrayBuffer);
+    ids.view_filters[view] = "EXPONENTIAL";
+    ids.position = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, false, lo, hi);
+    return worst + add_float_error(lo, hi);
+  }
+  return add_float_positions(model, buf, vs, ids);
+}
+
 Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStreams& vs, SkinStreams& skin,
                  const MeshTopologyReport& topology, const GltfOptions& o, double max_error, Ids& ids,
                  double& bound) {
-  std::vector<double> lo, hi;
   std::size_t n = vs.vertex_count();  // less when collapse leaves vertices unused
   if (o.encoding == Encoding::Float) {
-    float_bounds(vs.positions, lo, hi);
-    ids.position = add_accessor(model, buf.add_view(vs.positions.data(), vs.positions.size() * 4, 12, kArrayBuffer),
-                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, false, lo, hi);
+    bound = add_float_positions(model, buf, vs, ids);
     if (!vs.normals.empty())
       ids.normal = add_accessor(model, buf.add_view(vs.normals.data(), vs.normals.size() * 4, 12, kArrayBuffer),
                                 TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, false);
-    bound = 0;  // float32 of positions relative to the bounding-box centre
-    for (int k = 0; k < 3; ++k) bound = std::max(bound, std::max(std::fabs(lo[k]), std::fabs(hi[k])));
-    bound *= 5.97e-8 * std::sqrt(3.0);  // half a float32 ulp (2^-24 relative) per axis
   } else {
     // int16 times the node's uniform scale: KHR_mesh_quantization's normalized [-1, 1] of the
     // half extent, or, for meshopt, integers on a grid whose step the error bound chooses
@@ -165,9 +216,18 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
     // bound below.
     double quantum = grid ? std::max(finest, 2.0 * (max_error / std::sqrt(3.0) - 6e-8 * s)) : finest;
     std::vector<std::int16_t> q(vs.positions.size());
+    bool float_positions = false;  // meshopt, when int16 cannot hold the mesh
+    double moved = 0;  // the farthest a turned-over triangle's corner was moved
     for (;;) {
       for (std::size_t i = 0; i < q.size(); ++i)
         q[i] = std::int16_t(std::clamp(std::round(double(vs.positions[i]) / quantum), -32767.0, 32767.0));
+      moved = detail::unfold_turned_triangles(vs, quantum, q);
+      // A moved corner may go up to a cell's diagonal: on a grid coarser than the finest, that
+      // must stay within the budget too.
+      if (grid && quantum > finest && moved + std::sqrt(3.0) * 6e-8 * s > max_error) {
+        quantum = std::max(finest, quantum * 0.9170040432046712);  // 2^(-1/8)
+        continue;
+      }
       // Vertices closer than the quantum become one point. The triangles that collapse makes
       // flat are dropped when the rest is still the mesh (closed, manifold, its shells and
       // genus); else, on a grid coarser than int16's finest, the step shrinks by a quarter bit
@@ -176,7 +236,7 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
       const std::vector<double> stored(q.begin(), q.end());
       const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
       if (check.ok()) break;
-      if (detail::drop_collapsed_triangles(stored, vs.indices, topology.shells, topology.total_genus)) {
+      if (detail::drop_collapsed_triangles(vs.positions, stored, vs.indices, topology.shells, topology.total_genus)) {
         if (o.optimize_order) {
           // A dropped triangle may have been a vertex's first use: first-use order again
           // (meshopt's codecs count on it; vertices left unused go).
@@ -191,24 +251,39 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
         break;
       }
       if (quantum > finest) {
-        quantum = std::max(finest, quantum * 0.8408964152537145);  // 2^(-1/4)
+        quantum = std::max(finest, quantum * 0.9170040432046712);  // 2^(-1/8)
         continue;
+      }
+      if (grid) {
+        // Not even int16's finest grid holds the mesh: float32 positions, which meshopt's
+        // EXPONENTIAL filter rounds to the fewest mantissa bits that still hold it.
+        float_positions = true;
+        break;
       }
       return {StatusCode::Unsupported,
               std::string(grid ? "EXT_meshopt_compression's" : "KHR_mesh_quantization's") +
                   " 16-bit positions (a step of " + std::to_string(finest) + ") are too coarse for this mesh: " +
                   check.describe() + "; write it with Draco (its bits are raised until the mesh survives) or as float"};
     }
-    ids.scale = grid ? quantum : s;
     n = vs.vertex_count();
-    std::vector<double> qlo(3, 32767), qhi(3, -32767);
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
-      qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+    if (float_positions) {
+      ids.scale = 1;
+      ids.float_positions = true;
+      bound = add_exponential_positions(model, buf, vs, topology, max_error, ids);
+    } else {
+      ids.scale = grid ? quantum : s;
+      std::vector<double> qlo(3, 32767), qhi(3, -32767);
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        qlo[i % 3] = std::min(qlo[i % 3], double(q[i]));
+        qhi[i % 3] = std::max(qhi[i % 3], double(q[i]));
+      }
+      const auto packed = strided<std::int16_t, 3, 8>(q);
+      ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
+                                  TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, !grid, qlo, qhi);
+      // Rounding moves each coordinate by at most half a step (a corner moved to unfold a
+      // triangle: as far as it went); float32 adds a little on the way in.
+      bound = std::max(std::sqrt(3.0) * 0.5 * quantum, moved) + std::sqrt(3.0) * 6e-8 * s;
     }
-    const auto packed = strided<std::int16_t, 3, 8>(q);
-    ids.position = add_accessor(model, buf.add_view(packed.data(), packed.size(), 8, kArrayBuffer),
-                                TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, n, !grid, qlo, qhi);
     if (!vs.normals.empty()) {
       std::vector<std::int8_t> nq(4 * n);
       if (grid) {
@@ -225,12 +300,9 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
                 std::int8_t(std::clamp(std::round(double(vs.normals[3 * i + std::size_t(k)]) * 127.0), -127.0, 127.0));
       }
       const int view = buf.add_view(nq.data(), nq.size(), 4, kArrayBuffer);
-      if (grid) ids.octahedral_views.insert(view);
+      if (grid) ids.view_filters[view] = "OCTAHEDRAL";
       ids.normal = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_TYPE_VEC3, n, true);
     }
-    // Rounding moves each coordinate by at most half a step; float32 adds a little on the
-    // way in.
-    bound = std::sqrt(3.0) * (0.5 * quantum + 6e-8 * s);
   }
   if (o.ball_attribute) {
     if (balls_fit_short(vs)) {
@@ -525,7 +597,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     buffer.data = buf.take();
     std::size_t fallback_bytes = 0;
     if (o.encoding == Encoding::Meshopt)
-      if (Status st = detail::pack_meshopt_views(model, buffer.data, ids.octahedral_views, fallback_bytes); !st.ok())
+      if (Status st = detail::pack_meshopt_views(model, buffer.data, ids.view_filters, fallback_bytes); !st.ok())
         return st;
     model.buffers.push_back(std::move(buffer));
 
@@ -613,6 +685,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       report->position_error_bound = bound;
       report->order = order;
       report->uncompressed_bytes = fallback_bytes;
+      report->float_positions = ids.float_positions;
     }
     return Status::success();
   } catch (const std::bad_alloc&) {

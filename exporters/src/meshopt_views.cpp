@@ -66,7 +66,7 @@ std::vector<unsigned char> encode_triangles(const unsigned char* bytes, std::siz
 }  // namespace
 
 Status pack_meshopt_views(tinygltf::Model& model, std::vector<unsigned char>& buffer,
-                          const std::set<int>& octahedral_views, std::size_t& fallback_bytes) {
+                          const std::map<int, std::string>& filters, std::size_t& fallback_bytes) {
   // Index codec version 1, which the extension's decoders all read (set each time: it is a
   // process-wide setting of the library).
   meshopt_encodeIndexVersion(1);
@@ -86,7 +86,7 @@ Status pack_meshopt_views(tinygltf::Model& model, std::vector<unsigned char>& bu
       ext["byteStride"] = tinygltf::Value(int(view.byteStride));
       ext["count"] = tinygltf::Value(int(count));
       ext["mode"] = tinygltf::Value(std::string("ATTRIBUTES"));
-      if (octahedral_views.count(int(i))) ext["filter"] = tinygltf::Value(std::string("OCTAHEDRAL"));
+      if (const auto f = filters.find(int(i)); f != filters.end()) ext["filter"] = tinygltf::Value(f->second);
     } else if (const int size = index_size(model, int(i));
                view.target == TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER && (size == 2 || size == 4) &&
                view.byteLength % std::size_t(3 * size) == 0) {

@@ -6,7 +6,7 @@
 #include <tiny_gltf.h>
 
 #include <cstddef>
-#include <set>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,7 +25,7 @@ namespace ballmesh::exporters::detail {
 // tinygltf serialises neither buffer nor view extensions: each encoded view carries its
 // extension object in its extras until finish_meshopt_json moves it.
 [[nodiscard]] Status pack_meshopt_views(tinygltf::Model& model, std::vector<unsigned char>& buffer,
-                                        const std::set<int>& octahedral_views, std::size_t& fallback_bytes);
+                                        const std::map<int, std::string>& filters, std::size_t& fallback_bytes);
 
 // Moves the views' extension objects from extras to extensions and adds the fallback buffer.
 void finish_meshopt_json(nlohmann::json& doc, std::size_t fallback_bytes);

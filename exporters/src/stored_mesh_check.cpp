@@ -36,12 +36,35 @@ std::size_t flat_triangles(const std::vector<double>& xyz, const std::vector<std
   return flat;
 }
 
+// Triangles whose stored normal points against the original one: rounding moved a corner
+// across the opposite edge, and the surface folds there.
+std::size_t flipped_triangles(const std::vector<float>& original, const std::vector<double>& stored,
+                              const std::vector<std::uint32_t>& indices) {
+  auto normal = [](const auto& xyz, const std::uint32_t* f, double n[3]) {
+    const double a[3] = {double(xyz[3 * f[0]]), double(xyz[3 * f[0] + 1]), double(xyz[3 * f[0] + 2])};
+    const double u[3] = {double(xyz[3 * f[1]]) - a[0], double(xyz[3 * f[1] + 1]) - a[1], double(xyz[3 * f[1] + 2]) - a[2]};
+    const double w[3] = {double(xyz[3 * f[2]]) - a[0], double(xyz[3 * f[2] + 1]) - a[1], double(xyz[3 * f[2] + 2]) - a[2]};
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+  };
+  std::size_t flipped = 0;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    double a[3], b[3];
+    normal(original, &indices[t], a);
+    normal(stored, &indices[t], b);
+    flipped += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0;
+  }
+  return flipped;
+}
+
 }  // namespace
 
 std::string StoredMeshCheck::describe() const {
   std::string s;
   if (merged_vertices) s += std::to_string(merged_vertices) + " vertices merge";
   if (flat_triangles) s += (s.empty() ? "" : ", ") + std::to_string(flat_triangles) + " triangles are flat";
+  if (flipped_triangles) s += (s.empty() ? "" : ", ") + std::to_string(flipped_triangles) + " triangles turn over";
   return s;
 }
 
@@ -64,10 +87,12 @@ StoredMeshCheck check_stored_positions(const std::vector<float>& original, const
   std::sort(per_vertex.begin(), per_vertex.end());
   r.merged_vertices = vertices - std::size_t(std::unique(per_vertex.begin(), per_vertex.end()) - per_vertex.begin());
   r.flat_triangles = flat_triangles(stored, indices);
+  r.flipped_triangles = flipped_triangles(original, stored, indices);
   return r;
 }
 
-bool drop_collapsed_triangles(const std::vector<double>& stored, std::vector<std::uint32_t>& indices,
+bool drop_collapsed_triangles(const std::vector<float>& original, const std::vector<double>& stored,
+                              std::vector<std::uint32_t>& indices,
                               std::uint32_t shells, std::uint32_t genus) {
   // Weld the stream vertices by stored point.
   const std::size_t n = stored.size() / 3;
@@ -91,7 +116,7 @@ bool drop_collapsed_triangles(const std::vector<double>& stored, std::vector<std
     kept.insert(kept.end(), {indices[t], indices[t + 1], indices[t + 2]});
     welded.triangles.insert(welded.triangles.end(), {a, b, c});
   }
-  if (flat_triangles(stored, kept) != 0) return false;
+  if (flat_triangles(stored, kept) != 0 || flipped_triangles(original, stored, kept) != 0) return false;
   const MeshTopologyReport topo = analyze_mesh_topology(welded);
   if (!topo.closed_manifold() || topo.shells != shells || topo.total_genus != genus) return false;
   indices.swap(kept);

@@ -16,8 +16,9 @@ namespace ballmesh::exporters::detail {
 struct StoredMeshCheck {
   std::size_t merged_vertices = 0;  // mesh vertices that share a stored point with another
   std::size_t flat_triangles = 0;   // triangles with no area once stored
-  bool ok() const { return merged_vertices == 0 && flat_triangles == 0; }
-  std::string describe() const;     // "3 vertices merge, 5 triangles are flat"
+  std::size_t flipped_triangles = 0;  // triangles whose stored normal opposes the original's
+  bool ok() const { return merged_vertices == 0 && flat_triangles == 0 && flipped_triangles == 0; }
+  std::string describe() const;     // "3 vertices merge, 5 triangles are flat, 1 triangles turn over"
 };
 
 // `original` and `stored`: x, y, z per stream vertex before and after encoding (equal
@@ -28,9 +29,10 @@ StoredMeshCheck check_stored_positions(const std::vector<float>& original,
 
 // Collapses what the quantum merges: drops the triangles that two corners on one stored
 // point make flat, when what is left, welded by stored point, is a closed oriented manifold
-// with no flat triangle and the reference's shells and genus. Returns false, leaving
-// `indices` as they were, otherwise.
-bool drop_collapsed_triangles(const std::vector<double>& stored, std::vector<std::uint32_t>& indices,
+// with no flat or turned-over triangle and the reference's shells and genus. Returns false,
+// leaving `indices` as they were, otherwise.
+bool drop_collapsed_triangles(const std::vector<float>& original, const std::vector<double>& stored,
+                              std::vector<std::uint32_t>& indices,
                               std::uint32_t shells, std::uint32_t genus);
 
 // For an encoder that renumbers the points (Draco): the mesh's distinct positions against

@@ -415,7 +415,8 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
         << " (" << r.weights.seconds << " s)\n";
   if (r.gltf.bytes)
     out << "file bytes: " << r.gltf.bytes << " (" << r.gltf.vertices << " stored vertices, position error <= "
-        << r.gltf.position_error_bound << ")\n";
+        << r.gltf.position_error_bound
+        << (r.gltf.float_positions ? "; float32 positions: int16 cannot hold this mesh" : "") << ")\n";
   if (r.gltf.bytes && r.gltf.order.after.acmr > 0) {
     const exporters::RenderOrderReport& ord = r.gltf.order;
     out << "order:      ACMR " << ord.before.acmr << " -> " << ord.after.acmr << ", ATVR " << ord.before.atvr << " -> "

@@ -279,6 +279,42 @@ double volume_of(const std::vector<double>& positions, const std::vector<std::ui
   return mesh_signed_volume(m);
 }
 
+// Stored triangles, mapped to mesh vertices by `nearest`: those that are no mesh triangle in
+// the same orientation (`missing`; where a collapse merged vertices, their stored point maps
+// to one of them), and those whose stored normal points against their mesh triangle's
+// (`turned`, a fold).
+struct StoredTriangles {
+  std::size_t missing = 0, turned = 0;
+};
+StoredTriangles compare_triangles(const Loaded& l, const Mesh& mesh, const std::vector<std::uint32_t>& nearest) {
+  auto canonical = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (b < a && b < c) return std::array<std::uint32_t, 3>{b, c, a};
+    if (c < a && c < b) return std::array<std::uint32_t, 3>{c, a, b};
+    return std::array<std::uint32_t, 3>{a, b, c};
+  };
+  std::map<std::array<std::uint32_t, 3>, std::size_t> built;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    built[canonical(mesh.triangles[3 * t], mesh.triangles[3 * t + 1], mesh.triangles[3 * t + 2])] = t;
+  auto normal = [](const double* a, const double* b, const double* c) {
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    return std::array<double, 3>{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  };
+  StoredTriangles r;
+  for (std::size_t t = 0; t < l.triangles.size(); t += 3) {
+    const std::uint32_t a = l.triangles[t], b = l.triangles[t + 1], c = l.triangles[t + 2];
+    const auto it = built.find(canonical(nearest[a], nearest[b], nearest[c]));
+    if (it == built.end()) {
+      ++r.missing;
+      continue;
+    }
+    const std::uint32_t* m = &mesh.triangles[3 * it->second];
+    const auto ns = normal(&l.positions[3 * a], &l.positions[3 * b], &l.positions[3 * c]);
+    const auto nm = normal(&mesh.positions[3 * m[0]], &mesh.positions[3 * m[1]], &mesh.positions[3 * m[2]]);
+    r.turned += ns[0] * nm[0] + ns[1] * nm[1] + ns[2] * nm[2] <= 0;
+  }
+  return r;
+}
+
 std::size_t file_size(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 ? std::size_t(st.st_size) : 0;
@@ -398,6 +434,7 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
         };
         for (std::uint32_t i = 0; i < b.mesh.vertex_count(); ++i) grid[key(&b.mesh.positions[3 * i])].push_back(i);
         double worst = 0;
+        std::vector<std::uint32_t> nearest(l.positions.size() / 3, ~0u);
         for (std::size_t p = 0; p < l.positions.size(); p += 3) {
           const auto k = key(&l.positions[p]);
           double best = HUGE_VAL;
@@ -409,12 +446,23 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
                 for (const std::uint32_t i : it->second) {
                   double d2 = 0;
                   for (int c = 0; c < 3; ++c) d2 += std::pow(l.positions[p + c] - b.mesh.positions[3 * i + c], 2);
-                  best = std::min(best, std::sqrt(d2));
+                  if (std::sqrt(d2) < best) {
+                    best = std::sqrt(d2);
+                    nearest[p / 3] = i;
+                  }
                 }
               }
           worst = std::max(worst, best);
         }
         CHECK(worst <= bound);
+        if (v.encoding != Encoding::Draco) {
+          // Reordered, not changed: each stored triangle is one of the mesh's, with its
+          // orientation (it may start at another corner), and all of them are there but the
+          // ones a collapse left out.
+          const StoredTriangles st = compare_triangles(l, b.mesh, nearest);
+          CHECK(st.turned == 0);
+          if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
+        }
       }
       // Volume and orientation survive: positive, and within the bound times the area.
       const double volume = volume_of(l.positions, l.triangles);
@@ -425,6 +473,59 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
         for (const double ball : l.balls) CHECK(ball < double(b.stats.balls));
       }
     }
+  }
+}
+
+TEST_CASE("int16 files of a molecule whose rounding turns a triangle over keep every triangle's orientation", "[exporters][gltf][turned]") {
+  // apbs-1a63: at int16's finest grid one thin triangle's corner rounds across its opposite
+  // edge; the exporter moves it to another corner of its cell.
+  Balls molecule;
+  REQUIRE(importers::import_balls_file(std::string(BALLMESH_SHARED_DATA) + "/molecules/apbs-1a63.pqr", {}, molecule).ok());
+  const Built b = build("apbs-1a63", molecule.xyzr);
+  const std::string dir = temp_dir();
+  for (const Encoding e : {Encoding::Quantized, Encoding::Meshopt}) {
+    exporters::GltfOptions o;
+    o.encoding = e;
+    o.max_position_error = 0.1 * b.stats.tolerance_used;
+    exporters::GltfReport report;
+    const std::string file = dir + "/molecule.glb";
+    const Status s = exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report);
+    INFO(int(e) << ": " << s.message);
+    REQUIRE(s.ok());
+    CHECK(!report.float_positions);
+    std::string error;
+    const Loaded l = load(file, true, e, error);
+    REQUIRE(error.empty());
+    // Each stored vertex to the mesh vertex it stores (the nearest, within the bound).
+    std::vector<std::uint32_t> nearest(l.positions.size() / 3);
+    const double cell = 4 * report.position_error_bound;
+    std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+    auto key = [&](const double* p) {
+      return std::array<long, 3>{long(std::floor(p[0] / cell)), long(std::floor(p[1] / cell)), long(std::floor(p[2] / cell))};
+    };
+    for (std::uint32_t i = 0; i < b.mesh.vertex_count(); ++i) grid[key(&b.mesh.positions[3 * i])].push_back(i);
+    for (std::size_t p = 0; p < nearest.size(); ++p) {
+      const auto k = key(&l.positions[3 * p]);
+      double best = HUGE_VAL;
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dz = -1; dz <= 1; ++dz)
+            if (const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz}); it != grid.end())
+              for (const std::uint32_t i : it->second) {
+                const double d = std::hypot(l.positions[3 * p] - b.mesh.positions[3 * i],
+                                            l.positions[3 * p + 1] - b.mesh.positions[3 * i + 1],
+                                            l.positions[3 * p + 2] - b.mesh.positions[3 * i + 2]);
+                if (d < best) {
+                  best = d;
+                  nearest[p] = i;
+                }
+              }
+      CHECK(best <= report.position_error_bound * (1 + 1e-6));
+    }
+    const StoredTriangles st = compare_triangles(l, b.mesh, nearest);
+    CHECK(st.turned == 0);
+    if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
+    CHECK(analyze_mesh_topology(welded(l)).closed_manifold());
   }
 }
 

@@ -30,9 +30,11 @@ enum class Encoding : std::uint8_t {
   Quantized,  // KHR_mesh_quantization: int16 positions dequantized by the node, int8 normals
   Draco,      // KHR_draco_mesh_compression, encoded with libdraco
   // EXT_meshopt_compression (meshoptimizer's lossless vertex and index codecs) over
-  // KHR_mesh_quantization: int16 positions on a grid chosen from max_position_error (node
-  // scale = the grid step), octahedral int8 normals (the OCTAHEDRAL filter). The fallback
-  // buffer holds no data, so the extension is required.
+  // KHR_mesh_quantization: int16 positions on the coarsest grid within max_position_error
+  // that still holds the mesh (node scale = the grid step; steps of an eighth of a bit, the
+  // triangles a collapse makes flat dropped as for Quantized), octahedral int8 normals (the
+  // OCTAHEDRAL filter); float32 positions where not even int16's finest grid holds it. The
+  // fallback buffer holds no data, so the extension is required.
   Meshopt,
 };
 
@@ -87,6 +89,7 @@ struct GltfReport {
   double position_error_bound = 0;          // worst position error the encoding adds
   RenderOrderReport order;                  // the stored order's cache figures
   std::size_t uncompressed_bytes = 0;       // meshopt: the fallback buffer's size (decoded views)
+  bool float_positions = false;             // meshopt: int16 could not hold the mesh, float32 stored
 };
 
 // Writes `mesh` to `path`. Exact and smooth normals need the balls the mesh was built from
