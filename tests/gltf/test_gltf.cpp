@@ -26,6 +26,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/importers/import.h>
+#include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
 
 #include "configurations.h"
@@ -144,7 +145,9 @@ Loaded load_meshopt(const std::string& file, bool binary) {
     const auto* stream = reinterpret_cast<const unsigned char*>(bin.data()) + offset;
     if (e["mode"] == "ATTRIBUTES") {
       REQUIRE(meshopt_decodeVertexBuffer(data.data(), count, stride, stream, length) == 0);
-      if (e.value("filter", std::string("NONE")) == "OCTAHEDRAL") meshopt_decodeFilterOct(data.data(), count, stride);
+      const std::string filter = e.value("filter", std::string("NONE"));
+      if (filter == "OCTAHEDRAL") meshopt_decodeFilterOct(data.data(), count, stride);
+      if (filter == "EXPONENTIAL") meshopt_decodeFilterExp(data.data(), count, stride);
     } else {
       REQUIRE(e["mode"] == "TRIANGLES");
       REQUIRE(meshopt_decodeIndexBuffer(data.data(), count, stride, stream, length) == 0);
@@ -527,6 +530,49 @@ TEST_CASE("int16 files of a molecule whose rounding turns a triangle over keep e
     if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
     CHECK(analyze_mesh_topology(welded(l)).closed_manifold());
   }
+}
+
+TEST_CASE("meshopt stores a mesh that int16 cannot hold as exponent-filtered float32, still the mesh", "[exporters][gltf][meshopt]") {
+  // Two small balls 1,000 units from a third: int16's finest step (0.015) is coarser than the
+  // spacing of their vertices along the arc where they meet, at a tolerance of 1e-3.
+  std::vector<double> xyzr = {0, 0, 0, 1, 1, 0, 0, 1, 1000, 0, 0, 1};
+  Built b{"far apart", xyzr, {}, {}};
+  {
+    Context context;
+    BuildOptions options;
+    options.tolerance = 1e-3;
+    REQUIRE(build_mesh(context, BallsView::from_doubles(b.xyzr.data(), 3), options, b.mesh, &b.stats).ok());
+  }
+  const std::string dir = temp_dir();
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), 3);
+  exporters::GltfOptions quantized;
+  quantized.encoding = Encoding::Quantized;
+  CHECK(exporters::write_gltf(dir + "/q.glb", b.mesh, balls, quantized).code == StatusCode::Unsupported);
+  exporters::GltfOptions o;
+  o.encoding = Encoding::Meshopt;
+  o.max_position_error = 1e-3;
+  exporters::GltfReport report;
+  const Status s = exporters::write_gltf(dir + "/m.glb", b.mesh, balls, o, &report);
+  INFO(s.message);
+  REQUIRE(s.ok());
+  CHECK(report.float_positions);
+  CHECK(report.position_error_bound <= o.max_position_error);
+  CHECK(report.bytes < report.uncompressed_bytes);
+  CHECK(slurp(dir + "/m.glb").find("\"filter\":\"EXPONENTIAL\"") != std::string::npos);
+  const auto [code, text] = validate(dir + "/m.glb");
+  INFO(text);
+  CHECK(code == 0);
+  const Loaded l = load_meshopt(dir + "/m.glb", true);
+  const MeshTopologyReport want = analyze_mesh_topology(b.mesh), got = analyze_mesh_topology(welded(l));
+  CHECK(got.closed_manifold());
+  CHECK(got.shells == want.shells);
+  CHECK(got.total_genus == want.total_genus);
+  CHECK(flat_triangles(l) == 0);
+  CHECK(std::abs(volume_of(l.positions, l.triangles) - mesh_signed_volume(b.mesh)) <= 1e-4 * mesh_signed_volume(b.mesh));
+  // The importer decodes the filter too.
+  Mesh read;
+  REQUIRE(importers::import_mesh_file(dir + "/m.glb", read).ok());
+  CHECK(read.triangle_count() == report.triangles);
 }
 
 TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exporters][gltf][threejs]") {
