@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
                   "  ballmesh convert balls.xyzr mesh.glb\n"
                   "  ballmesh convert hero.sph hero.glb --validate --report hero.json\n"
                   "  ballmesh convert balls.xyzr small.glb --draco --ball-attribute\n"
+                  "  ballmesh convert balls.xyzr web.glb --meshopt\n"
                   "  ballmesh convert balls.xyzr collision.glb --normals none --quantize --up z --scale 0.01\n"
                   "  ballmesh convert proxies/ meshes/ -j 2\n"
                   "  ballmesh convert balls.xyzr coarse.ply --paper\n"
