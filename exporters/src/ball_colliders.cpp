@@ -9,6 +9,7 @@
 #include <ballmesh/version.h>
 
 #include "atomic_file.h"
+#include "ball_collider_nodes.h"
 
 namespace ballmesh::exporters {
 
@@ -19,32 +20,7 @@ Status write_ball_colliders_gltf(const std::string& path, const BallsView& balls
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext != "glb" && ext != "gltf") return {StatusCode::InvalidArgument, path + ": sphere colliders go to a .glb or .gltf"};
     tinygltf::Model model;
-    tinygltf::Node root;
-    root.name = "balls";
-    model.nodes.push_back(root);
-    tinygltf::Value::Array shapes;
-    for (std::size_t i = 0; i < balls.count; ++i) {
-      double b[4];
-      read_ball(balls, i, b);
-      tinygltf::Value::Object sphere, shape, geometry, collider, body;
-      sphere["radius"] = tinygltf::Value(b[3]);
-      shape["type"] = tinygltf::Value(std::string("sphere"));
-      shape["sphere"] = tinygltf::Value(sphere);
-      shapes.push_back(tinygltf::Value(shape));
-      geometry["shape"] = tinygltf::Value(int(i));
-      collider["geometry"] = tinygltf::Value(geometry);
-      body["collider"] = tinygltf::Value(collider);
-      tinygltf::Node node;
-      node.name = "ball " + std::to_string(i);
-      node.translation = {b[0], b[1], b[2]};
-      node.extensions["KHR_physics_rigid_bodies"] = tinygltf::Value(body);
-      model.nodes.push_back(node);
-      model.nodes[0].children.push_back(int(model.nodes.size() - 1));
-    }
-    tinygltf::Value::Object shapes_ext;
-    shapes_ext["shapes"] = tinygltf::Value(shapes);
-    model.extensions["KHR_implicit_shapes"] = tinygltf::Value(shapes_ext);
-    model.extensionsUsed = {"KHR_implicit_shapes", "KHR_physics_rigid_bodies"};
+    detail::add_ball_collider_nodes(model, balls, "balls");
     tinygltf::Scene scene;
     scene.name = "balls";
     scene.nodes.push_back(0);

@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.h"
+#include "ball_collider_nodes.h"
 #include "gltf_buffers.h"
 #include "turned_triangles.h"
 #include "meshopt_views.h"
@@ -504,6 +505,10 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
               "draco options out of range (bits 1..30, speed 0..10)"};
     if (!(o.max_position_error >= 0) || !std::isfinite(o.max_position_error))
       return {StatusCode::InvalidArgument, "max_position_error must be a finite value >= 0"};
+    if (o.colliders == Colliders::Balls && balls.count == 0)
+      return {StatusCode::InvalidArgument, path + ": ball colliders need the balls"};
+    if (o.colliders == Colliders::Balls)
+      if (Status st = validate_balls(balls); !st.ok()) return {st.code, path + ": " + st.message};
     detail::VertexStreams vs;
     if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs); !st.ok()) return st;
     for (const std::uint32_t b : vs.balls)
@@ -585,10 +590,19 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       node.mesh = 0;
       node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
       if (scaled) node.scale = {scale, scale, scale};
+      if (o.colliders == Colliders::Mesh) {
+        tinygltf::Value::Object geometry, collider, body;
+        geometry["node"] = tinygltf::Value(0);
+        collider["geometry"] = tinygltf::Value(geometry);
+        body["collider"] = tinygltf::Value(collider);
+        node.extensions["KHR_physics_rigid_bodies"] = tinygltf::Value(body);
+        model.extensionsUsed.push_back("KHR_physics_rigid_bodies");
+      }
       model.nodes.push_back(node);
       tinygltf::Scene scene;
       scene.name = "ballmesh";
       scene.nodes.push_back(0);
+      if (o.colliders == Colliders::Balls) scene.nodes.push_back(detail::add_ball_collider_nodes(model, balls, "colliders"));
       model.scenes.push_back(scene);
       model.defaultScene = 0;
     }
@@ -708,10 +722,16 @@ Status write_skinned_gltf(const std::string& path, const Mesh& mesh, const Balls
                           const importers::Rig& rig, const GltfOptions& options, bool keep_colliders,
                           GltfReport* report) noexcept {
   if (rig.empty()) return {StatusCode::InvalidArgument, path + ": a skinned glTF needs a rig with joints"};
+  if (options.colliders == Colliders::Mesh)
+    return {StatusCode::Unsupported, path + ": a skinned mesh is not written as its own collider (a deforming triangle "
+                                            "collider); the balls on their joints are (Colliders::Balls)"};
+  keep_colliders = keep_colliders || options.colliders == Colliders::Balls;
   if (keep_colliders && rig.ball_nodes.size() != balls.count)
     return {StatusCode::InvalidArgument, path + ": --keep-colliders needs the rig's balls, the ones meshed"};
+  GltfOptions o = options;
+  o.colliders = Colliders::None;  // the rig's nodes carry them
   const Skinning skinning{&weights, &rig, keep_colliders};
-  return write_impl(path, mesh, balls, options, &skinning, report);
+  return write_impl(path, mesh, balls, o, &skinning, report);
 }
 
 }  // namespace ballmesh::exporters

@@ -149,6 +149,11 @@ int main(int argc, char** argv) {
   q->excludes(d);
   m->excludes(q);
   m->excludes(d);
+  std::string colliders = "none";
+  convert->add_option("--colliders", colliders,
+                      "glTF collision geometry (KHR_physics_rigid_bodies): balls (KHR_implicit_shapes spheres), mesh "
+                      "(the mesh itself), none (default)")
+      ->check(CLI::IsMember({"none", "balls", "mesh"}));
   convert->add_option("--max-position-error", settings.gltf.max_position_error,
                       "glTF: the most the encoding may move a vertex (Draco's bits, meshopt's grid; default: a tenth "
                       "of the tolerance)")
@@ -293,5 +298,8 @@ int main(int argc, char** argv) {
                            : meshopt  ? exporters::Encoding::Meshopt
                                       : exporters::Encoding::Float;
   settings.gltf.optimize_order = !no_optimize;
+  settings.gltf.colliders = colliders == "balls" ? exporters::Colliders::Balls
+                            : colliders == "mesh" ? exporters::Colliders::Mesh
+                                                  : exporters::Colliders::None;
   return cli::convert(settings, std::cout, std::cerr);
 }

@@ -575,6 +575,55 @@ TEST_CASE("meshopt stores a mesh that int16 cannot hold as exponent-filtered flo
   CHECK(read.triangle_count() == report.triangles);
 }
 
+TEST_CASE("colliders in the file read back: the balls as the same balls, the mesh as the same mesh", "[exporters][gltf][colliders]") {
+  const Built& b = meshes()[0];
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  const std::string dir = temp_dir();
+  for (const Encoding e : {Encoding::Float, Encoding::Meshopt}) {
+    INFO(int(e));
+    exporters::GltfOptions o;
+    o.encoding = e;
+    o.colliders = exporters::Colliders::Balls;
+    REQUIRE(exporters::write_gltf(dir + "/balls.glb", b.mesh, balls, o).ok());
+    const auto [code, text] = validate(dir + "/balls.glb");
+    INFO(text);
+    CHECK(code == 0);
+    // The glTF sphere importer reads the colliders: every ball, exactly.
+    Balls back;
+    REQUIRE(importers::import_balls_file(dir + "/balls.glb", {}, back).ok());
+    CHECK(back.xyzr == b.xyzr);
+    // The mesh importer reads the mesh and not the spheres (they have no mesh).
+    Mesh mesh;
+    REQUIRE(importers::import_mesh_file(dir + "/balls.glb", mesh).ok());
+    CHECK(mesh.triangle_count() + (e == Encoding::Meshopt ? 10 : 0) >= b.mesh.triangle_count());
+    CHECK(mesh.triangle_count() <= b.mesh.triangle_count());
+
+    o.colliders = exporters::Colliders::Mesh;
+    REQUIRE(exporters::write_gltf(dir + "/mesh.glb", b.mesh, balls, o).ok());
+    const auto [code2, text2] = validate(dir + "/mesh.glb");
+    INFO(text2);
+    CHECK(code2 == 0);
+    const std::string bytes = slurp(dir + "/mesh.glb");
+    std::uint32_t json_length = 0;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    REQUIRE(doc["nodes"].size() == 1);
+    CHECK(doc["nodes"][0]["mesh"] == 0);
+    CHECK(doc["nodes"][0]["extensions"]["KHR_physics_rigid_bodies"]["collider"]["geometry"]["node"] == 0);
+    Mesh collider;
+    REQUIRE(importers::import_mesh_file(dir + "/mesh.glb", collider).ok());
+    CHECK(analyze_mesh_topology(collider).closed_manifold());
+    CHECK(collider.triangle_count() == mesh.triangle_count());
+    Balls none;
+    CHECK(importers::import_balls_file(dir + "/mesh.glb", {}, none).code == StatusCode::ParseError);
+  }
+  // A skinned file keeps the balls on their joints instead; a skinned mesh as its own
+  // collider is refused.
+  exporters::GltfOptions o;
+  o.colliders = exporters::Colliders::Balls;
+  CHECK(exporters::write_gltf(dir + "/x.glb", b.mesh, BallsView{}, o).code == StatusCode::InvalidArgument);
+}
+
 TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exporters][gltf][threejs]") {
   const std::string dir = temp_dir();
   struct Variant {

@@ -220,6 +220,17 @@ TEST_CASE("keeping the colliders writes the balls back on their joints: the file
     for (std::size_t i = 0; i < back.xyzr.size(); ++i) CHECK(back.xyzr[i] == Approx(b.balls.xyzr[i]).margin(1e-12));
     for (std::size_t i = 0; i < back.size(); ++i) CHECK(rig.joints[back.joints[i]] == b.rig.joints[b.balls.joints[i]]);
     CHECK(rig.animations.size() == b.rig.animations.size());
+    // Colliders::Balls asks for the same; a skinned mesh as its own collider is refused.
+    exporters::GltfOptions o = options(exporters::Encoding::Meshopt);
+    o.colliders = exporters::Colliders::Balls;
+    REQUIRE(exporters::write_skinned_gltf(path, b.mesh, b.balls.view(), b.weights, b.rig, o, false).ok());
+    Balls again;
+    importers::Rig rig2;
+    REQUIRE(importers::import_rigged_balls_file(path, {}, again, rig2).ok());
+    CHECK(again.size() == b.balls.size());
+    o.colliders = exporters::Colliders::Mesh;
+    CHECK(exporters::write_skinned_gltf(dir + "/no.glb", b.mesh, b.balls.view(), b.weights, b.rig, o, false).code ==
+          StatusCode::Unsupported);
   }
 }
 

@@ -38,6 +38,17 @@ enum class Encoding : std::uint8_t {
   Meshopt,
 };
 
+// Collision geometry in the file (KHR_physics_rigid_bodies; static colliders: no motion).
+enum class Colliders : std::uint8_t {
+  None,
+  // Every ball as a KHR_implicit_shapes sphere on a node at its centre, the nodes under a
+  // root node "colliders" beside the mesh's: the compound collider a physics engine takes.
+  Balls,
+  // The mesh itself: its node's collider geometry is that node (the specification allows
+  // the self-reference), a triangle mesh collider.
+  Mesh,
+};
+
 // How well a triangle order uses a GPU's caches, in meshoptimizer's models.
 struct RenderOrderStats {
   double acmr = 0;       // vertices transformed per triangle, FIFO cache of 16 (0.5 best, 3 worst)
@@ -65,6 +76,9 @@ struct GltfOptions {
   // (meshopt_optimizeVertexFetch). false keeps the build's order. Draco stores its own order,
   // so it ignores this.
   bool optimize_order = true;
+  // Colliders::Balls needs the balls (`balls` given to write_gltf); a skinned file takes
+  // Balls as its colliders on the joints and refuses Mesh.
+  Colliders colliders = Colliders::None;
   // Largest position error the encoding may add, in mesh units. Draco and meshopt choose
   // their quantization from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
   double max_position_error = 0;
