@@ -24,6 +24,7 @@ add_library(ballmesh_runtime
   src/skinning/skin_weights.cpp
   src/skinning/linear_blend.cpp
   src/embree/validate.cpp
+  src/embree/enclosure.cpp
   src/embree/render.cpp
   src/embree/scenes.cpp
   src/embree/exposed_coverage.cpp

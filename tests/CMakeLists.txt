@@ -33,7 +33,7 @@ target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_S
 target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 catch_discover_tests(test_io)
 
-add_executable(test_validate main.cpp validate/test_validate.cpp render/test_render.cpp)
+add_executable(test_validate main.cpp validate/test_validate.cpp validate/test_enclosure.cpp render/test_render.cpp)
 target_link_libraries(test_validate PRIVATE ballmesh_test_support ballmesh::exporters Catch2::Catch2)
 catch_discover_tests(test_validate PROPERTIES TIMEOUT 900)
 

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include <ballmesh/enclose.h>
 #include <ballmesh/exporters/ball_colliders.h>
 #include <ballmesh/exporters/file.h>
 #include <ballmesh/exporters/obj.h>
@@ -159,6 +160,8 @@ struct Result {
   bool skinned = false;
   std::size_t joints = 0, animations = 0;
   SkinWeightStats weights;
+  double enclose_margin = 0;  // --enclose: how much the radii grew
+  EnclosureReport enclosure;
 };
 
 // One conversion; messages go to `err`.
@@ -193,7 +196,36 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   use_tbb(hooks, parallel);
   Context context(hooks);
   Mesh mesh;
-  if (Status st = build_mesh(context, balls.view(), s.build, mesh, &r.stats); !st.ok()) {
+  // --enclose: the mesh of the balls grown by twice the tolerance, at that tolerance.
+  BuildOptions build = s.build;
+  Balls grown;
+  if (s.enclose) {
+    if (r.skinned || s.build.mode == MeshMode::Paper) {
+      err << "ballmesh: error: " << input << ": --enclose takes static balls in tolerance mode (" 
+          << (r.skinned ? "these are on a skeleton: add --static" : "not --paper") << ")\n";
+      r.code = kExitUsage;
+      return r;
+    }
+    double tolerance = s.build.tolerance;
+    if (tolerance <= 0) {
+      double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for (std::size_t i = 0; i < balls.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], balls.xyzr[4 * i + k] - balls.xyzr[4 * i + 3]);
+          hi[k] = std::max(hi[k], balls.xyzr[4 * i + k] + balls.xyzr[4 * i + 3]);
+        }
+      tolerance = s.build.relative_tolerance * std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    }
+    r.enclose_margin = 2 * tolerance;
+    if (Status st = grow_balls(balls.view(), r.enclose_margin, grown); !st.ok()) {
+      err << "ballmesh: error: " << input << ": " << st.message << "\n";
+      r.code = kExitInput;
+      return r;
+    }
+    build.tolerance = tolerance;
+  }
+  const BallsView meshed = s.enclose ? grown.view() : balls.view();
+  if (Status st = build_mesh(context, meshed, build, mesh, &r.stats); !st.ok()) {
     if (s.progress) std::fprintf(stderr, "\n");
     err << "ballmesh: error: " << input << ": " << st.message << "\n";
     r.code = kExitBuild;
@@ -206,7 +238,7 @@ Result convert_one(const std::string& input, const std::string& output, const Co
     vo.max_error = s.max_error > 0 ? s.max_error
                    : r.stats.tolerance_used > 0 ? r.stats.tolerance_used
                                                 : 1e-3 * r.stats.diagonal;
-    if (Status st = validate_mesh(context, balls.view(), mesh, vo, r.validation); !st.ok()) {
+    if (Status st = validate_mesh(context, meshed, mesh, vo, r.validation); !st.ok()) {
       err << "ballmesh: error: " << input << ": validation: " << st.message << "\n";
       r.code = kExitBuild;
       return r;
@@ -245,7 +277,7 @@ Result convert_one(const std::string& input, const std::string& output, const Co
       r.animations = rig.animations.size();
       saved = exporters::write_skinned_gltf(output, mesh, balls.view(), weights, rig, g, s.keep_colliders, &r.gltf);
     } else {
-      saved = exporters::write_gltf(output, mesh, balls.view(), g, &r.gltf);
+      saved = exporters::write_gltf(output, mesh, meshed, g, &r.gltf);
     }
   } else if (out_ext == "obj") {
     saved = exporters::write_obj(output, mesh);
@@ -256,6 +288,29 @@ Result convert_one(const std::string& input, const std::string& output, const Co
     err << "ballmesh: error: " << saved.message << "\n";
     r.code = kExitOutput;
     return r;
+  }
+  if (s.enclose) {
+    // The mesh as written (an encoding moves vertices by up to its bound) must contain the
+    // union and keep within the margin of it.
+    Mesh stored = mesh;
+    if (r.gltf.bytes)
+      if (Status st = importers::import_mesh_file(output, stored); !st.ok()) {
+        err << "ballmesh: error: " << output << ": reading it back: " << st.message << "\n";
+        r.code = kExitOutput;
+        return r;
+      }
+    EnclosureOptions eo;
+    eo.max_gap = r.enclose_margin + r.gltf.position_error_bound;
+    if (Status st = check_enclosure(context, balls.view(), stored, eo, r.enclosure); !st.ok()) {
+      err << "ballmesh: error: " << input << ": enclosure check: " << st.message << "\n";
+      r.code = kExitBuild;
+      return r;
+    }
+    if (!r.enclosure.passed) {
+      err << "ballmesh: error: " << input << ": the mesh does not enclose the balls: " << r.enclosure.failures << "\n";
+      r.code = kExitInvalid;
+      return r;
+    }
   }
   if (r.validated && !r.validation.passed) {
     err << "ballmesh: error: " << input << ": the mesh fails validation: " << r.validation.failures << "\n";
@@ -356,6 +411,11 @@ std::string result_json(const std::string& input, const std::string& output, con
          stats(ord.before) + ", \"after\": " + stats(ord.after) + "}";
   }
   if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
+  if (r.enclose_margin > 0)
+    o += ", \"enclosure\": {\"margin\": " + num(r.enclose_margin) + ", \"gap_min\": " + num(r.enclosure.gap_min) +
+         ", \"gap_max\": " + num(r.enclosure.gap_max) + ", \"mesh_points\": " + std::to_string(r.enclosure.mesh_points) +
+         ", \"union_points\": " + std::to_string(r.enclosure.union_points) + ", \"union_points_outside\": " +
+         std::to_string(r.enclosure.union_points_outside) + ", \"passed\": " + (r.enclosure.passed ? "true" : "false") + "}";
   return o + "}";
 }
 
@@ -427,6 +487,10 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
                                  : "")
         << "\n";
   }
+  if (r.enclose_margin > 0)
+    out << "enclosing:  every mesh point " << r.enclosure.gap_min << " to " << r.enclosure.gap_max
+        << " outside the union (balls grown by " << r.enclose_margin << "), " << r.enclosure.union_points
+        << " union points tested, " << r.enclosure.union_points_outside << " outside the mesh\n";
   if (r.validated)
     out << "validation: " << (r.validation.passed ? "passed" : "FAILED") << " (deviation max "
         << r.validation.deviation_max << ", p99 " << r.validation.deviation_p99 << ", threshold "

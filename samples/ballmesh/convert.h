@@ -60,6 +60,10 @@ struct ConvertSettings {
   bool static_mesh = false;
   SkinWeightOptions skin;
   bool keep_colliders = false;  // skinned: the balls also as sphere colliders on their joints
+  // An enclosing proxy (ballmesh/enclose.h): the mesh of the balls grown by twice the
+  // tolerance, checked to contain the union with every mesh point outside it by at most the
+  // margin plus the encoding's error; a check that fails exits kExitInvalid.
+  bool enclose = false;
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics

@@ -158,6 +158,9 @@ int main(int argc, char** argv) {
                       "glTF: the most the encoding may move a vertex (Draco's bits, meshopt's grid; default: a tenth "
                       "of the tolerance)")
       ->check(CLI::PositiveNumber);
+  convert->add_flag("--enclose", settings.enclose,
+                    "an enclosing proxy: the mesh of the balls grown by twice the tolerance, checked to contain every "
+                    "ball with each mesh point outside the union by at most that margin");
   convert->add_flag("--no-optimize", no_optimize,
                     "glTF: keep the build's triangle and vertex order (default: vertex-cache and vertex-fetch order)");
   convert->add_flag("--ball-attribute", settings.gltf.ball_attribute,

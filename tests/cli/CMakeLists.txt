@@ -71,6 +71,12 @@ foreach(variant "default" "--quantize" "--draco;--ball-attribute" "--normals;smo
     "rm -f ${out}/cli-${id}.glb; ${bm} convert -q ${sample} ${out}/cli-${id}.glb $<$<NOT:$<STREQUAL:${variant},default>>:${label}> && ${gltf_validator} ${out}/cli-${id}.glb")
 endforeach()
 
+ballmesh_cli_test("cli convert --enclose writes a meshopt GLB that contains every ball, checked" 0
+  "enclosing: +every mesh point 0[.][0-9]+ to 0[.][0-9]+ outside the union \\(balls grown by [0-9.]+\\), [0-9]+ union points tested, 0 outside the mesh.*errors 0 warnings 0"
+  "rm -f ${out}/enclose.glb; ${bm} convert ${sample} ${out}/enclose.glb --enclose --meshopt --colliders mesh && ${gltf_validator} ${out}/enclose.glb")
+ballmesh_cli_test("cli convert --enclose refuses paper mode" 1 "--enclose takes static balls in tolerance mode"
+  "${bm} convert ${sample} ${out}/enclose-paper.glb --enclose --paper")
+
 ballmesh_cli_test("cli convert writes .gltf with its .bin" 0 "errors 0 warnings 0.*result: +passed"
   "rm -f ${out}/cli.gltf ${out}/cli.bin; ${bm} convert -q ${sample} ${out}/cli.gltf && test -s ${out}/cli.bin && ${gltf_validator} ${out}/cli.gltf && ${bm} validate ${sample} ${out}/cli.gltf")
 

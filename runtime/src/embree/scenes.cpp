@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "embree/scenes.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ballmesh::detail::embree {
@@ -129,5 +129,17 @@ double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,
   return std::sqrt(q.best2);
 }
 
+
+std::uint64_t crossings(RTCScene scene, const Vec3& o, const Vec3& d, double eps) {
+  std::uint64_t n = 0;
+  double t = 0;
+  for (int guard = 0; guard < 1 << 16; ++guard) {
+    const Hit h = first_hit(scene, o, d, t);
+    if (!h.hit) break;
+    ++n;
+    t = std::max(h.t, t) + eps;
+  }
+  return n;
+}
 
 }  // namespace ballmesh::detail::embree

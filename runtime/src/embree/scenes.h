@@ -37,6 +37,10 @@ struct Hit {
 
 Hit first_hit(RTCScene scene, const Vec3& origin, const Vec3& direction, double tnear = 0);
 
+// Crossings of the line o + t·d, t > 0, with the mesh; hits at nearly the same t (a shared
+// edge reported by both triangles) count once.
+std::uint64_t crossings(RTCScene scene, const Vec3& o, const Vec3& d, double eps);
+
 // Distance from p to the nearest point of the mesh scene's triangles (Embree point query
 // with an exact closest-point test in double). Thread-safe.
 double distance_to_mesh(RTCScene scene, const std::vector<Vec3>& positions,

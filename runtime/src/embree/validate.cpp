@@ -37,19 +37,7 @@ using detail::embree::first_hit;
 using detail::embree::Hit;
 using detail::embree::Sampler;
 
-// Crossings of the line o + t·d, t > 0, with the mesh; hits at nearly the same t (a shared
-// edge reported by both triangles) count once.
-std::uint64_t crossings(RTCScene scene, const Vec3& o, const Vec3& d, double eps) {
-  std::uint64_t n = 0;
-  double t = 0;
-  for (int guard = 0; guard < 1 << 16; ++guard) {
-    const Hit h = first_hit(scene, o, d, t);
-    if (!h.hit) break;
-    ++n;
-    t = std::max(h.t, t) + eps;
-  }
-  return n;
-}
+using detail::embree::crossings;
 
 // Samples per block of the sampling stages: each block draws from its own generator.
 constexpr std::size_t kBlock = 256;
