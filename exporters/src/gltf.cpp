@@ -496,9 +496,129 @@ struct Skinning {
   bool keep_colliders = false;
 };
 
-Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& balls, const GltfOptions& o,
-                  const Skinning* skinning, GltfReport* report) noexcept {
+// What one level of detail (one mesh) put into the model.
+struct LevelOut {
+  double origin[3] = {0, 0, 0};
+  double scale = 1;  // the node's uniform scale
+  double bound = 0;  // position error the encoding adds
+  std::size_t stored_vertices = 0, triangles = 0, collapsed = 0;
+  RenderOrderReport order;
+  bool float_positions = false;
+  int first_view = 0, end_view = 0;  // its buffer views
+};
+
+void use_extension(tinygltf::Model& model, const std::string& name, bool required) {
+  auto add = [&](std::vector<std::string>& list) {
+    if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+  };
+  add(model.extensionsUsed);
+  if (required) add(model.extensionsRequired);
+}
+
+// The streams, order and encoding of one mesh, as mesh `model.meshes.size()`.
+Status add_level(tinygltf::Model& model, BufferBuilder& buf, const Mesh& mesh, const BallsView& balls,
+                 const GltfOptions& o, const Skinning* skinning, std::map<int, std::string>& view_filters,
+                 LevelOut& out) {
+  detail::VertexStreams vs;
+  if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs); !st.ok()) return st;
+  for (const std::uint32_t b : vs.balls)
+    if (o.ball_attribute && b >= (1u << 24))
+      return {StatusCode::Unsupported, "_BALL stores ball indices below 16,777,216 only"};
+  const double max_error = o.max_position_error > 0 ? o.max_position_error : 1e-4 * vs.diagonal;
+  if (skinning && skinning->weights->vertex_count() != mesh.vertex_count())
+    return {StatusCode::InvalidArgument, "the skin weights are for " + std::to_string(skinning->weights->vertex_count()) +
+                                             " vertices, the mesh has " + std::to_string(mesh.vertex_count())};
+  if (skinning)
+    for (const std::uint16_t j : skinning->weights->joints)
+      if (j >= skinning->rig->joints.size())
+        return {StatusCode::InvalidArgument, "a skin weight names joint " + std::to_string(j) + " of a rig with " +
+                                                 std::to_string(skinning->rig->joints.size())};
+  // One stored vertex's bytes, for the fetch figure: positions and normals as stored.
+  const bool small = o.encoding != Encoding::Float;
+  const std::size_t vertex_bytes = (small ? 8 : 12) + (vs.normals.empty() ? 0 : small ? 4 : 12);
+  if (o.optimize_order && o.encoding != Encoding::Draco) {
+    detail::optimize_render_order(vs, vertex_bytes, o.encoding == Encoding::Meshopt, out.order);
+  } else {
+    out.order.before = out.order.after = detail::render_order_stats(vs.indices, vs.vertex_count(), vertex_bytes);
+  }
+  // After the order: the skin streams follow the stored vertices.
+  SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
+
+  out.first_view = int(model.bufferViews.size());
+  tinygltf::Primitive prim;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  Ids ids;
+  out.stored_vertices = vs.vertex_count();
+  const std::size_t mesh_triangles = vs.indices.size() / 3;
+  if (o.encoding == Encoding::Draco) {
+    if (Status st = add_draco(model, buf, vs, skin, o, max_error, vertex_bytes, prim, ids, out.bound, out.stored_vertices,
+                              out.order);
+        !st.ok())
+      return st;
+    use_extension(model, "KHR_draco_mesh_compression", true);
+  } else {
+    // The mesh's shells and genus, which a quantized file must keep.
+    const MeshTopologyReport topology = small ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
+    if (Status st = add_plain(model, buf, vs, skin, topology, o, max_error, ids, out.bound); !st.ok()) return st;
+    out.stored_vertices = vs.vertex_count();
+    if (small) use_extension(model, "KHR_mesh_quantization", true);
+    if (o.encoding == Encoding::Meshopt) use_extension(model, "EXT_meshopt_compression", true);
+  }
+  out.end_view = int(model.bufferViews.size());
+  view_filters.insert(ids.view_filters.begin(), ids.view_filters.end());
+  prim.attributes["POSITION"] = ids.position;
+  if (ids.normal >= 0) prim.attributes["NORMAL"] = ids.normal;
+  if (ids.ball >= 0) prim.attributes["_BALL"] = ids.ball;
+  if (ids.joints >= 0) {
+    prim.attributes["JOINTS_0"] = ids.joints;
+    prim.attributes["WEIGHTS_0"] = ids.weights;
+  }
+  prim.indices = ids.indices;
+  tinygltf::Mesh gmesh;
+  gmesh.name = model.meshes.empty() ? "union of balls" : "union of balls, LOD " + std::to_string(model.meshes.size());
+  gmesh.primitives.push_back(prim);
+  model.meshes.push_back(gmesh);
+  // Stored positions are (world - origin) / scale: float relative to the box centre,
+  // normalized int16 of the half extent, integers on meshopt's grid.
+  const bool scaled = o.encoding == Encoding::Quantized || o.encoding == Encoding::Meshopt;
+  out.scale = scaled ? ids.scale : 1.0;
+  for (int k = 0; k < 3; ++k) out.origin[k] = vs.origin[k];
+  out.triangles = vs.indices.size() / 3;
+  out.collapsed = mesh_triangles - out.triangles;
+  out.float_positions = ids.float_positions;
+  return Status::success();
+}
+
+// The screen-coverage hint of MSFT_lod for levels whose errors are `errors` (finest first),
+// for an object of bounding-sphere diameter `size`: level i+1 takes over when level i's error
+// would no longer show, i.e. once level i+1's error covers at most kLodPixels of a
+// kLodScreen-pixel screen: coverage c = size / screen extent, the error spans
+// errors[i+1] / size · c · kLodScreen pixels. Below the last value the object covers under
+// kLodPixels and nothing is drawn.
+constexpr double kLodScreen = 1080, kLodPixels = 1;
+
+std::vector<double> lod_screen_coverage(const std::vector<double>& errors, double size) {
+  std::vector<double> c;
+  for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
+    const double e = std::max(errors[i + 1], 1e-300);
+    c.push_back(std::min(1.0, kLodPixels * size / (e * kLodScreen)));
+  }
+  c.push_back(kLodPixels / kLodScreen);
+  // Non-increasing, as the hint is read.
+  for (std::size_t i = 1; i < c.size(); ++i) c[i] = std::min(c[i], c[i - 1]);
+  return c;
+}
+
+// `level_list`: `level_count` levels, finest first (taken as a pointer so that the callers
+// allocate nothing outside the try below).
+Status write_impl(const std::string& path, const GltfLevel* level_list, std::size_t level_count, const GltfOptions& o,
+                  const Skinning* skinning, GltfReport* report, std::vector<GltfReport>* level_reports,
+                  std::vector<double>* coverage_out) noexcept {
   try {
+    const std::vector<GltfLevel> levels(level_list, level_list + level_count);
+    if (levels.empty() || !levels[0].mesh) return {StatusCode::InvalidArgument, path + ": no mesh to write"};
+    const Mesh& mesh = *levels[0].mesh;
+    const BallsView& balls = levels[0].balls;
     if (o.draco_position_bits < 0 || o.draco_position_bits > 30 || o.draco_normal_bits < 1 ||
         o.draco_normal_bits > 30 || o.draco_speed < 0 || o.draco_speed > 10)
       return {StatusCode::InvalidArgument,
@@ -509,96 +629,76 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       return {StatusCode::InvalidArgument, path + ": ball colliders need the balls"};
     if (o.colliders == Colliders::Balls)
       if (Status st = validate_balls(balls); !st.ok()) return {st.code, path + ": " + st.message};
-    detail::VertexStreams vs;
-    if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs); !st.ok()) return st;
-    for (const std::uint32_t b : vs.balls)
-      if (o.ball_attribute && b >= (1u << 24))
-        return {StatusCode::Unsupported, "_BALL stores ball indices below 16,777,216 only"};
-    const double max_error = o.max_position_error > 0 ? o.max_position_error : 1e-4 * vs.diagonal;
-    if (skinning && skinning->weights->vertex_count() != mesh.vertex_count())
-      return {StatusCode::InvalidArgument, "the skin weights are for " + std::to_string(skinning->weights->vertex_count()) +
-                                               " vertices, the mesh has " + std::to_string(mesh.vertex_count())};
-    if (skinning)
-      for (const std::uint16_t j : skinning->weights->joints)
-        if (j >= skinning->rig->joints.size())
-          return {StatusCode::InvalidArgument, "a skin weight names joint " + std::to_string(j) + " of a rig with " +
-                                                   std::to_string(skinning->rig->joints.size())};
-    // One stored vertex's bytes, for the fetch figure: positions and normals as stored.
-    const bool small = o.encoding != Encoding::Float;
-    const std::size_t vertex_bytes = (small ? 8 : 12) + (vs.normals.empty() ? 0 : small ? 4 : 12);
-    RenderOrderReport order;
-    if (o.optimize_order && o.encoding != Encoding::Draco) {
-      detail::optimize_render_order(vs, vertex_bytes, o.encoding == Encoding::Meshopt, order);
-    } else {
-      order.before = order.after = detail::render_order_stats(vs.indices, vs.vertex_count(), vertex_bytes);
-    }
-    // After the order: the skin streams follow the stored vertices.
-    SkinStreams skin = skin_streams(vs, skinning ? skinning->weights : nullptr);
+    if (skinning && levels.size() > 1)
+      return {StatusCode::Unsupported, path + ": levels of detail are written for static meshes only"};
+    for (const GltfLevel& l : levels)
+      if (!l.mesh) return {StatusCode::InvalidArgument, path + ": a level without a mesh"};
 
     tinygltf::Model model;
     BufferBuilder buf(model);
-    tinygltf::Primitive prim;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    Ids ids;
-    double bound = 0;
-    std::size_t stored_vertices = vs.vertex_count();
-    const std::size_t mesh_triangles = vs.indices.size() / 3;
-    if (o.encoding == Encoding::Draco) {
-      if (Status st = add_draco(model, buf, vs, skin, o, max_error, vertex_bytes, prim, ids, bound, stored_vertices,
-                                order);
+    std::map<int, std::string> view_filters;
+    std::vector<LevelOut> outs(levels.size());
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      GltfOptions lo = o;
+      if (levels[i].max_position_error > 0) lo.max_position_error = levels[i].max_position_error;
+      if (Status st = add_level(model, buf, *levels[i].mesh, levels[i].balls, lo, skinning, view_filters, outs[i]);
           !st.ok())
-        return st;
-      model.extensionsUsed.push_back("KHR_draco_mesh_compression");
-      model.extensionsRequired.push_back("KHR_draco_mesh_compression");
-    } else {
-      // The mesh's shells and genus, which a quantized file must keep.
-      const MeshTopologyReport topology = small ? analyze_mesh_topology(mesh) : MeshTopologyReport{};
-      if (Status st = add_plain(model, buf, vs, skin, topology, o, max_error, ids, bound); !st.ok()) return st;
-      stored_vertices = vs.vertex_count();
-      if (small) {
-        model.extensionsUsed.push_back("KHR_mesh_quantization");
-        model.extensionsRequired.push_back("KHR_mesh_quantization");
-      }
-      if (o.encoding == Encoding::Meshopt) {
-        model.extensionsUsed.push_back("EXT_meshopt_compression");
-        model.extensionsRequired.push_back("EXT_meshopt_compression");
-      }
+        return levels.size() > 1 ? Status{st.code, "LOD " + std::to_string(i) + ": " + st.message} : st;
     }
-    prim.attributes["POSITION"] = ids.position;
-    if (ids.normal >= 0) prim.attributes["NORMAL"] = ids.normal;
-    if (ids.ball >= 0) prim.attributes["_BALL"] = ids.ball;
-    if (ids.joints >= 0) {
-      prim.attributes["JOINTS_0"] = ids.joints;
-      prim.attributes["WEIGHTS_0"] = ids.weights;
-    }
-    prim.indices = ids.indices;
-
-    tinygltf::Mesh gmesh;
-    gmesh.name = "union of balls";
-    gmesh.primitives.push_back(prim);
-    model.meshes.push_back(gmesh);
-    // Stored positions are (world - origin) / scale: float relative to the box centre,
-    // normalized int16 of the half extent.
-    const bool scaled = o.encoding == Encoding::Quantized || o.encoding == Encoding::Meshopt;
-    const double scale = scaled ? ids.scale : 1.0;
+    const LevelOut& top = outs[0];
+    const double bound = top.bound;
+    std::vector<double> coverage;
     if (skinning) {
       // A skinned mesh's node transform is ignored: the skin's inverse bind matrices place it.
-      detail::add_rig(model, buf, *skinning->rig, vs.origin, scale, skinning->keep_colliders);
+      detail::add_rig(model, buf, *skinning->rig, top.origin, top.scale, skinning->keep_colliders);
     } else {
-      tinygltf::Node node;  // named: a default node would serialise as null
-      node.name = "ballmesh";
-      node.mesh = 0;
-      node.translation = {vs.origin[0], vs.origin[1], vs.origin[2]};
-      if (scaled) node.scale = {scale, scale, scale};
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        tinygltf::Node node;  // named: a default node would serialise as null
+        node.name = i == 0 ? "ballmesh" : "ballmesh LOD " + std::to_string(i);
+        node.mesh = int(i);
+        node.translation = {outs[i].origin[0], outs[i].origin[1], outs[i].origin[2]};
+        if (outs[i].scale != 1.0) node.scale = {outs[i].scale, outs[i].scale, outs[i].scale};
+        if (levels.size() > 1) {
+          tinygltf::Value::Object extras;
+          extras["error"] = tinygltf::Value(levels[i].error + outs[i].bound);
+          extras["position_error_bound"] = tinygltf::Value(outs[i].bound);
+          node.extras = tinygltf::Value(extras);
+        }
+        model.nodes.push_back(node);
+      }
+      tinygltf::Node& node = model.nodes[0];
       if (o.colliders == Colliders::Mesh) {
         tinygltf::Value::Object geometry, collider, body;
         geometry["node"] = tinygltf::Value(0);
         collider["geometry"] = tinygltf::Value(geometry);
         body["collider"] = tinygltf::Value(collider);
         node.extensions["KHR_physics_rigid_bodies"] = tinygltf::Value(body);
-        model.extensionsUsed.push_back("KHR_physics_rigid_bodies");
+        use_extension(model, "KHR_physics_rigid_bodies", false);
       }
-      model.nodes.push_back(node);
+      if (levels.size() > 1) {
+        // MSFT_lod on the finest level's node; the coarser nodes are in no scene.
+        tinygltf::Value::Array ids;
+        for (std::size_t i = 1; i < levels.size(); ++i) ids.push_back(tinygltf::Value(int(i)));
+        tinygltf::Value::Object lod;
+        lod["ids"] = tinygltf::Value(ids);
+        node.extensions["MSFT_lod"] = tinygltf::Value(lod);
+        use_extension(model, "MSFT_lod", false);
+        std::vector<double> errors;
+        for (std::size_t i = 0; i < levels.size(); ++i) errors.push_back(levels[i].error + outs[i].bound);
+        double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], mesh.positions[3 * v + std::size_t(k)]);
+            hi[k] = std::max(hi[k], mesh.positions[3 * v + std::size_t(k)]);
+          }
+        coverage = lod_screen_coverage(errors, std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
+        tinygltf::Value::Object extras = node.extras.IsObject() ? node.extras.Get<tinygltf::Value::Object>()
+                                                                 : tinygltf::Value::Object{};
+        tinygltf::Value::Array cov;
+        for (const double c : coverage) cov.push_back(tinygltf::Value(c));
+        extras["MSFT_screencoverage"] = tinygltf::Value(cov);
+        node.extras = tinygltf::Value(extras);
+      }
       tinygltf::Scene scene;
       scene.name = "ballmesh";
       scene.nodes.push_back(0);
@@ -611,7 +711,7 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
     buffer.data = buf.take();
     std::size_t fallback_bytes = 0;
     if (o.encoding == Encoding::Meshopt)
-      if (Status st = detail::pack_meshopt_views(model, buffer.data, ids.view_filters, fallback_bytes); !st.ok())
+      if (Status st = detail::pack_meshopt_views(model, buffer.data, view_filters, fallback_bytes); !st.ok())
         return st;
     model.buffers.push_back(std::move(buffer));
 
@@ -691,16 +791,35 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
       }
       ::rmdir(tmpl.c_str());
     }
+    auto fill = [&](const LevelOut& l, GltfReport& r) {
+      r.vertices = l.stored_vertices;
+      r.triangles = l.triangles;
+      r.collapsed_triangles = l.collapsed;
+      r.position_error_bound = l.bound;
+      r.order = l.order;
+      r.float_positions = l.float_positions;
+    };
     if (report) {
-      report->vertices = stored_vertices;
-      report->triangles = vs.indices.size() / 3;
-      report->collapsed_triangles = mesh_triangles - vs.indices.size() / 3;
+      fill(top, *report);
       report->bytes = total;
-      report->position_error_bound = bound;
-      report->order = order;
       report->uncompressed_bytes = fallback_bytes;
-      report->float_positions = ids.float_positions;
     }
+    if (level_reports) {
+      // Each level's bytes: its views as stored (meshopt: the encoded streams).
+      level_reports->assign(levels.size(), GltfReport{});
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        GltfReport& r = (*level_reports)[i];
+        fill(outs[i], r);
+        for (int v = outs[i].first_view; v < outs[i].end_view; ++v) {
+          const tinygltf::BufferView& view = model.bufferViews[std::size_t(v)];
+          const bool encoded = view.extras.Has("EXT_meshopt_compression");
+          r.bytes += encoded ? std::size_t(view.extras.Get("EXT_meshopt_compression").Get("byteLength").GetNumberAsInt())
+                             : view.byteLength;
+          if (encoded) r.uncompressed_bytes += view.byteLength;
+        }
+      }
+    }
+    if (coverage_out) *coverage_out = coverage;
     return Status::success();
   } catch (const std::bad_alloc&) {
     return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
@@ -715,23 +834,47 @@ Status write_impl(const std::string& path, const Mesh& mesh, const BallsView& ba
 
 Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls, const GltfOptions& options,
                   GltfReport* report) noexcept {
-  return write_impl(path, mesh, balls, options, nullptr, report);
+  const GltfLevel level{&mesh, balls, 0, 0};
+  return write_impl(path, &level, 1, options, nullptr, report, nullptr, nullptr);
+}
+
+Status write_gltf_lods(const std::string& path, const std::vector<GltfLevel>& levels, const GltfOptions& options,
+                       GltfLodReport* report) noexcept {
+  try {
+    std::vector<GltfReport> per_level;
+    std::vector<double> coverage;
+    GltfReport whole;
+    const Status st = write_impl(path, levels.data(), levels.size(), options, nullptr, &whole, &per_level, &coverage);
+    if (st.ok() && report) {
+      report->levels = std::move(per_level);
+      report->screen_coverage = std::move(coverage);
+      report->bytes = whole.bytes;
+    }
+    return st;
+  } catch (const std::bad_alloc&) {
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
+  }
 }
 
 Status write_skinned_gltf(const std::string& path, const Mesh& mesh, const BallsView& balls, const SkinWeights& weights,
                           const importers::Rig& rig, const GltfOptions& options, bool keep_colliders,
                           GltfReport* report) noexcept {
-  if (rig.empty()) return {StatusCode::InvalidArgument, path + ": a skinned glTF needs a rig with joints"};
-  if (options.colliders == Colliders::Mesh)
-    return {StatusCode::Unsupported, path + ": a skinned mesh is not written as its own collider (a deforming triangle "
-                                            "collider); the balls on their joints are (Colliders::Balls)"};
-  keep_colliders = keep_colliders || options.colliders == Colliders::Balls;
-  if (keep_colliders && rig.ball_nodes.size() != balls.count)
-    return {StatusCode::InvalidArgument, path + ": --keep-colliders needs the rig's balls, the ones meshed"};
-  GltfOptions o = options;
-  o.colliders = Colliders::None;  // the rig's nodes carry them
-  const Skinning skinning{&weights, &rig, keep_colliders};
-  return write_impl(path, mesh, balls, o, &skinning, report);
+  try {
+    if (rig.empty()) return {StatusCode::InvalidArgument, path + ": a skinned glTF needs a rig with joints"};
+    if (options.colliders == Colliders::Mesh)
+      return {StatusCode::Unsupported, path + ": a skinned mesh is not written as its own collider (a deforming triangle "
+                                              "collider); the balls on their joints are (Colliders::Balls)"};
+    keep_colliders = keep_colliders || options.colliders == Colliders::Balls;
+    if (keep_colliders && rig.ball_nodes.size() != balls.count)
+      return {StatusCode::InvalidArgument, path + ": --keep-colliders needs the rig's balls, the ones meshed"};
+    GltfOptions o = options;
+    o.colliders = Colliders::None;  // the rig's nodes carry them
+    const Skinning skinning{&weights, &rig, keep_colliders};
+    const GltfLevel level{&mesh, balls, 0, 0};
+    return write_impl(path, &level, 1, o, &skinning, report, nullptr, nullptr);
+  } catch (const std::bad_alloc&) {
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
+  }
 }
 
 }  // namespace ballmesh::exporters

@@ -162,7 +162,113 @@ struct Result {
   SkinWeightStats weights;
   double enclose_margin = 0;  // --enclose: how much the radii grew
   EnclosureReport enclosure;
+  // --lod: per level, what it was built at and what came of it.
+  struct Level {
+    std::string spec;          // "paper" or the relative tolerance as given
+    double tolerance = 0;      // absolute, 0 in paper mode
+    double grown = 0;          // --lod-close: how much the balls grew
+    double error_bound = 0;    // tolerance + grown (paper: the measured error), before encoding
+    std::size_t triangles = 0, bytes = 0;
+    double position_error_bound = 0;
+    double mesh_to_union = 0, union_to_mesh = 0;  // measured against the input's union
+    std::uint32_t shells = 0, genus = 0;
+    std::string file;          // --lod-files
+  };
+  std::vector<Level> levels;
+  std::vector<double> screen_coverage;
 };
+
+// A --lod entry: "paper" or a relative tolerance in (0, 1).
+bool parse_lod(const std::string& spec, BuildOptions& b) {
+  if (spec == "paper") {
+    b.mode = MeshMode::Paper;
+    return true;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(spec.c_str(), &end);
+  if (end == spec.c_str() || *end != '\0' || !(v > 0 && v < 1)) return false;
+  b.mode = MeshMode::Tolerance;
+  b.tolerance = 0;
+  b.relative_tolerance = v;
+  return true;
+}
+
+// Removes the mesh's inner shells (those enclosing negative volume: voids), which no one sees
+// from outside; returns how many. Growing balls for a far level seals pockets into new voids.
+std::size_t drop_inner_shells(Mesh& m) {
+  const std::size_t nv = m.vertex_count(), nt = m.triangle_count();
+  std::vector<std::uint32_t> parent(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) parent[v] = v;
+  auto find = [&](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 1; k < 3; ++k) {
+      const std::uint32_t a = find(m.triangles[3 * t]), b = find(m.triangles[3 * t + std::size_t(k)]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<double> volume(nv, 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const double* a = &m.positions[3 * m.triangles[3 * t]];
+    const double* b = &m.positions[3 * m.triangles[3 * t + 1]];
+    const double* c = &m.positions[3 * m.triangles[3 * t + 2]];
+    volume[find(m.triangles[3 * t])] += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                                         a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  std::size_t dropped = 0;
+  for (std::uint32_t v = 0; v < nv; ++v) dropped += find(v) == v && volume[v] < 0;
+  if (dropped == 0) return 0;
+  Mesh kept;
+  std::vector<std::uint32_t> index(nv, Mesh::no_ball);
+  const bool per_vertex = m.vertex_balls.size() == 3 * nv, per_triangle = m.triangle_ball.size() == nt;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (volume[find(m.triangles[3 * t])] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = m.triangles[3 * t + std::size_t(k)];
+      if (index[v] == Mesh::no_ball) {
+        index[v] = std::uint32_t(kept.vertex_count());
+        kept.positions.insert(kept.positions.end(), &m.positions[3 * v], &m.positions[3 * v] + 3);
+        if (per_vertex) kept.vertex_balls.insert(kept.vertex_balls.end(), &m.vertex_balls[3 * v], &m.vertex_balls[3 * v] + 3);
+      }
+      kept.triangles.push_back(index[v]);
+    }
+    if (per_triangle) kept.triangle_ball.push_back(m.triangle_ball[t]);
+  }
+  m = std::move(kept);
+  return dropped;
+}
+
+// Builds level `spec` of `balls` (grown by `grow` when > 0, its voids then dropped), measures
+// it against the input's union and fills `level`; the mesh goes to `mesh`.
+Status build_level(Context& context, const Balls& balls, const std::string& spec, double grow, Mesh& mesh,
+                   Result::Level& level, Balls& grown) {
+  BuildOptions b;
+  if (!parse_lod(spec, b)) return {StatusCode::InvalidArgument, "--lod: '" + spec + "' is neither paper nor a relative tolerance in (0, 1)"};
+  const BallsView view = grow > 0 ? (grow_balls(balls.view(), grow, grown).ok() ? grown.view() : BallsView{}) : balls.view();
+  if (grow > 0 && view.count == 0) return {StatusCode::InvalidArgument, "--lod-close: cannot grow the balls"};
+  BuildStats stats;
+  if (Status st = build_mesh(context, view, b, mesh, &stats); !st.ok()) return st;
+  if (grow > 0) drop_inner_shells(mesh);
+  level.spec = spec;
+  level.tolerance = stats.tolerance_used;
+  level.grown = grow;
+  level.triangles = mesh.triangle_count();
+  ValidationOptions vo;
+  vo.max_error = stats.tolerance_used > 0 ? stats.tolerance_used + grow : 1e-3 * stats.diagonal;
+  ValidationReport v;
+  if (Status st = validate_mesh(context, balls.view(), mesh, vo, v); !st.ok()) return st;
+  level.mesh_to_union = v.mesh_to_union_max;
+  level.union_to_mesh = v.union_to_mesh_max;
+  level.shells = v.mesh_shells;
+  level.genus = v.mesh_genus;
+  // Grown levels bound the mesh's side only: what they close (tunnels, voids, the pockets
+  // between balls) is inside, where union -> mesh distances are not seen from outside.
+  level.error_bound = stats.tolerance_used > 0 ? stats.tolerance_used + grow
+                      : grow > 0              ? v.mesh_to_union_max
+                                              : std::max(v.mesh_to_union_max, v.union_to_mesh_max);
+  return Status::success();
+}
 
 // One conversion; messages go to `err`.
 Result convert_one(const std::string& input, const std::string& output, const ConvertSettings& s,
@@ -198,6 +304,23 @@ Result convert_one(const std::string& input, const std::string& output, const Co
   Mesh mesh;
   // --enclose: the mesh of the balls grown by twice the tolerance, at that tolerance.
   BuildOptions build = s.build;
+  if (!s.lod.empty()) {
+    if (r.skinned || s.enclose || !(out_ext == "glb" || out_ext == "gltf")) {
+      err << "ballmesh: error: " << input << ": --lod writes static glTF (not with a rig, --enclose or a ."
+          << out_ext << " output)\n";
+      r.code = kExitUsage;
+      return r;
+    }
+    for (std::size_t i = s.lod.size(); i-- > 0;) {
+      BuildOptions level = s.build;
+      if (!parse_lod(s.lod[i], level)) {
+        err << "ballmesh: error: --lod: '" << s.lod[i] << "' is neither paper nor a relative tolerance in (0, 1)\n";
+        r.code = kExitUsage;
+        return r;
+      }
+      if (i == 0) build = level;
+    }
+  }
   Balls grown;
   if (s.enclose) {
     if (r.skinned || s.build.mode == MeshMode::Paper) {
@@ -276,6 +399,53 @@ Result convert_one(const std::string& input, const std::string& output, const Co
       r.joints = rig.joints.size();
       r.animations = rig.animations.size();
       saved = exporters::write_skinned_gltf(output, mesh, balls.view(), weights, rig, g, s.keep_colliders, &r.gltf);
+    } else if (s.lod.size() > 1 || s.lod_files) {
+      // Level 0 is the mesh built above; the coarser levels are built here.
+      std::vector<Mesh> meshes(s.lod.size());
+      std::vector<Balls> grown_balls(s.lod.size());
+      meshes[0] = mesh;
+      r.levels.assign(s.lod.size(), Result::Level{});
+      for (std::size_t i = 0; i < s.lod.size(); ++i) {
+        Mesh level_mesh;
+        if (Status st = build_level(context, balls, s.lod[i], i == 0 ? 0 : s.lod_close, level_mesh, r.levels[i],
+                                    grown_balls[i]);
+            !st.ok()) {
+          err << "ballmesh: error: " << input << ": LOD " << i << " (" << s.lod[i] << "): " << st.message << "\n";
+          r.code = kExitBuild;
+          return r;
+        }
+        meshes[i] = std::move(level_mesh);
+      }
+      std::vector<exporters::GltfLevel> levels;
+      for (std::size_t i = 0; i < s.lod.size(); ++i)
+        // Each level's encoding may add a tenth of its own error (unless asked otherwise).
+        levels.push_back({&meshes[i], grown_balls[i].size() ? grown_balls[i].view() : balls.view(), r.levels[i].error_bound,
+                          s.gltf.max_position_error > 0 ? s.gltf.max_position_error : 0.1 * r.levels[i].error_bound});
+      if (s.lod_files) {
+        const auto dot = output.find_last_of('.');
+        for (std::size_t i = 0; i < levels.size() && saved.ok(); ++i) {
+          r.levels[i].file = output.substr(0, dot) + "-lod" + std::to_string(i) + output.substr(dot);
+          exporters::GltfReport lr;
+          exporters::GltfOptions lg = g;
+          lg.tolerance = r.levels[i].tolerance;
+          lg.mode = r.levels[i].tolerance > 0 ? "tolerance" : "paper";
+          lg.max_position_error = levels[i].max_position_error;
+          saved = exporters::write_gltf(r.levels[i].file, meshes[i], levels[i].balls, lg, &lr);
+          r.levels[i].bytes = lr.bytes;
+          r.levels[i].position_error_bound = lr.position_error_bound;
+          if (i == 0) r.gltf = lr;
+        }
+      } else {
+        exporters::GltfLodReport lod_report;
+        saved = exporters::write_gltf_lods(output, levels, g, &lod_report);
+        for (std::size_t i = 0; i < lod_report.levels.size(); ++i) {
+          r.levels[i].bytes = lod_report.levels[i].bytes;
+          r.levels[i].position_error_bound = lod_report.levels[i].position_error_bound;
+        }
+        if (!lod_report.levels.empty()) r.gltf = lod_report.levels[0];
+        r.gltf.bytes = lod_report.bytes;
+        r.screen_coverage = lod_report.screen_coverage;
+      }
     } else {
       saved = exporters::write_gltf(output, mesh, meshed, g, &r.gltf);
     }
@@ -411,6 +581,21 @@ std::string result_json(const std::string& input, const std::string& output, con
          stats(ord.before) + ", \"after\": " + stats(ord.after) + "}";
   }
   if (r.validated) o += ", \"validation\": " + validation_report_json(r.validation);
+  if (!r.levels.empty()) {
+    o += ", \"lod\": [";
+    for (std::size_t i = 0; i < r.levels.size(); ++i) {
+      const Result::Level& l = r.levels[i];
+      o += std::string(i ? ", " : "") + "{\"level\": " + std::to_string(i) + ", \"spec\": \"" + l.spec +
+           "\", \"tolerance\": " + num(l.tolerance) + ", \"grown\": " + num(l.grown) + ", \"error_bound\": " +
+           num(l.error_bound) + ", \"position_error_bound\": " + num(l.position_error_bound) + ", \"triangles\": " +
+           std::to_string(l.triangles) + ", \"bytes\": " + std::to_string(l.bytes) + ", \"mesh_to_union\": " +
+           num(l.mesh_to_union) + ", \"union_to_mesh\": " + num(l.union_to_mesh) + ", \"shells\": " +
+           std::to_string(l.shells) + ", \"genus\": " + std::to_string(l.genus) +
+           (i < r.screen_coverage.size() ? ", \"screen_coverage\": " + num(r.screen_coverage[i]) : std::string()) +
+           (l.file.empty() ? std::string() : ", \"file\": " + json_string(l.file)) + "}";
+    }
+    o += "]";
+  }
   if (r.enclose_margin > 0)
     o += ", \"enclosure\": {\"margin\": " + num(r.enclose_margin) + ", \"gap_min\": " + num(r.enclosure.gap_min) +
          ", \"gap_max\": " + num(r.enclosure.gap_max) + ", \"mesh_points\": " + std::to_string(r.enclosure.mesh_points) +
@@ -486,6 +671,15 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
             : ord.overdraw_order ? ", overdraw pass kept"
                                  : "")
         << "\n";
+  }
+  for (std::size_t i = 0; i < r.levels.size(); ++i) {
+    const Result::Level& l = r.levels[i];
+    out << "LOD " << i << ":      " << l.spec << (l.grown > 0 ? " (balls grown by " + brief(l.grown) + ")" : std::string())
+        << ", " << l.triangles << " triangles, " << l.bytes << " bytes, error bound " << brief(l.error_bound)
+        << " + " << brief(l.position_error_bound) << ", measured " << brief(l.mesh_to_union) << " / "
+        << brief(l.union_to_mesh) << " (mesh->union / union->mesh), " << l.shells << " shell(s), genus " << l.genus
+        << (i < r.screen_coverage.size() ? ", until coverage " + brief(r.screen_coverage[i]) : std::string())
+        << (l.file.empty() ? std::string() : " -> " + l.file) << "\n";
   }
   if (r.enclose_margin > 0)
     out << "enclosing:  every mesh point " << r.enclosure.gap_min << " to " << r.enclosure.gap_max

@@ -64,6 +64,14 @@ struct ConvertSettings {
   // tolerance, checked to contain the union with every mesh point outside it by at most the
   // margin plus the encoding's error; a check that fails exits kExitInvalid.
   bool enclose = false;
+  // Levels of detail (glTF output, static balls): per level "paper" or a tolerance relative
+  // to the diagonal, finest first; the first replaces the build's own mode and tolerance.
+  // Every level is a mesh of the union at its own tolerance, measured by the validator.
+  std::vector<std::string> lod;
+  bool lod_files = false;  // one file per level (OUTPUT's stem + "-lodN") instead of MSFT_lod
+  // The levels after the first mesh the balls grown by this much, closing tunnels and voids
+  // narrower than twice it; their error bound grows by it. 0: off.
+  double lod_close = 0;
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics

@@ -158,6 +158,15 @@ int main(int argc, char** argv) {
                       "glTF: the most the encoding may move a vertex (Draco's bits, meshopt's grid; default: a tenth "
                       "of the tolerance)")
       ->check(CLI::PositiveNumber);
+  convert->add_option("--lod", settings.lod,
+                      "glTF levels of detail, finest first: relative tolerances or paper, e.g. 1e-3,4e-3,1.6e-2,paper "
+                      "(one GLB with MSFT_lod; the first level replaces the build's tolerance)")
+      ->delimiter(',');
+  convert->add_flag("--lod-files", settings.lod_files, "--lod: one file per level (OUTPUT-lodN.glb) instead of MSFT_lod");
+  convert->add_option("--lod-close", settings.lod_close,
+                      "--lod: the levels after the first mesh the balls grown by this much (input units), closing "
+                      "tunnels and voids narrower than twice it; their error bound grows by it")
+      ->check(CLI::PositiveNumber);
   convert->add_flag("--enclose", settings.enclose,
                     "an enclosing proxy: the mesh of the balls grown by twice the tolerance, checked to contain every "
                     "ball with each mesh point outside the union by at most that margin");

@@ -624,6 +624,79 @@ TEST_CASE("colliders in the file read back: the balls as the same balls, the mes
   CHECK(exporters::write_gltf(dir + "/x.glb", b.mesh, BallsView{}, o).code == StatusCode::InvalidArgument);
 }
 
+TEST_CASE("levels of detail go to one file with MSFT_lod, each level its own mesh of the union", "[exporters][gltf][lod]") {
+  Balls ubq;
+  REQUIRE(importers::import_balls_file(BALLMESH_SAMPLE_XYZR, {}, ubq).ok());
+  const BallsView balls = ubq.view();
+  std::vector<Mesh> meshes(3);
+  std::vector<double> errors;
+  Context context;
+  for (std::size_t i = 0; i < 3; ++i) {
+    BuildOptions b;
+    if (i < 2) b.relative_tolerance = i == 0 ? 1e-3 : 4e-3;
+    else b.mode = MeshMode::Paper;
+    BuildStats stats;
+    REQUIRE(build_mesh(context, balls, b, meshes[i], &stats).ok());
+    errors.push_back(i < 2 ? stats.tolerance_used : 1.0);
+  }
+  CHECK(meshes[1].triangle_count() < meshes[0].triangle_count() / 2);
+  const std::string dir = temp_dir();
+  for (const Encoding e : {Encoding::Float, Encoding::Meshopt}) {
+    INFO(int(e));
+    std::vector<exporters::GltfLevel> levels;
+    for (std::size_t i = 0; i < 3; ++i) levels.push_back({&meshes[i], balls, errors[i], 0.1 * errors[i]});
+    exporters::GltfOptions o;
+    o.encoding = e;
+    exporters::GltfLodReport report;
+    const std::string file = dir + "/lod.glb";
+    REQUIRE(exporters::write_gltf_lods(file, levels, o, &report).ok());
+    REQUIRE(report.levels.size() == 3);
+    std::size_t sum = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(report.levels[i].triangles + report.levels[i].collapsed_triangles == meshes[i].triangle_count());
+      CHECK(report.levels[i].position_error_bound <= 0.1 * errors[i] * (1 + 1e-9));
+      sum += report.levels[i].bytes;
+    }
+    CHECK(sum < report.bytes);
+    const auto [code, text] = validate(file);
+    INFO(text);
+    CHECK(code == 0);
+    // The JSON: MSFT_lod on the scene's one node, naming the coarser nodes, and the
+    // coverage hint from the documented rule.
+    const std::string bytes = slurp(file);
+    std::uint32_t json_length = 0;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    CHECK(doc["scenes"][0]["nodes"] == nlohmann::json::array({0}));
+    CHECK(doc["nodes"][0]["extensions"]["MSFT_lod"]["ids"] == nlohmann::json::array({1, 2}));
+    const nlohmann::json coverage = doc["nodes"][0]["extras"]["MSFT_screencoverage"];
+    REQUIRE(coverage.size() == 3);
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (std::size_t v = 0; v < meshes[0].vertex_count(); ++v)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], meshes[0].positions[3 * v + std::size_t(k)]);
+        hi[k] = std::max(hi[k], meshes[0].positions[3 * v + std::size_t(k)]);
+      }
+    const double size = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    const double e1 = errors[1] + report.levels[1].position_error_bound;
+    CHECK(coverage[0].get<double>() == Approx(std::min(1.0, size / (e1 * 1080))));
+    CHECK(coverage[1].get<double>() <= coverage[0].get<double>());
+    CHECK(coverage[2].get<double>() == Approx(1.0 / 1080));
+    CHECK(report.screen_coverage.size() == 3);
+    for (std::size_t i = 1; i < 3; ++i) {
+      CHECK(doc["nodes"][i]["mesh"] == i);
+      CHECK(doc["nodes"][i]["extras"]["error"].get<double>() ==
+            Approx(errors[i] + report.levels[i].position_error_bound));
+    }
+    // A client without MSFT_lod draws the scene: the finest level (ballmesh's importer too).
+    Mesh read;
+    REQUIRE(importers::import_mesh_file(file, read).ok());
+    CHECK(read.triangle_count() == report.levels[0].triangles);
+    CHECK(analyze_mesh_topology(read).closed_manifold());
+  }
+  CHECK(exporters::write_gltf_lods(dir + "/none.glb", {}, exporters::GltfOptions{}).code == StatusCode::InvalidArgument);
+}
+
 TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exporters][gltf][threejs]") {
   const std::string dir = temp_dir();
   struct Variant {

@@ -159,7 +159,7 @@ TEST_CASE("validate_mesh, the importers and the glTF writer return OutOfMemory w
   const std::string path = dir + "/mesh.glb";
   exporters::GltfOptions go;
   go.binary = true;
-  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Draco}) {
+  for (const exporters::Encoding e : {exporters::Encoding::Float, exporters::Encoding::Draco, exporters::Encoding::Meshopt}) {
     go.encoding = e;
     inject("write_gltf", [&] { return exporters::write_gltf(path, mesh, balls, go); },
            [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); }, 80);

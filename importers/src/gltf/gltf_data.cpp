@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <new>
 
 #include <nlohmann/json.hpp>
 
@@ -134,6 +135,9 @@ void load_gltf_model(std::string_view bytes, const std::string& name, tinygltf::
   const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, p, unsigned(bytes.size()), base)
                       : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
+  // tinygltf catches what its JSON parser throws, an allocation failure too, and reports its
+  // message: that one is out of memory, not a bad file.
+  if (!ok && err.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
   if (!ok) throw ParseFailure{name + ": not a readable glTF file: " + err};
   for (std::size_t m = 0; m < draco_indices.size() && m < model.meshes.size(); ++m)
     for (std::size_t k = 0; k < draco_indices[m].size() && k < model.meshes[m].primitives.size(); ++k)

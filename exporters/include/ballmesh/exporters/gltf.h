@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <ballmesh/balls.h>
 #include <ballmesh/mesh.h>
@@ -113,5 +114,31 @@ struct GltfReport {
 [[nodiscard]] Status write_gltf(const std::string& path, const Mesh& mesh,
                                 const BallsView& balls, const GltfOptions& options,
                                 GltfReport* report = nullptr) noexcept;
+
+// One level of detail: its mesh, the balls it was built from (for normals, as write_gltf's),
+// and its error against the union before encoding (the tolerance it was built at, what
+// growing the balls added, or the validator's measure for a paper-mode level), which the
+// screen-coverage hint is derived from.
+struct GltfLevel {
+  const Mesh* mesh = nullptr;
+  BallsView balls;
+  double error = 0;
+  double max_position_error = 0;  // this level's encoding budget; 0: the options'
+};
+
+struct GltfLodReport {
+  std::vector<GltfReport> levels;     // per level: its vertices, triangles, bound; bytes of its views
+  std::vector<double> screen_coverage;  // the MSFT_screencoverage hint written, one per level
+  std::size_t bytes = 0;               // the file
+};
+
+// Writes the levels (finest first, at least one) to one file: each level's mesh on a node of
+// its own, the finest's node in the scene with MSFT_lod naming the others (not in the scene:
+// a client without MSFT_lod draws the finest) and, in its extras, MSFT_screencoverage: level
+// i + 1 takes over when level i + 1's error (its `error` plus the encoding's bound) spans at
+// most one pixel of a 1080-pixel screen, the object's extent being its bounding-box diagonal;
+// below 1/1080 nothing is drawn. Each node's extras give its level's error. Static meshes only.
+[[nodiscard]] Status write_gltf_lods(const std::string& path, const std::vector<GltfLevel>& levels,
+                                     const GltfOptions& options, GltfLodReport* report = nullptr) noexcept;
 
 }  // namespace ballmesh::exporters
