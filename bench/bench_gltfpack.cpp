@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -160,6 +161,60 @@ void run(const std::string& name, const std::vector<double>& xyzr, const std::st
   }
 }
 
+// Levels of detail: ballmesh's level at a coarser tolerance (a mesh of the union built at it)
+// against gltfpack's simplifier on the finest mesh (`-si 0.01 -se E -noq`: as few triangles
+// as it can within E of the mesh's extent, E = the level's tolerance over that extent).
+void lod_compare(const std::string& name, const std::vector<double>& xyzr, const std::string& gltfpack,
+                 const std::string& dir, std::vector<Row>& rows) {
+  Context context;
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Mesh finest;
+  BuildStats fs;
+  if (!build_mesh(context, balls, {}, finest, &fs).ok()) return;
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t v = 0; v < finest.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], finest.positions[3 * v + std::size_t(k)]);
+      hi[k] = std::max(hi[k], finest.positions[3 * v + std::size_t(k)]);
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  const std::string flt = dir + "/lod-float.glb", gp = dir + "/lod-gltfpack.glb", level = dir + "/lod-level.glb";
+  exporters::GltfOptions o;
+  if (!exporters::write_gltf(flt, finest, balls, o).ok()) return;
+  std::printf("\n%s: LOD levels against gltfpack -si (finest: %zu triangles)\n", name.c_str(), finest.triangle_count());
+  for (const double rel : {4e-3, 1.6e-2}) {
+    BuildOptions b;
+    b.relative_tolerance = rel;
+    Mesh mesh;
+    BuildStats stats;
+    if (!build_mesh(context, balls, b, mesh, &stats).ok()) continue;
+    if (!exporters::write_gltf(level, mesh, balls, o).ok()) continue;
+    const std::string label = "lod " + std::string(rel == 4e-3 ? "4e-3" : "1.6e-2");
+    Row ours = measure(name, label + " ballmesh", level, balls, stats.tolerance_used, 0);
+    rows.push_back(ours);
+    const double our_error = std::max(ours.mesh_to_union, ours.union_to_mesh);
+    std::printf("  %-26s %8zu tri  %-12s two-sided %.5g  %s\n", ours.method.c_str(), ours.triangles,
+                ours.manifold ? "manifold" : "NOT manifold", our_error, ours.passed ? "passed" : "FAILED");
+    // gltfpack at E, then at E/2, E/4, ... until its measured error is no larger than ours
+    // (at most 8 halvings).
+    double target = stats.tolerance_used / extent;
+    for (int step = 0; step < 9; ++step, target *= 0.5) {
+      char e[64];
+      std::snprintf(e, sizeof e, "%.6g", target);
+      const std::string cmd = gltfpack + " -i " + flt + " -o " + gp + " -si 0.01 -se " + e + " -noq > /dev/null 2>&1";
+      std::remove(gp.c_str());
+      if (std::system(cmd.c_str()) != 0 || file_size(gp) == 0) break;
+      Row theirs = measure(name, label + " gltfpack -se " + e, gp, balls, stats.tolerance_used, 0);
+      rows.push_back(theirs);
+      const double their_error = std::max(theirs.mesh_to_union, theirs.union_to_mesh);
+      std::printf("  %-26s %8zu tri  %-12s two-sided %.5g  %s\n", theirs.method.c_str(), theirs.triangles,
+                  theirs.manifold ? "manifold" : "NOT manifold", their_error, theirs.passed ? "passed" : "FAILED");
+      if (their_error <= our_error) break;
+    }
+  }
+  for (const std::string& f : {flt, gp, level}) std::remove(f.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -195,6 +250,7 @@ int main(int argc, char** argv) {
       continue;
     }
     run(files[i].first, b.xyzr, gltfpack, dir, rows);
+    if (i != 1) lod_compare(files[i].first, b.xyzr, gltfpack, dir, rows);
     if (i == 0)
       for (const std::size_t n : blobs) run("blob " + std::to_string(n), test::random_blob(n, n), gltfpack, dir, rows);
   }
