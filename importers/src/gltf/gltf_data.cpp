@@ -14,6 +14,7 @@
 
 #include "common/parsers.h"
 #include "common/text.h"
+#include "gltf/glb_chunks.h"
 #include "gltf/meshopt_decode.h"
 
 namespace ballmesh::importers::detail {
@@ -45,25 +46,14 @@ std::uint32_t read_u32(std::string_view b, std::size_t at) {
   std::memcpy(&v, b.data() + at, 4);
   return v;
 }
-void put_u32(std::string& b, std::uint32_t v) { b.append(reinterpret_cast<const char*>(&v), 4); }
 
 // tinygltf 2.7 refuses a primitive whose indices accessor has no buffer view, which is how
 // KHR_draco_mesh_compression stores them (the data is in the Draco stream). Those "indices"
 // are taken out of the JSON before tinygltf reads it, and given back after.
 std::string without_draco_indices(std::string_view bytes, const std::string& name,
                                   std::vector<std::vector<int>>& indices) {
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  std::string_view json_text = bytes;
-  std::size_t rest_at = 0;
-  if (glb) {
-    if (bytes.size() < 20 || read_u32(bytes, 16) != 0x4E4F534Au)
-      throw ParseFailure{name + ": a GLB without a JSON chunk first"};
-    const std::size_t length = read_u32(bytes, 12);
-    if (length > bytes.size() - 20) throw ParseFailure{name + ": the GLB's JSON chunk runs past the file"};
-    json_text = bytes.substr(20, length);
-    rest_at = 20 + length;
-  }
-  nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+  const GltfParts parts = split_gltf(bytes, name);
+  nlohmann::json doc = nlohmann::json::parse(parts.json.begin(), parts.json.end(), nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) throw ParseFailure{name + ": the glTF JSON does not parse"};
   if (doc.contains("meshes") && doc["meshes"].is_array())
     for (auto& mesh : doc["meshes"]) {
@@ -80,17 +70,7 @@ std::string without_draco_indices(std::string_view bytes, const std::string& nam
         indices.back().push_back(idx);
       }
     }
-  std::string text = doc.dump();
-  if (!glb) return text;
-  while (text.size() % 4) text.push_back(' ');
-  std::string out("glTF", 4);
-  put_u32(out, 2);
-  put_u32(out, std::uint32_t(12 + 8 + text.size() + (bytes.size() - rest_at)));
-  put_u32(out, std::uint32_t(text.size()));
-  put_u32(out, 0x4E4F534Au);
-  out += text;
-  out.append(bytes.substr(rest_at));
-  return out;
+  return with_json(bytes, parts, doc.dump());
 }
 
 // tinygltf 2.7 trusts a GLB's chunk lengths (a BIN chunk that claims more bytes than the file

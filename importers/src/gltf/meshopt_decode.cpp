@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/text.h"
+#include "gltf/glb_chunks.h"
 
 namespace ballmesh::importers::detail {
 namespace {
@@ -20,12 +21,6 @@ namespace {
 using Bytes = std::vector<unsigned char>;
 constexpr char kExtension[] = "EXT_meshopt_compression";
 
-std::uint32_t read_u32(std::string_view b, std::size_t at) {
-  std::uint32_t v;
-  std::memcpy(&v, b.data() + at, 4);
-  return v;
-}
-void put_u32(std::string& b, std::uint32_t v) { b.append(reinterpret_cast<const char*>(&v), 4); }
 
 const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
@@ -103,22 +98,10 @@ std::size_t size_field(const nlohmann::json& o, const char* key, const std::stri
 }  // namespace
 
 std::string decode_meshopt_views(std::string_view bytes, const std::string& name) {
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  std::string_view json_text = bytes, bin;
-  if (glb) {
-    if (bytes.size() < 20 || read_u32(bytes, 16) != 0x4E4F534Au)
-      throw ParseFailure{name + ": a GLB without a JSON chunk first"};
-    const std::size_t length = read_u32(bytes, 12);
-    if (length > bytes.size() - 20) throw ParseFailure{name + ": the GLB's JSON chunk runs past the file"};
-    json_text = bytes.substr(20, length);
-    const std::size_t at = 20 + length;
-    if (bytes.size() - at >= 8 && read_u32(bytes, at + 4) == 0x004E4942u) {
-      const std::size_t bin_length = read_u32(bytes, at);
-      if (bin_length > bytes.size() - at - 8) throw ParseFailure{name + ": the GLB's BIN chunk runs past the file"};
-      bin = bytes.substr(at + 8, bin_length);
-    }
-  }
-  nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+  const GltfParts parts = split_gltf(bytes, name);
+  const bool glb = parts.glb;
+  const std::string_view bin = parts.bin;
+  nlohmann::json doc = nlohmann::json::parse(parts.json.begin(), parts.json.end(), nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) throw ParseFailure{name + ": the glTF JSON does not parse"};
   if (!doc.contains("bufferViews") || !doc["bufferViews"].is_array() || !doc.contains("buffers") ||
       !doc["buffers"].is_array())
@@ -201,18 +184,7 @@ std::string decode_meshopt_views(std::string_view bytes, const std::string& name
         if (!(e.is_string() && e.get<std::string>() == kExtension)) kept.push_back(e);
       doc[list] = kept;
     }
-  std::string text = doc.dump();
-  if (!glb) return text;
-  while (text.size() % 4) text.push_back(' ');
-  std::string out("glTF", 4);
-  put_u32(out, 2);
-  const std::size_t rest_at = 20 + read_u32(bytes, 12);
-  put_u32(out, std::uint32_t(12 + 8 + text.size() + (bytes.size() - rest_at)));
-  put_u32(out, std::uint32_t(text.size()));
-  put_u32(out, 0x4E4F534Au);
-  out += text;
-  out.append(bytes.substr(rest_at));
-  return out;
+  return with_json(bytes, parts, doc.dump());
 }
 
 }  // namespace ballmesh::importers::detail
