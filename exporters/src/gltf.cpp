@@ -231,9 +231,9 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
       }
       // Vertices closer than the quantum become one point. The triangles that collapse makes
       // flat are dropped when the rest is still the mesh (closed, manifold, its shells and
-      // genus); else, on a grid coarser than int16's finest, the step shrinks by a quarter bit
-      // (as Draco's bits are raised, but finer: each bit costs about a bit per coordinate)
-      // and at the finest the file would not be this mesh.
+      // genus); else, on a grid coarser than int16's finest, the step shrinks by an eighth of
+      // a bit (as Draco's bits are raised, but finer: each bit costs about a bit per
+      // coordinate), and at the finest the file would not be this mesh (meshopt: float32).
       const std::vector<double> stored(q.begin(), q.end());
       const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
       if (check.ok()) break;
@@ -262,9 +262,9 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
         break;
       }
       return {StatusCode::Unsupported,
-              std::string(grid ? "EXT_meshopt_compression's" : "KHR_mesh_quantization's") +
-                  " 16-bit positions (a step of " + std::to_string(finest) + ") are too coarse for this mesh: " +
-                  check.describe() + "; write it with Draco (its bits are raised until the mesh survives) or as float"};
+              "KHR_mesh_quantization's 16-bit positions (a step of " + std::to_string(finest) +
+                  ") are too coarse for this mesh: " + check.describe() +
+                  "; write it with Draco (its bits are raised until the mesh survives), --meshopt or as float"};
     }
     n = vs.vertex_count();
     if (float_positions) {

@@ -134,18 +134,22 @@ std::string decode_meshopt_views(std::string_view bytes, const std::string& name
     if (!sources.count(src)) sources[src] = buffer_bytes(buffers[src], src, bin, glb, name);
     const Bytes& in = sources[src];
     if (offset > in.size() || length > in.size() - offset) throw ParseFailure{where + ": the stream runs past its buffer"};
+    // meshoptimizer's codecs store at least a bit per 64 bytes of output: a view claiming more
+    // than that of its stream is malformed (and would have us allocate what it claims).
+    if (target_length / 256 > length + 256) throw ParseFailure{where + ": more bytes than its stream can hold"};
+    const std::size_t declared = size_field(buffers[target], "byteLength", name + ": buffer " + std::to_string(target), true);
+    if (target_offset > declared || target_length > declared - target_offset)
+      throw ParseFailure{where + ": the view runs past its buffer"};
     if (!decoded.count(target)) {
-      const std::size_t size = size_field(buffers[target], "byteLength", name + ": buffer " + std::to_string(target), true);
-      decoded[target].assign(size, 0);
-      // A fallback buffer that holds data keeps its plain views.
-      if (buffers[target].contains("uri") || (glb && target == 0)) {
-        const Bytes plain = target == src ? in : buffer_bytes(buffers[target], target, bin, glb, name);
-        std::copy_n(plain.begin(), std::min(plain.size(), size), decoded[target].begin());
-      }
+      // A fallback buffer that holds data keeps its plain views; one without grows to the
+      // views decoded into it (not to the size it declares).
+      Bytes& fresh = decoded[target];
+      if (buffers[target].contains("uri") || (glb && target == 0))
+        fresh = target == src ? in : buffer_bytes(buffers[target], target, bin, glb, name);
+      if (fresh.size() > declared) fresh.resize(declared);
     }
     Bytes& out = decoded[target];
-    if (target_offset > out.size() || target_length > out.size() - target_offset)
-      throw ParseFailure{where + ": the view runs past its buffer"};
+    if (out.size() < target_offset + target_length) out.resize(target_offset + target_length, 0);
     unsigned char* dst = out.data() + target_offset;
     const unsigned char* stream = in.data() + offset;
     int rc = -1;
@@ -171,6 +175,7 @@ std::string decode_meshopt_views(std::string_view bytes, const std::string& name
   if (decoded.empty()) return std::string(bytes);
   for (auto& [index, data] : decoded) {
     auto& buffer = buffers[index];
+    buffer["byteLength"] = data.size();
     buffer["uri"] = "data:application/octet-stream;base64," + base64(data);
     if (buffer.contains("extensions") && buffer["extensions"].is_object()) {
       buffer["extensions"].erase(kExtension);
