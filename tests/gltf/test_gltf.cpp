@@ -703,20 +703,41 @@ TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exp
     Encoding encoding;
     bool binary;
   };
+  // The last two: a meshopt file with ball colliders, and one of two levels of detail
+  // (MSFT_lod, which three.js ignores: it draws the scene's finest level).
   const std::vector<Variant> variants = {{Encoding::Float, true},   {Encoding::Quantized, false}, {Encoding::Draco, true},
-                                         {Encoding::Meshopt, true}, {Encoding::Meshopt, false}};
+                                         {Encoding::Meshopt, true}, {Encoding::Meshopt, false}, {Encoding::Meshopt, true},
+                                         {Encoding::Meshopt, true}};
   int n = 0;
   for (std::size_t which : {std::size_t(0), std::size_t(1)}) {
     const Built& b = meshes()[which];
     const double volume = mesh_signed_volume(b.mesh);
-    for (const Variant& v : variants) {
+    const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+    Mesh coarse;
+    {
+      Context context;
+      BuildOptions coarser;
+      coarser.tolerance = 4 * b.stats.tolerance_used;
+      REQUIRE(build_mesh(context, balls, coarser, coarse).ok());
+    }
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      const Variant& v = variants[k];
       exporters::GltfOptions o;
       o.encoding = v.encoding;
       o.binary = v.binary;
       o.max_position_error = 0.1 * b.stats.tolerance_used;
       const std::string file = dir + "/t" + std::to_string(n++) + (v.binary ? ".glb" : ".gltf");
       exporters::GltfReport report;
-      REQUIRE(exporters::write_gltf(file, b.mesh, BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4), o, &report).ok());
+      if (k == variants.size() - 1) {
+        exporters::GltfLodReport lod;
+        REQUIRE(exporters::write_gltf_lods(file, {{&b.mesh, balls, b.stats.tolerance_used, 0},
+                                                  {&coarse, balls, 4 * b.stats.tolerance_used, 0}},
+                                           o, &lod).ok());
+        report = lod.levels[0];
+      } else {
+        if (k == variants.size() - 2) o.colliders = exporters::Colliders::Balls;
+        REQUIRE(exporters::write_gltf(file, b.mesh, balls, o, &report).ok());
+      }
       const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_THREEJS_MESH_SCRIPT + " " + BALLMESH_NPM_PREFIX +
                               " '" + file + "' 2>&1";
       std::string out;
