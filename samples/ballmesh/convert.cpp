@@ -240,16 +240,24 @@ std::size_t drop_inner_shells(Mesh& m) {
 }
 
 // Builds level `spec` of `balls` (grown by `grow` when > 0, its voids then dropped), measures
-// it against the input's union and fills `level`; the mesh goes to `mesh`.
+// it against the input's union and fills `level`; the mesh goes to `mesh`. With `built` (the
+// first level, which the conversion built already), that mesh and its stats are taken as they
+// are.
 Status build_level(Context& context, const Balls& balls, const std::string& spec, double grow, Mesh& mesh,
-                   Result::Level& level, Balls& grown) {
+                   Result::Level& level, Balls& grown, const Mesh* built = nullptr, const BuildStats* built_stats = nullptr) {
   BuildOptions b;
   if (!parse_lod(spec, b)) return {StatusCode::InvalidArgument, "--lod: '" + spec + "' is neither paper nor a relative tolerance in (0, 1)"};
-  const BallsView view = grow > 0 ? (grow_balls(balls.view(), grow, grown).ok() ? grown.view() : BallsView{}) : balls.view();
-  if (grow > 0 && view.count == 0) return {StatusCode::InvalidArgument, "--lod-close: cannot grow the balls"};
   BuildStats stats;
-  if (Status st = build_mesh(context, view, b, mesh, &stats); !st.ok()) return st;
-  if (grow > 0) drop_inner_shells(mesh);
+  if (built && built_stats) {
+    mesh = *built;
+    stats = *built_stats;
+  } else {
+    const BallsView view =
+        grow > 0 ? (grow_balls(balls.view(), grow, grown).ok() ? grown.view() : BallsView{}) : balls.view();
+    if (grow > 0 && view.count == 0) return {StatusCode::InvalidArgument, "--lod-close: cannot grow the balls"};
+    if (Status st = build_mesh(context, view, b, mesh, &stats); !st.ok()) return st;
+    if (grow > 0) drop_inner_shells(mesh);
+  }
   level.spec = spec;
   level.tolerance = stats.tolerance_used;
   level.grown = grow;
@@ -403,12 +411,11 @@ Result convert_one(const std::string& input, const std::string& output, const Co
       // Level 0 is the mesh built above; the coarser levels are built here.
       std::vector<Mesh> meshes(s.lod.size());
       std::vector<Balls> grown_balls(s.lod.size());
-      meshes[0] = mesh;
       r.levels.assign(s.lod.size(), Result::Level{});
       for (std::size_t i = 0; i < s.lod.size(); ++i) {
         Mesh level_mesh;
         if (Status st = build_level(context, balls, s.lod[i], i == 0 ? 0 : s.lod_close, level_mesh, r.levels[i],
-                                    grown_balls[i]);
+                                    grown_balls[i], i == 0 ? &mesh : nullptr, i == 0 ? &r.stats : nullptr);
             !st.ok()) {
           err << "ballmesh: error: " << input << ": LOD " << i << " (" << s.lod[i] << "): " << st.message << "\n";
           r.code = kExitBuild;

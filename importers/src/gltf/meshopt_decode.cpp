@@ -166,7 +166,7 @@ std::string decode_meshopt_views(std::string_view bytes, const std::string& name
     }
     if (rc != 0) throw ParseFailure{where + ": the stream does not decode (meshoptimizer error " + std::to_string(rc) + ")"};
     if (filter == "OCTAHEDRAL" && (stride == 4 || stride == 8)) meshopt_decodeFilterOct(dst, count, stride);
-    else if (filter == "QUATERNION" && (stride == 4 || stride == 8)) meshopt_decodeFilterQuat(dst, count, stride);
+    else if (filter == "QUATERNION" && stride == 8) meshopt_decodeFilterQuat(dst, count, stride);
     else if (filter == "EXPONENTIAL" && stride % 4 == 0) meshopt_decodeFilterExp(dst, count, stride);
     else if (filter != "NONE") throw ParseFailure{where + ": filter '" + filter + "' does not fit a byteStride of " + std::to_string(stride)};
     view["extensions"].erase(kExtension);
