@@ -419,7 +419,9 @@ Status add_draco(tinygltf::Model& model, BufferBuilder& buf, const detail::Verte
     std::vector<std::uint32_t> faces(3 * std::size_t(decoded->num_faces()));
     for (draco::FaceIndex f(0); f < decoded->num_faces(); ++f)
       for (int k = 0; k < 3; ++k) faces[3 * f.value() + k] = decoded->face(f)[k].value();
-    const detail::StoredMeshCheck check = detail::check_decoded_mesh(vs.positions, xyz, faces);
+    const double bits_bound = std::sqrt(3.0) * 0.5 * range / (std::pow(2.0, bits) - 1.0);
+    const detail::StoredMeshCheck check =
+        detail::check_decoded_mesh(vs.positions, xyz, faces, bits_bound * (1 + 1e-6) + 1e-7 * range);
     if (check.ok()) break;
     if (fixed_bits || bits >= 30)
       return {StatusCode::Unsupported,

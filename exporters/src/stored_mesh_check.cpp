@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include <ballmesh/mesh.h>
@@ -124,11 +125,51 @@ bool drop_collapsed_triangles(const std::vector<float>& original, const std::vec
 }
 
 StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,
-                                   const std::vector<std::uint32_t>& decoded_indices) {
+                                   const std::vector<std::uint32_t>& decoded_indices, double bound) {
   StoredMeshCheck r;
   const std::size_t before = distinct_points(original), after = distinct_points(decoded);
   r.merged_vertices = before > after ? before - after : 0;
   r.flat_triangles = flat_triangles(decoded, decoded_indices);
+  if (!r.ok()) return r;
+  // Each decoded point to the original position it stores (the nearest, within the bound;
+  // with no merge there is one), then each decoded triangle's normal against its original's.
+  const double cell = std::max(2 * bound, 1e-300);
+  auto key = [&](double x, double y, double z) {
+    return std::array<long long, 3>{(long long)std::floor(x / cell), (long long)std::floor(y / cell),
+                                    (long long)std::floor(z / cell)};
+  };
+  std::map<std::array<long long, 3>, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t v = 0; v < original.size() / 3; ++v)
+    grid[key(original[3 * v], original[3 * v + 1], original[3 * v + 2])].push_back(v);
+  std::vector<std::uint32_t> source(decoded.size() / 3, ~0u);
+  for (std::size_t p = 0; p < source.size(); ++p) {
+    const auto k = key(decoded[3 * p], decoded[3 * p + 1], decoded[3 * p + 2]);
+    double best = HUGE_VAL;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (const std::uint32_t v : it->second) {
+            const double d = std::hypot(decoded[3 * p] - original[3 * v], decoded[3 * p + 1] - original[3 * v + 1],
+                                        decoded[3 * p + 2] - original[3 * v + 2]);
+            if (d < best) {
+              best = d;
+              source[p] = v;
+            }
+          }
+        }
+  }
+  std::vector<float> mapped;  // the decoded triangles over the original positions
+  mapped.reserve(decoded.size());
+  for (std::size_t p = 0; p < source.size(); ++p) {
+    if (source[p] == ~0u) {
+      ++r.flipped_triangles;  // a point that stores no mesh vertex: no triangle of it can be trusted
+      return r;
+    }
+    mapped.insert(mapped.end(), &original[3 * source[p]], &original[3 * source[p]] + 3);
+  }
+  r.flipped_triangles = flipped_triangles(mapped, decoded, decoded_indices);
   return r;
 }
 

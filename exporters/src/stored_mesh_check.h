@@ -36,8 +36,9 @@ bool drop_collapsed_triangles(const std::vector<float>& original, const std::vec
                               std::uint32_t shells, std::uint32_t genus);
 
 // For an encoder that renumbers the points (Draco): the mesh's distinct positions against
-// the decoded ones, and the decoded triangles' areas.
+// the decoded ones, the decoded triangles' areas, and their orientation against the original
+// triangles (each decoded point mapped to the nearest original position, within `bound`).
 StoredMeshCheck check_decoded_mesh(const std::vector<float>& original, const std::vector<double>& decoded,
-                                   const std::vector<std::uint32_t>& decoded_indices);
+                                   const std::vector<std::uint32_t>& decoded_indices, double bound);
 
 }  // namespace ballmesh::exporters::detail

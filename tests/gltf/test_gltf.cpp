@@ -458,10 +458,10 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
           worst = std::max(worst, best);
         }
         CHECK(worst <= bound);
-        if (v.encoding != Encoding::Draco) {
-          // Reordered, not changed: each stored triangle is one of the mesh's, with its
-          // orientation (it may start at another corner), and all of them are there but the
-          // ones a collapse left out.
+        {
+          // Reordered, not changed (Draco renumbers too): each stored triangle is one of the
+          // mesh's, with its orientation (it may start at another corner), none turned over,
+          // and all of them are there but the ones a collapse left out.
           const StoredTriangles st = compare_triangles(l, b.mesh, nearest);
           CHECK(st.turned == 0);
           if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
