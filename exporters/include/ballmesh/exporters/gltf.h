@@ -55,7 +55,8 @@ struct RenderOrderStats {
   double acmr = 0;       // vertices transformed per triangle, FIFO cache of 16 (0.5 best, 3 worst)
   double atvr = 0;       // vertices transformed per vertex, same cache (1 best)
   double overfetch = 0;  // vertex bytes fetched per byte stored (1 best)
-  double overdraw = 0;   // pixels shaded per pixel covered, software raster (1 best)
+  double overdraw = 0;   // pixels shaded per pixel covered, software raster (1 best; 0: not measured,
+                         // as for Draco and the build order kept)
 };
 
 struct RenderOrderReport {
