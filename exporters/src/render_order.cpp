@@ -62,8 +62,8 @@ void optimize_render_order(VertexStreams& vs, std::size_t vertex_bytes, bool for
   if (for_compression) {
     // meshopt's codecs store a triangle that shares an edge with the one before in a few
     // bits: the strip-like order gives up a little of the cache's gain (ACMR 0.78 against
-    // 0.74 on the sample) for 2% smaller files than the cache order, and 1% than the overdraw
-    // order, whose jumps the codecs pay for (measured on ubiquitin, README).
+    // 0.74 on the sample) for 0.9% smaller files than the cache order, and 1.7% than the
+    // overdraw order, whose jumps the codecs pay for (measured on ubiquitin, README).
     meshopt_optimizeVertexCacheStrip(cache_order.data(), vs.indices.data(), vs.indices.size(), n);
     vs.indices = std::move(cache_order);
   } else {
