@@ -25,8 +25,8 @@ struct EnclosureOptions {
   // Most a mesh point may lie outside the union (the margin the balls were grown by, plus
   // what an encoding added). [Limit: > 0]
   double max_gap = 0;
-  // Points of the union's boundary tested to lie inside the mesh, shared out among the
-  // exposed balls by their sphere's area. [Default: 20000]
+  // Points drawn on the spheres, shared out among the balls by their sphere's area; those in
+  // no other ball (on the union's boundary) are tested to lie inside the mesh. [Default: 20000]
   std::uint32_t union_samples = 20000;
   std::uint64_t seed = 1;
 };
