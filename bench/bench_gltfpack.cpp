@@ -13,7 +13,10 @@
 //   meshopt@gp   ballmesh's --meshopt with --max-position-error set to gltfpack's own bound
 //                (√3/2 of its grid step, from its node scale), so the two are at equal
 //                position error; then (meshopt@gp-Kq) K quarter bits finer, until ballmesh's
-//                measured two-sided error is no larger than gltfpack's
+//                measured two-sided error is no larger than gltfpack's, or, where it is
+//                already, (meshopt@gp+Kq) K quarter bits coarser while it stays so
+//   meshopt=err  the smallest of the meshopt files whose two-sided error is no larger than
+//                gltfpack's and which the validator passes: the comparison
 // and each file is read back through ballmesh's importer (which decodes meshopt) and checked
 // by validate_mesh at its default settings: bytes, triangles, closed manifold, the two-sided
 // distance (mesh to union, union to mesh), and whether the validator passes it. ACMR and ATVR
@@ -134,21 +137,49 @@ void run(const std::string& name, const std::vector<double>& xyzr, const std::st
     rows.push_back(measure(name, "gltfpack-cc", gp, balls, tol, gltfpack_bound(gp)));
     const Row theirs = rows.back();
     const double their_error = std::max(theirs.mesh_to_union, theirs.union_to_mesh);
-    // ballmesh at gltfpack's position bound, then at budgets a quarter bit smaller each,
-    // until its measured two-sided error is no larger than gltfpack's (at most 8 steps).
-    double budget = theirs.position_bound;
-    for (int step = 0; step < 8; ++step, budget *= 0.8408964152537145) {
+    // ballmesh at gltfpack's position bound; then at budgets a quarter bit smaller each until
+    // its measured two-sided error is no larger than gltfpack's, or, where it already is, a
+    // quarter bit larger each while it stays so (at most 8 steps either way). The smallest
+    // file at no larger an error, the default's included, is the comparison.
+    const double quarter_bit = 1.189207115002721;  // 2^(1/4)
+    bool have_best = false;
+    std::size_t best_index = 0;
+    auto consider = [&](std::size_t index) {
+      const Row& r = rows[index];
+      if (std::max(r.mesh_to_union, r.union_to_mesh) <= their_error && r.passed &&
+          (!have_best || r.bytes < rows[best_index].bytes)) {
+        have_best = true;
+        best_index = index;
+      }
+    };
+    for (std::size_t i = first; i < rows.size(); ++i)
+      if (rows[i].method == "meshopt") consider(i);  // the default budget's file
+    auto try_budget = [&](double budget, const std::string& label) {
       exporters::GltfReport gr;
-      const std::string file = dir + "/meshopt-" + std::to_string(step) + ".glb";
-      if (!write(file, exporters::Encoding::Meshopt, budget, gr)) break;
-      Row r = measure(name, step == 0 ? "meshopt@gp" : "meshopt@gp-" + std::to_string(step) + "q", file, balls, tol,
-                      gr.position_error_bound);
+      const std::string file = dir + "/meshopt-budget.glb";
+      if (!write(file, exporters::Encoding::Meshopt, budget, gr)) return false;
+      Row r = measure(name, label, file, balls, tol, gr.position_error_bound);
       std::remove(file.c_str());
-      const bool enough = std::max(r.mesh_to_union, r.union_to_mesh) <= their_error;
-      // The same file as the step before (float positions do not follow the budget): done.
-      const bool same = step > 0 && r.bytes == rows.back().bytes && r.position_bound == rows.back().position_bound;
-      if (!same) rows.push_back(r);
-      if (enough || same) break;
+      // The same file as the step before (float positions where int16 cannot hold the mesh):
+      // a further step says nothing new.
+      if (rows.back().bytes == r.bytes && rows.back().position_bound == r.position_bound) return false;
+      rows.push_back(r);
+      consider(rows.size() - 1);
+      return std::max(r.mesh_to_union, r.union_to_mesh) <= their_error;
+    };
+    const bool at_gp = try_budget(theirs.position_bound, "meshopt@gp");
+    double budget = theirs.position_bound;
+    for (int step = 1; step <= 8; ++step) {
+      budget = at_gp ? budget * quarter_bit : budget / quarter_bit;
+      const std::string label = "meshopt@gp" + std::string(at_gp ? "+" : "-") + std::to_string(step) + "q";
+      // Coarser: stop once too coarse. Finer: stop once fine enough, or when the file did not
+      // change (float positions, nothing finer to try).
+      if (try_budget(budget, label) != at_gp || rows.back().method != label) break;
+    }
+    if (have_best) {
+      Row r = rows[best_index];
+      r.method = "meshopt=err (" + r.method + ")";
+      rows.push_back(r);
     }
   }
   for (std::size_t i = first; i < rows.size(); ++i) {

@@ -33,11 +33,13 @@
 #include "atomic_file.h"
 #include "ball_collider_nodes.h"
 #include "gltf_buffers.h"
-#include "turned_triangles.h"
+#include "merged_vertices.h"
 #include "meshopt_views.h"
+#include "outward_rounding.h"
 #include "render_order.h"
 #include "rig_nodes.h"
 #include "stored_mesh_check.h"
+#include "turned_triangles.h"
 #include "vertex_streams.h"
 
 namespace ballmesh::exporters {
@@ -218,13 +220,21 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
     double quantum = grid ? std::max(finest, 2.0 * (max_error / std::sqrt(3.0) - 6e-8 * s)) : finest;
     std::vector<std::int16_t> q(vs.positions.size());
     bool float_positions = false;  // meshopt, when int16 cannot hold the mesh
-    double moved = 0;  // the farthest a turned-over triangle's corner was moved
+    double moved = 0;  // the farthest a vertex was moved past its rounding (parted, unfolded)
+    // How far a vertex may move to part it from another or to unfold a triangle: the budget
+    // (meshopt's grid), or for KHR_mesh_quantization's fixed int16 step at least its cell's
+    // diagonal.
+    const double reach = grid ? max_error - std::sqrt(3.0) * 6e-8 * s
+                              : std::max(max_error - std::sqrt(3.0) * 6e-8 * s, std::sqrt(3.0) * finest);
+    detail::GridVertexMoves moves(vs);  // the mesh's structure, for every grid tried
     for (;;) {
       for (std::size_t i = 0; i < q.size(); ++i)
         q[i] = std::int16_t(std::clamp(std::round(double(vs.positions[i]) / quantum), -32767.0, 32767.0));
-      moved = detail::unfold_turned_triangles(vs, quantum, q);
-      // A moved corner may go up to a cell's diagonal: on a grid coarser than the finest, that
-      // must stay within the budget too.
+      moves.bind(quantum, q);
+      moved = detail::separate_merged_vertices(moves, quantum, reach);
+      moved = std::max(moved, detail::unfold_turned_triangles(vs, moves, quantum, reach));
+      // Moves stay within reach; on a grid coarser than the finest, with float32's error too,
+      // that must stay within the budget.
       if (grid && quantum > finest && moved + std::sqrt(3.0) * 6e-8 * s > max_error) {
         quantum = std::max(finest, quantum * 0.9170040432046712);  // 2^(-1/8)
         continue;
@@ -267,6 +277,14 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
                   "; write it with Draco (its bits are raised until the mesh survives), --meshopt or as float"};
     }
     n = vs.vertex_count();
+    if (!float_positions) {
+      // Then outwards, within half a cell diagonal of each position (the rounding's own
+      // bound). Once, on the grid chosen: the push keeps every check's verdict (it never puts
+      // two vertices on one point or spoils a triangle), and the triangles are final now.
+      detail::GridVertexMoves final_grid(vs);
+      final_grid.bind(quantum, q);
+      detail::push_outwards(final_grid);
+    }
     if (float_positions) {
       ids.scale = 1;
       ids.float_positions = true;

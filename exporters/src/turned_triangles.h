@@ -8,16 +8,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid_moves.h"
 #include "vertex_streams.h"
 
 namespace ballmesh::exporters::detail {
 
-// `q`: 3 grid coordinates per stream vertex of `vs` (step `quantum`, relative to vs.origin),
-// as rounding gave them. Each vertex of a turned-over triangle may go to another corner of
-// its cell, with all its copies, when no triangle around it is then flat or turned over and
+// `grid`: bound to the positions of `vs` as rounded to the grid of step `quantum`. Each vertex
+// of a turned-over triangle (or of a flat one whose corners are three points in a line) may
+// go to another corner of its cell within `reach`, with all its copies, when no triangle around it is then flat or turned over and
 // no other vertex sits there. Returns how far the farthest moved vertex now is from its
 // position (0 when none moved); the triangles still turned over are left to the caller's
 // check.
-double unfold_turned_triangles(const VertexStreams& vs, double quantum, std::vector<std::int16_t>& q);
+double unfold_turned_triangles(const VertexStreams& vs, GridVertexMoves& grid, double quantum, double reach);
 
 }  // namespace ballmesh::exporters::detail

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -28,6 +29,7 @@
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/validate.h>
 
 #include "configurations.h"
 #include "khronos_validator.h"
@@ -275,6 +277,18 @@ std::size_t flat_triangles(const Loaded& l) {
   return flat;
 }
 
+double area_of(const Mesh& mesh) {
+  double area = 0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const double* p = &mesh.positions[3 * mesh.triangles[3 * t]];
+    const double* q = &mesh.positions[3 * mesh.triangles[3 * t + 1]];
+    const double* r = &mesh.positions[3 * mesh.triangles[3 * t + 2]];
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    area += 0.5 * std::hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]);
+  }
+  return area;
+}
+
 double volume_of(const std::vector<double>& positions, const std::vector<std::uint32_t>& triangles) {
   Mesh m;
   m.positions = positions;
@@ -282,14 +296,52 @@ double volume_of(const std::vector<double>& positions, const std::vector<std::ui
   return mesh_signed_volume(m);
 }
 
-// Stored triangles, mapped to mesh vertices by `nearest`: those that are no mesh triangle in
-// the same orientation (`missing`; where a collapse merged vertices, their stored point maps
-// to one of them), and those whose stored normal points against their mesh triangle's
-// (`turned`, a fold).
+// Each stored vertex's candidates: the mesh vertices within `bound` of it, nearest first. The
+// nearest alone may be the wrong one: the exporter moves a vertex of a cluster closer than a
+// grid step to a free grid point, which can be nearer a neighbour than its own vertex.
+// `nearest_distance`: per stored vertex, how far its nearest mesh vertex is (HUGE_VAL: none
+// within the bound).
+std::vector<std::vector<std::uint32_t>> mesh_vertices_near(const Loaded& l, const Mesh& mesh, double bound,
+                                                           std::vector<double>& nearest_distance) {
+  const double reach = bound * (1 + 1e-6) + 1e-12, cell = std::max(reach, 1e-9);
+  std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+  auto key = [&](const double* p) {
+    return std::array<long, 3>{long(std::floor(p[0] / cell)), long(std::floor(p[1] / cell)), long(std::floor(p[2] / cell))};
+  };
+  for (std::uint32_t i = 0; i < mesh.vertex_count(); ++i) grid[key(&mesh.positions[3 * i])].push_back(i);
+  const std::size_t n = l.positions.size() / 3;
+  std::vector<std::vector<std::uint32_t>> near(n);
+  nearest_distance.assign(n, HUGE_VAL);
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto k = key(&l.positions[3 * p]);
+    std::vector<std::pair<double, std::uint32_t>> found;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz)
+          if (const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz}); it != grid.end())
+            for (const std::uint32_t i : it->second) {
+              const double d = std::hypot(l.positions[3 * p] - mesh.positions[3 * i],
+                                          l.positions[3 * p + 1] - mesh.positions[3 * i + 1],
+                                          l.positions[3 * p + 2] - mesh.positions[3 * i + 2]);
+              if (d <= reach) found.push_back({d, i});
+            }
+    std::sort(found.begin(), found.end());
+    for (const auto& [d, i] : found) near[p].push_back(i);
+    if (!found.empty()) nearest_distance[p] = found[0].first;
+  }
+  return near;
+}
+
+// Stored triangles against the mesh's, each stored corner standing for one of the mesh
+// vertices `near` gives it: those that are no mesh triangle in the same cyclic order under any
+// such choice (`missing`; where a collapse merged vertices, their stored point stands for one
+// of them), and those whose stored normal points against every mesh triangle they match
+// (`turned`, a fold). Where a corner has one candidate (all but clusters of vertices closer
+// than the bound) the match is the triangle itself.
 struct StoredTriangles {
   std::size_t missing = 0, turned = 0;
 };
-StoredTriangles compare_triangles(const Loaded& l, const Mesh& mesh, const std::vector<std::uint32_t>& nearest) {
+StoredTriangles compare_triangles(const Loaded& l, const Mesh& mesh, const std::vector<std::vector<std::uint32_t>>& near) {
   auto canonical = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     if (b < a && b < c) return std::array<std::uint32_t, 3>{b, c, a};
     if (c < a && c < b) return std::array<std::uint32_t, 3>{c, a, b};
@@ -305,15 +357,21 @@ StoredTriangles compare_triangles(const Loaded& l, const Mesh& mesh, const std::
   StoredTriangles r;
   for (std::size_t t = 0; t < l.triangles.size(); t += 3) {
     const std::uint32_t a = l.triangles[t], b = l.triangles[t + 1], c = l.triangles[t + 2];
-    const auto it = built.find(canonical(nearest[a], nearest[b], nearest[c]));
-    if (it == built.end()) {
-      ++r.missing;
-      continue;
-    }
-    const std::uint32_t* m = &mesh.triangles[3 * it->second];
+    // Any choice that is a mesh triangle facing the stored one's way is a match; a triangle
+    // whose only matches face the other way is turned over.
     const auto ns = normal(&l.positions[3 * a], &l.positions[3 * b], &l.positions[3 * c]);
-    const auto nm = normal(&mesh.positions[3 * m[0]], &mesh.positions[3 * m[1]], &mesh.positions[3 * m[2]]);
-    r.turned += ns[0] * nm[0] + ns[1] * nm[1] + ns[2] * nm[2] <= 0;
+    bool found = false, facing = false;
+    for (const std::uint32_t x : near[a])
+      for (const std::uint32_t y : near[b])
+        for (const std::uint32_t z : near[c])
+          if (const auto it = built.find(canonical(x, y, z)); it != built.end() && !facing) {
+            found = true;
+            const std::uint32_t* m = &mesh.triangles[3 * it->second];
+            const auto nm = normal(&mesh.positions[3 * m[0]], &mesh.positions[3 * m[1]], &mesh.positions[3 * m[2]]);
+            facing = ns[0] * nm[0] + ns[1] * nm[1] + ns[2] * nm[2] > 0;
+          }
+    r.missing += !found;
+    r.turned += found && !facing;
   }
   return r;
 }
@@ -348,6 +406,7 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
   int n = 0;
   for (const Built& b : meshes()) {
     const double original_volume = mesh_signed_volume(b.mesh);
+    const double original_area = area_of(b.mesh);
     for (const Variant& v : variants) {
       exporters::GltfOptions o;
       o.encoding = v.encoding;
@@ -430,50 +489,48 @@ TEST_CASE("every glTF variant passes the Khronos validator and reads back within
       } else {
         // Draco and the render order reorder, and int16 may leave triangles out: every
         // decoded point must lie within the bound of a mesh vertex.
-        std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
-        const double cell = std::max(bound, 1e-9) * 2;
-        auto key = [&](const double* p) {
-          return std::array<long, 3>{long(std::floor(p[0] / cell)), long(std::floor(p[1] / cell)), long(std::floor(p[2] / cell))};
-        };
-        for (std::uint32_t i = 0; i < b.mesh.vertex_count(); ++i) grid[key(&b.mesh.positions[3 * i])].push_back(i);
+        std::vector<double> nearest;
+        const auto near = mesh_vertices_near(l, b.mesh, bound, nearest);
         double worst = 0;
-        std::vector<std::uint32_t> nearest(l.positions.size() / 3, ~0u);
-        for (std::size_t p = 0; p < l.positions.size(); p += 3) {
-          const auto k = key(&l.positions[p]);
-          double best = HUGE_VAL;
-          for (long dx = -1; dx <= 1; ++dx)
-            for (long dy = -1; dy <= 1; ++dy)
-              for (long dz = -1; dz <= 1; ++dz) {
-                const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-                if (it == grid.end()) continue;
-                for (const std::uint32_t i : it->second) {
-                  double d2 = 0;
-                  for (int c = 0; c < 3; ++c) d2 += std::pow(l.positions[p + c] - b.mesh.positions[3 * i + c], 2);
-                  if (std::sqrt(d2) < best) {
-                    best = std::sqrt(d2);
-                    nearest[p / 3] = i;
-                  }
-                }
-              }
-          worst = std::max(worst, best);
-        }
+        for (const double d : nearest) worst = std::max(worst, d);
         CHECK(worst <= bound);
         {
           // Reordered, not changed (Draco renumbers too): each stored triangle is one of the
           // mesh's, with its orientation (it may start at another corner), none turned over,
           // and all of them are there but the ones a collapse left out.
-          const StoredTriangles st = compare_triangles(l, b.mesh, nearest);
+          const StoredTriangles st = compare_triangles(l, b.mesh, near);
           CHECK(st.turned == 0);
           if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
         }
       }
-      // Volume and orientation survive: positive, and within the bound times the area.
+      // Volume and orientation survive: positive, and close to the mesh's. Float and Draco
+      // round each coordinate to nearest, and the changes cancel (within 1e-3 of it). int16
+      // rounding pushes vertices outwards where it can (the mesh's triangles sag inside the
+      // spheres): the volume grows, by at most the bound times the area (the first-order bound
+      // of moving every point of a surface by at most the bound).
       const double volume = volume_of(l.positions, l.triangles);
       CHECK(volume > 0);
-      CHECK(std::abs(volume - original_volume) <= 1e-3 * original_volume);
+      const bool on_grid = v.encoding == Encoding::Quantized || v.encoding == Encoding::Meshopt;
+      if (on_grid) {
+        CHECK(volume > original_volume);
+        CHECK(volume - original_volume <= bound * original_area);
+      } else {
+        CHECK(std::abs(volume - original_volume) <= 1e-3 * original_volume);
+      }
       if (v.ball) {
         REQUIRE(l.balls.size() == l.positions.size() / 3);
         for (const double ball : l.balls) CHECK(ball < double(b.stats.balls));
+        if (on_grid) {
+          // Outwards: most stored vertices lie outside the sphere of their ball (rounding to
+          // nearest would leave about half of them inside).
+          std::size_t outside = 0;
+          for (std::size_t i = 0; i < l.balls.size(); ++i) {
+            const double* c = &b.xyzr[4 * std::size_t(l.balls[i])];
+            outside += std::hypot(l.positions[3 * i] - c[0], l.positions[3 * i + 1] - c[1], l.positions[3 * i + 2] - c[2]) > c[3];
+          }
+          INFO("outside their sphere: " << outside << " of " << l.balls.size());
+          CHECK(outside >= 0.7 * double(l.balls.size()));
+        }
       }
     }
   }
@@ -499,37 +556,78 @@ TEST_CASE("int16 files of a molecule whose rounding turns a triangle over keep e
     std::string error;
     const Loaded l = load(file, true, e, error);
     REQUIRE(error.empty());
-    // Each stored vertex to the mesh vertex it stores (the nearest, within the bound).
-    std::vector<std::uint32_t> nearest(l.positions.size() / 3);
-    const double cell = 4 * report.position_error_bound;
-    std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
-    auto key = [&](const double* p) {
-      return std::array<long, 3>{long(std::floor(p[0] / cell)), long(std::floor(p[1] / cell)), long(std::floor(p[2] / cell))};
-    };
-    for (std::uint32_t i = 0; i < b.mesh.vertex_count(); ++i) grid[key(&b.mesh.positions[3 * i])].push_back(i);
-    for (std::size_t p = 0; p < nearest.size(); ++p) {
-      const auto k = key(&l.positions[3 * p]);
-      double best = HUGE_VAL;
-      for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy)
-          for (long dz = -1; dz <= 1; ++dz)
-            if (const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz}); it != grid.end())
-              for (const std::uint32_t i : it->second) {
-                const double d = std::hypot(l.positions[3 * p] - b.mesh.positions[3 * i],
-                                            l.positions[3 * p + 1] - b.mesh.positions[3 * i + 1],
-                                            l.positions[3 * p + 2] - b.mesh.positions[3 * i + 2]);
-                if (d < best) {
-                  best = d;
-                  nearest[p] = i;
-                }
-              }
-      CHECK(best <= report.position_error_bound * (1 + 1e-6));
-    }
-    const StoredTriangles st = compare_triangles(l, b.mesh, nearest);
+    // Each stored vertex to the mesh vertices it may store (within the bound).
+    std::vector<double> nearest;
+    const auto near = mesh_vertices_near(l, b.mesh, report.position_error_bound, nearest);
+    for (const double d : nearest) CHECK(d <= report.position_error_bound * (1 + 1e-6));
+    const StoredTriangles st = compare_triangles(l, b.mesh, near);
     CHECK(st.turned == 0);
     if (report.collapsed_triangles == 0) CHECK(st.missing == 0);
     CHECK(analyze_mesh_topology(welded(l)).closed_manifold());
   }
+}
+
+namespace {
+
+// A meshopt file of `b` at `budget`, int16 with every triangle, read back: it must still be
+// the mesh (closed, the mesh's shells and genus, passed by the validator at the tolerance
+// plus the stated bound). Returns the grid step (the node's scale).
+double meshopt_keeps_the_mesh(const Built& b, double budget) {
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  const std::string dir = temp_dir();
+  exporters::GltfOptions o;
+  o.encoding = Encoding::Meshopt;
+  o.max_position_error = budget;
+  exporters::GltfReport report;
+  const std::string file = dir + "/blob.glb";
+  REQUIRE(exporters::write_gltf(file, b.mesh, balls, o, &report).ok());
+  CHECK(!report.float_positions);
+  CHECK(report.collapsed_triangles == 0);
+  CHECK(report.triangles == b.mesh.triangle_count());
+  CHECK(report.position_error_bound <= budget);
+  Mesh read;
+  REQUIRE(importers::import_mesh_file(file, read).ok());
+  const MeshTopologyReport built = analyze_mesh_topology(b.mesh), stored = analyze_mesh_topology(read);
+  CHECK(stored.closed_manifold());
+  CHECK(stored.shells == built.shells);
+  CHECK(stored.total_genus == built.total_genus);
+  Context context;
+  ValidationOptions vo;
+  vo.max_error = b.stats.tolerance_used + report.position_error_bound;
+  ValidationReport v;
+  REQUIRE(validate_mesh(context, balls, read, vo, v).ok());
+  INFO(v.failures);
+  CHECK(v.passed);
+  const std::string bytes = slurp(file);
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  return doc["nodes"][0]["scale"][0].get<double>();
+}
+
+}  // namespace
+
+TEST_CASE("vertices that round to one grid point are parted and a coarse grid keeps every triangle", "[exporters][gltf][meshopt]") {
+  // A blob of 10,000 balls at a 0.00129 budget (gltfpack's 14-bit bound on it): rounding to
+  // the budget's 0.00149 grid puts 23 vertices on points shared with others. Parted (moved to a
+  // free point within the budget), the file keeps every triangle on a grid an eighth of a bit
+  // finer (0.00136); without parting, the grid shrank to 0.00081 and 28 triangles were still
+  // left out.
+  const double budget = 0.00129;
+  const double step = meshopt_keeps_the_mesh(build("blob 10000", test::random_blob(10000, 10000)), budget);
+  // Within two eighth-bit steps of the budget's grid.
+  INFO("grid step " << step);
+  CHECK(step >= 0.84 * 2 * budget / std::sqrt(3.0));
+}
+
+TEST_CASE("int16 holds a 100k blob whose smallest voids round to one grid point", "[exporters][gltf][meshopt]") {
+  // Among the 3,843 voids of this blob, a few are tetrahedra of four triangles smaller than
+  // int16's finest step: all four corners round to one point, and no single vertex can leave
+  // it (each of its triangles keeps two corners together). Moved together, each to a corner
+  // of its own cell, they make the void again, and the whole mesh fits int16; before, the
+  // file fell back to float32 positions (4.6 MB instead of 3.1 MB).
+  const Built b = build("blob 100000", test::random_blob(100000, 100000));
+  meshopt_keeps_the_mesh(b, 0.1 * b.stats.tolerance_used);
 }
 
 TEST_CASE("meshopt stores a mesh that int16 cannot hold as exponent-filtered float32, still the mesh", "[exporters][gltf][meshopt]") {
@@ -711,7 +809,7 @@ TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exp
   int n = 0;
   for (std::size_t which : {std::size_t(0), std::size_t(1)}) {
     const Built& b = meshes()[which];
-    const double volume = mesh_signed_volume(b.mesh);
+    const double volume = mesh_signed_volume(b.mesh), area = area_of(b.mesh);
     const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
     Mesh coarse;
     {
@@ -753,7 +851,18 @@ TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exp
       CHECK(got["triangles"] == report.triangles);
       CHECK(got["closed"] == true);
       CHECK(got["normals"] == true);
-      CHECK(std::abs(got["volume"].get<double>() - volume) <= 1e-3 * volume);
+      // three.js decodes what ballmesh's reader decodes (float32 arithmetic aside), and that is
+      // the mesh within the encoding's bound (int16 grows it, as the variant test says why).
+      Mesh mine;
+      REQUIRE(importers::import_mesh_file(file, mine).ok());
+      const double stored = mesh_signed_volume(mine);
+      CHECK(std::abs(got["volume"].get<double>() - stored) <= 1e-6 * stored);
+      if (v.encoding == Encoding::Quantized || v.encoding == Encoding::Meshopt) {
+        CHECK(stored > volume);
+        CHECK(stored - volume <= report.position_error_bound * area);
+      } else {
+        CHECK(std::abs(stored - volume) <= 1e-3 * volume);
+      }
       // The bounds three.js computes are the mesh's within the encoding's bound.
       for (int k = 0; k < 3; ++k) {
         double lo = HUGE_VAL, hi = -HUGE_VAL;

@@ -28,7 +28,11 @@ enum class NormalMode : std::uint8_t {
 
 enum class Encoding : std::uint8_t {
   Float,      // float32 positions (relative to the node's translation), float32 normals
-  Quantized,  // KHR_mesh_quantization: int16 positions dequantized by the node, int8 normals
+  // KHR_mesh_quantization: int16 positions dequantized by the node, int8 normals. On the grid
+  // (here and for Meshopt) vertices that round to one point are parted, turned-over corners
+  // moved, and vertices pushed outwards within the rounding's own bound (the mesh's sags are
+  // inside the spheres); the README's "Rounding to a grid" says how.
+  Quantized,
   Draco,      // KHR_draco_mesh_compression, encoded with libdraco
   // EXT_meshopt_compression (meshoptimizer's lossless vertex and index codecs) over
   // KHR_mesh_quantization: int16 positions on the coarsest grid within max_position_error
