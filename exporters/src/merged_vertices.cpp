@@ -52,11 +52,10 @@ double separate_merged_vertices(GridVertexMoves& grid, double quantum, double re
       if (!ok)
         for (const auto& [d2, g] : near)
           if (grid.try_move(i, g, true)) {
-          worst = std::max(worst, std::sqrt(d2) * quantum);
-          changed = true;
-          ok = true;
-          break;
-        }
+            worst = std::max(worst, std::sqrt(d2) * quantum);
+            changed = true;
+            break;
+          }
     }
     if (!changed) break;
   }

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 
-
 namespace ballmesh::exporters::detail {
 
 std::size_t push_outwards(GridVertexMoves& grid) {

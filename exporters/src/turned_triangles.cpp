@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace ballmesh::exporters::detail {
 
 double unfold_turned_triangles(const VertexStreams& vs, GridVertexMoves& grid, double quantum, double reach) {
