@@ -86,7 +86,10 @@ struct GltfOptions {
   // Balls as its colliders on the joints and refuses Mesh.
   Colliders colliders = Colliders::None;
   // Largest position error the encoding may add, in mesh units. Draco and meshopt choose
-  // their quantization from it; 0 means 1e-4 of the mesh's bounding-box diagonal.
+  // their quantization from it; on Quantized's fixed step it bounds how far a vertex moves to
+  // part it from another or unfold a triangle (at least a cell diagonal, at most four steps;
+  // position_error_bound reports what was used). 0 means 1e-4 of the mesh's bounding-box
+  // diagonal.
   double max_position_error = 0;
   int draco_position_bits = 0;  // [Limit: 0 = from max_position_error, else 1..30]
   int draco_normal_bits = 10;   // [Limit: 1..30]
