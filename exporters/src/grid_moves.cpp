@@ -12,6 +12,83 @@ std::uint64_t GridVertexMoves::key(const Point& g) {
          std::uint64_t(std::uint16_t(g[2]));
 }
 
+namespace {
+
+constexpr std::uint64_t kNoPoint = ~std::uint64_t(0);  // keys use 48 bits: never a key
+constexpr std::uint32_t kNoSlot = ~std::uint32_t(0);
+
+std::size_t hash_point(std::uint64_t key) {  // splitmix64's finaliser
+  key ^= key >> 30;
+  key *= 0xbf58476d1ce4e5b9ull;
+  key ^= key >> 27;
+  key *= 0x94d049bb133111ebull;
+  key ^= key >> 31;
+  return std::size_t(key);
+}
+
+}  // namespace
+
+std::size_t GridVertexMoves::find_point(std::uint64_t key) const {
+  const std::size_t mask = point_keys_.size() - 1;
+  for (std::size_t at = hash_point(key) & mask;; at = (at + 1) & mask) {
+    if (point_keys_[at] == key) return at;
+    if (point_keys_[at] == kNoPoint) return SIZE_MAX;
+  }
+}
+
+std::size_t GridVertexMoves::add_point(std::uint64_t key) {
+  if (2 * (points_used_ + 1) > point_keys_.size()) grow_points();
+  const std::size_t mask = point_keys_.size() - 1;
+  for (std::size_t at = hash_point(key) & mask;; at = (at + 1) & mask) {
+    if (point_keys_[at] == key) return at;
+    if (point_keys_[at] == kNoPoint) {
+      point_keys_[at] = key;
+      point_heads_[at] = kNoSlot;
+      ++points_used_;
+      return at;
+    }
+  }
+}
+
+// Twice the size; points whose list is empty are left behind.
+void GridVertexMoves::grow_points() {
+  std::vector<std::uint64_t> keys(std::max<std::size_t>(64, 2 * point_keys_.size()), kNoPoint);
+  std::vector<std::uint32_t> heads(keys.size(), kNoSlot);
+  std::swap(keys, point_keys_);
+  std::swap(heads, point_heads_);
+  points_used_ = 0;
+  const std::size_t mask = point_keys_.size() - 1;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (keys[k] == kNoPoint || heads[k] == kNoSlot) continue;
+    std::size_t at = hash_point(keys[k]) & mask;
+    while (point_keys_[at] != kNoPoint) at = (at + 1) & mask;
+    point_keys_[at] = keys[k];
+    point_heads_[at] = heads[k];
+    ++points_used_;
+  }
+}
+
+void GridVertexMoves::attach(std::uint32_t slot, const Point& g) {
+  const std::size_t at = add_point(key(g));
+  next_in_point_[slot] = point_heads_[at];
+  point_heads_[at] = slot;
+}
+
+void GridVertexMoves::detach(std::uint32_t slot, const Point& g) {
+  const std::size_t at = find_point(key(g));
+  if (at == SIZE_MAX) return;
+  for (std::uint32_t* link = &point_heads_[at]; *link != kNoSlot; link = &next_in_point_[*link])
+    if (*link == slot) {
+      *link = next_in_point_[slot];
+      return;
+    }
+}
+
+bool GridVertexMoves::empty_point(const Point& g) const {
+  const std::size_t at = find_point(key(g));
+  return at == SIZE_MAX || point_heads_[at] == kNoSlot;
+}
+
 GridVertexMoves::GridVertexMoves(const VertexStreams& vs) : vs_(vs) {
   const std::size_t n = vs.vertex_count(), nt = vs.indices.size() / 3;
   // Copies of one mesh vertex move together: slots by source vertex, in first-seen order.
@@ -60,14 +137,20 @@ GridVertexMoves::GridVertexMoves(const VertexStreams& vs) : vs_(vs) {
     const double w[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
     original_normal_[t] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
   }
-  owner_.reserve(2 * std::size_t(slots));
+  next_in_point_.assign(slots, kNoSlot);
 }
 
 void GridVertexMoves::bind(double quantum, std::vector<std::int16_t>& q) {
   quantum_ = quantum;
   q_ = &q;
-  owner_.clear();
-  for (std::uint32_t s = 0; s < slot_count(); ++s) owner_.emplace(key(stored(copies(s)[0])), s);
+  // Room for every slot's point and as many moves at a load of at most a half.
+  std::size_t size = 64;
+  while (size < 4 * slot_count()) size *= 2;
+  point_keys_.assign(size, kNoPoint);
+  point_heads_.assign(size, kNoSlot);
+  points_used_ = 0;
+  // Slots attach in reverse so that each point's list runs in slot order.
+  for (std::uint32_t s = std::uint32_t(slot_count()); s-- > 0;) attach(s, stored(copies(s)[0]));
 }
 
 GridVertexMoves::Point GridVertexMoves::stored_normal(std::uint32_t t) const {
@@ -84,14 +167,18 @@ bool GridVertexMoves::good(std::uint32_t t) const {
 }
 
 bool GridVertexMoves::shared(std::uint32_t i) const {
-  const auto [first, last] = owner_.equal_range(key(stored(i)));
-  return std::any_of(first, last, [&](const auto& e) { return e.second != slot_of_stream_[i]; });
+  const std::size_t at = find_point(key(stored(i)));
+  if (at == SIZE_MAX) return false;
+  for (std::uint32_t s = point_heads_[at]; s != kNoSlot; s = next_in_point_[s])
+    if (s != slot_of_stream_[i]) return true;
+  return false;
 }
 
 std::vector<std::uint32_t> GridVertexMoves::slots_at(const Point& g) const {
   std::vector<std::uint32_t> out;
-  const auto [first, last] = owner_.equal_range(key(g));
-  for (auto it = first; it != last; ++it) out.push_back(it->second);
+  const std::size_t at = find_point(key(g));
+  if (at != SIZE_MAX)
+    for (std::uint32_t s = point_heads_[at]; s != kNoSlot; s = next_in_point_[s]) out.push_back(s);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -111,7 +198,7 @@ bool GridVertexMoves::try_move(std::uint32_t i, const Point& g, bool improve) {
   if (g == was) return false;
   if (std::abs(g[0]) > 32767 || std::abs(g[1]) > 32767 || std::abs(g[2]) > 32767) return false;
   const std::uint32_t slot = slot_of_stream_[i];
-  if (owner_.count(key(g)) != 0) return false;
+  if (!empty_point(g)) return false;
   const Range f = fan(i);
   // At most 64 triangles' verdicts before the move, as bits (a fan is rarely over 12).
   std::uint64_t before = 0;
@@ -136,13 +223,8 @@ bool GridVertexMoves::try_move(std::uint32_t i, const Point& g, bool improve) {
     place(slot, was);
     return false;
   }
-  const auto [first, last] = owner_.equal_range(key(was));
-  for (auto it = first; it != last; ++it)
-    if (it->second == slot) {
-      owner_.erase(it);
-      break;
-    }
-  owner_.emplace(key(g), slot);
+  detach(slot, was);
+  attach(slot, g);
   return true;
 }
 
@@ -152,9 +234,8 @@ bool GridVertexMoves::try_move_group(const std::vector<std::uint32_t>& slots, co
     if (std::abs(g[0]) > 32767 || std::abs(g[1]) > 32767 || std::abs(g[2]) > 32767) return false;
     for (std::size_t b = 0; b < a; ++b)
       if (targets[b] == g) return false;
-    const auto [first, last] = owner_.equal_range(key(g));
-    for (auto it = first; it != last; ++it)
-      if (std::find(slots.begin(), slots.end(), it->second) == slots.end()) return false;
+    for (const std::uint32_t s : slots_at(g))
+      if (std::find(slots.begin(), slots.end(), s) == slots.end()) return false;
   }
   std::vector<Point> was;
   for (const std::uint32_t s : slots) was.push_back(stored(copies(s)[0]));
@@ -165,15 +246,8 @@ bool GridVertexMoves::try_move_group(const std::vector<std::uint32_t>& slots, co
         for (std::size_t a = 0; a < slots.size(); ++a) place(slots[a], was[a]);
         return false;
       }
-  for (std::size_t a = 0; a < slots.size(); ++a) {
-    const auto [first, last] = owner_.equal_range(key(was[a]));
-    for (auto it = first; it != last; ++it)
-      if (it->second == slots[a]) {
-        owner_.erase(it);
-        break;
-      }
-  }
-  for (std::size_t a = 0; a < slots.size(); ++a) owner_.emplace(key(targets[a]), slots[a]);
+  for (std::size_t a = 0; a < slots.size(); ++a) detach(slots[a], was[a]);
+  for (std::size_t a = 0; a < slots.size(); ++a) attach(slots[a], targets[a]);
   return true;
 }
 

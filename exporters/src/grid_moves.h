@@ -9,7 +9,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "vertex_streams.h"
@@ -79,7 +78,18 @@ class GridVertexMoves {
   std::vector<std::uint32_t> copy_start_, copy_list_;  // per slot: its stream vertices
   std::vector<std::uint32_t> fan_start_, fan_list_;    // per slot: its triangles
   std::vector<std::array<double, 3>> original_normal_;  // per triangle
-  std::unordered_multimap<std::uint64_t, std::uint32_t> owner_;  // grid point -> slots stored there
+  // Grid point -> the slots stored there: an open-addressed table of points, each with the
+  // head of a list threaded through next_in_point_ (a point rarely holds more than one).
+  std::vector<std::uint64_t> point_keys_;
+  std::vector<std::uint32_t> point_heads_;
+  std::vector<std::uint32_t> next_in_point_;  // per slot
+  std::size_t points_used_ = 0;
+  std::size_t find_point(std::uint64_t key) const;  // its table index, or SIZE_MAX
+  std::size_t add_point(std::uint64_t key);         // its table index, added when new
+  void grow_points();
+  void attach(std::uint32_t slot, const Point& g);
+  void detach(std::uint32_t slot, const Point& g);
+  bool empty_point(const Point& g) const;
 };
 
 }  // namespace ballmesh::exporters::detail
