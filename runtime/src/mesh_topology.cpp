@@ -172,6 +172,7 @@ MeshTopologyReport analyze_mesh_topology(const Mesh& mesh) noexcept {
       for (const std::int64_t chi : r.shell_euler) genus += (2 - chi) / 2;
       r.total_genus = std::uint32_t(std::max<std::int64_t>(0, genus));
     }
+    r.triangle_shell = std::move(shell_of);
   } catch (...) {
     // Out of memory: the report stays partial; callers see nonzero counts or zero shells.
   }

@@ -28,6 +28,7 @@
 #include <ballmesh/exporters/xyzr.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/importers/rig.h>
+#include <ballmesh/mesh_topology.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/render.h>
 #include <ballmesh/surface.h>
@@ -197,33 +198,20 @@ bool parse_lod(const std::string& spec, BuildOptions& b) {
 // from outside; returns how many. Growing balls for a far level seals pockets into new voids.
 std::size_t drop_inner_shells(Mesh& m) {
   const std::size_t nv = m.vertex_count(), nt = m.triangle_count();
-  std::vector<std::uint32_t> parent(nv);
-  for (std::uint32_t v = 0; v < nv; ++v) parent[v] = v;
-  auto find = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
+  const MeshTopologyReport topology = analyze_mesh_topology(m);
+  if (topology.triangle_shell.size() != nt) return 0;  // out of memory: keep the mesh
+  auto inner = [&](std::size_t t) {
+    const std::uint32_t shell = topology.triangle_shell[t];
+    return shell != UINT32_MAX && topology.shell_volumes[shell] < 0;
   };
-  for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 1; k < 3; ++k) {
-      const std::uint32_t a = find(m.triangles[3 * t]), b = find(m.triangles[3 * t + std::size_t(k)]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  std::vector<double> volume(nv, 0.0);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const double* a = &m.positions[3 * m.triangles[3 * t]];
-    const double* b = &m.positions[3 * m.triangles[3 * t + 1]];
-    const double* c = &m.positions[3 * m.triangles[3 * t + 2]];
-    volume[find(m.triangles[3 * t])] += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                                         a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
-  }
   std::size_t dropped = 0;
-  for (std::uint32_t v = 0; v < nv; ++v) dropped += find(v) == v && volume[v] < 0;
+  for (const double v : topology.shell_volumes) dropped += v < 0;
   if (dropped == 0) return 0;
   Mesh kept;
   std::vector<std::uint32_t> index(nv, Mesh::no_ball);
   const bool per_vertex = m.vertex_balls.size() == 3 * nv, per_triangle = m.triangle_ball.size() == nt;
   for (std::size_t t = 0; t < nt; ++t) {
-    if (volume[find(m.triangles[3 * t])] < 0) continue;
+    if (inner(t)) continue;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = m.triangles[3 * t + std::size_t(k)];
       if (index[v] == Mesh::no_ball) {

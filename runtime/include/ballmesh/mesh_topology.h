@@ -24,6 +24,7 @@ struct MeshTopologyReport {
   std::uint32_t total_genus = 0;           // sum over shells of (2 - chi) / 2, when closed
   std::vector<double> shell_volumes;       // signed volume per shell, in shell order
   std::vector<std::int64_t> shell_euler;   // Euler characteristic per shell
+  std::vector<std::uint32_t> triangle_shell;  // per triangle, its shell (UINT32_MAX: degenerate)
 
   bool closed_manifold() const noexcept {
     return boundary_edges == 0 && nonmanifold_edges == 0 && misoriented_edges == 0 &&
