@@ -227,6 +227,7 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
     const double reach = grid ? max_error - std::sqrt(3.0) * 6e-8 * s
                               : std::max(max_error - std::sqrt(3.0) * 6e-8 * s, std::sqrt(3.0) * finest);
     detail::GridVertexMoves moves(vs);  // the mesh's structure, for every grid tried
+    bool dropped = false;  // a collapse left triangles out: `moves` no longer fits the mesh
     for (;;) {
       for (std::size_t i = 0; i < q.size(); ++i)
         q[i] = std::int16_t(std::clamp(std::round(double(vs.positions[i]) / quantum), -32767.0, 32767.0));
@@ -248,6 +249,7 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
       const detail::StoredMeshCheck check = detail::check_stored_positions(vs.positions, stored, vs.indices);
       if (check.ok()) break;
       if (detail::drop_collapsed_triangles(vs.positions, stored, vs.indices, topology.shells, topology.total_genus)) {
+        dropped = true;
         if (o.optimize_order) {
           // A dropped triangle may have been a vertex's first use: first-use order again
           // (meshopt's codecs count on it; vertices left unused go).
@@ -281,9 +283,13 @@ Status add_plain(tinygltf::Model& model, BufferBuilder& buf, detail::VertexStrea
       // Then outwards, within half a cell diagonal of each position (the rounding's own
       // bound). Once, on the grid chosen: the push keeps every check's verdict (it never puts
       // two vertices on one point or spoils a triangle), and the triangles are final now.
-      detail::GridVertexMoves final_grid(vs);
-      final_grid.bind(quantum, q);
-      detail::push_outwards(final_grid);
+      if (dropped) {
+        detail::GridVertexMoves final_grid(vs);  // fewer triangles, vertices renumbered
+        final_grid.bind(quantum, q);
+        detail::push_outwards(final_grid);
+      } else {
+        detail::push_outwards(moves);
+      }
     }
     if (float_positions) {
       ids.scale = 1;
