@@ -21,7 +21,6 @@ namespace {
 using Bytes = std::vector<unsigned char>;
 constexpr char kExtension[] = "EXT_meshopt_compression";
 
-
 const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
 std::string base64(const Bytes& in) {
@@ -134,8 +133,10 @@ std::string decode_meshopt_views(std::string_view bytes, const std::string& name
     if (!sources.count(src)) sources[src] = buffer_bytes(buffers[src], src, bin, glb, name);
     const Bytes& in = sources[src];
     if (offset > in.size() || length > in.size() - offset) throw ParseFailure{where + ": the stream runs past its buffer"};
-    // meshoptimizer's codecs store at least a bit per 64 bytes of output: a view claiming more
-    // than that of its stream is malformed (and would have us allocate what it claims).
+    // meshoptimizer's codecs store at least a bit per 8 bytes of output (a vertex stream's
+    // 2-bit header per group of 16 bytes; an index stream's 4 bits or more per triangle): a
+    // view claiming over 256 times its stream's bytes is malformed (and would have us
+    // allocate what it claims).
     if (target_length / 256 > length + 256) throw ParseFailure{where + ": more bytes than its stream can hold"};
     const std::size_t declared = size_field(buffers[target], "byteLength", name + ": buffer " + std::to_string(target), true);
     if (target_offset > declared || target_length > declared - target_offset)
