@@ -119,6 +119,16 @@ bool BallGrid::covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b, d
   return covered;
 }
 
+bool BallGrid::covered_except_three(const Vec3& q, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                                    double depth) const {
+  bool covered = false;
+  for_within(q, 0, [&](std::uint32_t k) {
+    covered = k != a && k != b && k != c && glm::length(q - balls_[k].c) < balls_[k].r * (1 - depth);
+    return !covered;
+  });
+  return covered;
+}
+
 namespace {
 
 // For the inside bound, a circle's point is covered by a ball only deeper than 1e-6 of its
@@ -171,6 +181,79 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     const double far = 64 * rmax;
     best = std::min(exit_distance(p, normal, far), exit_distance(p, -normal, far));
   }
+  if (!(best < HUGE_VAL)) return best;
+  return nearer_boundary(p, best);
+}
+
+double BallGrid::inside_distance_below(const Vec3& p, double known, double cap) const {
+  const double best = nearer_boundary(p, std::min(known, cap));
+  return best < cap ? best : HUGE_VAL;
+}
+
+double BallGrid::nearer_boundary(const Vec3& p, double best) const {
+  // Closer boundary points lie on spheres passing within `best` of p: on such a sphere, the
+  // point nearest p, and on the circle where two of them meet, the point nearest p, each
+  // where it is exposed. (The nearest boundary point is one of these unless it is a vertex
+  // where three spheres meet, so the bound is exact but there.) This matters for triangles
+  // that span several spheres, as a simplified mesh's do: their normals need not point
+  // out of the nearest ball.
+  std::vector<std::uint32_t> near;
+  for_within(p, best, [&](std::uint32_t j) {
+    const double gap = glm::length(p - balls_[j].c) - balls_[j].r;
+    if (std::fabs(gap) < best) near.push_back(j);
+  });
+  std::sort(near.begin(), near.end());
+  for (const std::uint32_t j : near) {
+    const Ball& bj = balls_[j];
+    const Vec3 d = p - bj.c;
+    const double len = glm::length(d);
+    if (!(len > 0)) continue;
+    const double gap = std::fabs(len - bj.r);
+    if (gap >= best) continue;
+    if (!covered_except(bj.c + (bj.r / len) * d, j, j, kTwinDepth)) best = gap;
+  }
+  for (std::size_t x = 0; x < near.size(); ++x)
+    for (std::size_t y = x + 1; y < near.size(); ++y) {
+      const Ball &bi = balls_[near[x]], &bj = balls_[near[y]];
+      const Vec3 a = bj.c - bi.c;
+      const double aa = glm::dot(a, a);
+      if (aa == 0) continue;
+      const double lambda = (aa + bi.r * bi.r - bj.r * bj.r) / (2 * aa);
+      const double rho2 = bi.r * bi.r - lambda * lambda * aa;
+      if (rho2 <= 0) continue;
+      const double rho = std::sqrt(rho2);
+      const Vec3 z = bi.c + lambda * a, n = a / std::sqrt(aa);
+      const Vec3 flat = (p - z) - glm::dot(p - z, n) * n;
+      const double fl = glm::length(flat);
+      if (fl == 0) continue;
+      const Vec3 q = z + (rho / fl) * flat;
+      const double dq = glm::length(p - q);
+      if (dq >= best) continue;  // the circle's every point is farther
+      if (!covered_except(q, near[x], near[y], kTwinDepth)) {
+        best = dq;
+        continue;
+      }
+      // The nearest point is covered: the nearest exposed one of this circle, if nearer than
+      // `best`, ends an arc, where a third sphere cuts the circle.
+      for (std::size_t w = 0; w < near.size(); ++w) {
+        if (w == x || w == y) continue;
+        const Ball& bk = balls_[near[w]];
+        const Vec3 to = bk.c - z;
+        const Vec3 in_plane = to - glm::dot(to, n) * n;
+        const double m = glm::length(in_plane);
+        if (!(m > 0)) continue;
+        // Circle points z + rho·e on sphere k: e · in_plane = (rho² + |to|² - r_k²) / (2 rho).
+        const double cosine = (rho2 + glm::dot(to, to) - bk.r * bk.r) / (2 * rho * m);
+        if (!(std::fabs(cosine) <= 1)) continue;
+        const Vec3 u = in_plane / m, v = glm::cross(n, u);
+        const double sine = std::sqrt(1 - cosine * cosine);
+        for (const double side : {-1.0, 1.0}) {
+          const Vec3 vertex = z + rho * (cosine * u + side * sine * v);
+          const double dv = glm::length(p - vertex);
+          if (dv < best && !covered_except_three(vertex, near[x], near[y], near[w], kTwinDepth)) best = dv;
+        }
+      }
+    }
   return best;
 }
 

@@ -4,7 +4,9 @@
 // away, as the colliders of two bones meeting at a joint have.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "detail/ball_grid.h"
@@ -29,4 +31,49 @@ TEST_CASE("inside a chain of balls next to an arc, the inside distance bound is 
     CHECK(bound >= truth - 1e-9);
     CHECK(bound <= truth + 1e-6);
   }
+}
+
+TEST_CASE("the inside distance is the distance to the nearest exposed sphere point, whatever the normal") {
+  // Random overlapping balls; points inside the union, each with a normal drawn at random
+  // (a simplified mesh's triangles span several spheres, so their normals may point along
+  // the union's inside). The truth is approached from above by dense points on the spheres
+  // that no other ball covers: the bound may not be above their nearest (it is exact), nor
+  // below it by more than their spacing (it bounds the distance from above).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Ball> balls;
+  for (int i = 0; i < 12; ++i) balls.push_back({Vec3(2 * u(rng), 2 * u(rng), 2 * u(rng)), 0.5 + 0.5 * u(rng)});
+  const BallGrid grid(balls);
+  // Exposed sphere points on a Fibonacci lattice per sphere, spacing about `spacing`.
+  const double spacing = 0.004;
+  std::vector<Vec3> exposed;
+  for (std::uint32_t i = 0; i < balls.size(); ++i) {
+    const double r = balls[i].r;
+    const int n = int(4 * M_PI * r * r / (spacing * spacing));
+    for (int k = 0; k < n; ++k) {
+      const double z = 1 - 2 * (k + 0.5) / n, rho = std::sqrt(1 - z * z), phi = k * M_PI * (3 - std::sqrt(5.0));
+      const Vec3 q = balls[i].c + r * Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
+      if (!grid.covered_except(q, i, i)) exposed.push_back(q);
+    }
+  }
+  REQUIRE(exposed.size() > 1000);
+  int inside = 0;
+  double worst_above = 0, worst_below = 0;
+  while (inside < 200) {
+    const Vec3 p(2 * u(rng), 2 * u(rng), 2 * u(rng));
+    if (grid.signed_distance(p) >= -0.01) continue;  // inside, not on the boundary
+    ++inside;
+    const Vec3 normal = glm::normalize(Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+    double nearest = HUGE_VAL;
+    for (const Vec3& q : exposed) nearest = std::min(nearest, glm::length(p - q));
+    const double bound = grid.inside_distance_bound(p, normal, 0);
+    worst_above = std::max(worst_above, bound - nearest);
+    worst_below = std::max(worst_below, nearest - bound);
+    // The capped form agrees below its cap and says "farther" above it.
+    const double capped = grid.inside_distance_below(p, HUGE_VAL, 0.5 * nearest + 0.5 * bound + 0.05);
+    if (bound < 0.5 * nearest + 0.5 * bound + 0.05) CHECK(std::fabs(capped - bound) <= 1e-12);
+  }
+  INFO("bound above the sampled nearest by up to " << worst_above << ", below it by up to " << worst_below);
+  CHECK(worst_above <= 1e-9);
+  CHECK(worst_below <= spacing);
 }

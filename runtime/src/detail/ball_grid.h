@@ -24,13 +24,23 @@ class BallGrid {
   // How far the ray p + t·d (unit d) stays inside the union, looked at up to `limit` (finite;
   // the result is at most `limit`).
   double exit_distance(const Vec3& p, const Vec3& d, double limit) const;
-  // An upper bound on the distance from p (inside) to the boundary: along `normal`, and to
-  // the exposed points of the circles where ball `ball` meets the balls containing p
-  // (exposed: covered by no ball deeper than 1e-6 of its radius, so that a ball's twin a
-  // float rounding away does not hide its arcs).
+  // An upper bound on the distance from p (inside) to the boundary: along `normal`, to the
+  // exposed points of the circles where ball `ball` meets the balls containing p, then, on
+  // the spheres passing nearer than that, their exposed points nearest p and those of the
+  // circles where two of them meet (exposed: covered by no ball deeper than 1e-6 of its
+  // radius, so that a ball's twin a float rounding away does not hide its arcs), and where
+  // such a circle's nearest point is covered, the exposed points where a third sphere cuts
+  // it: so the exact distance, but for floating point and that depth.
   double inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const;
+  // The distance from p (inside) to the boundary when it is below `cap` (finite), found as
+  // the last stage of inside_distance_bound does from `known` (a distance to a boundary
+  // point already found, such as an exit along a ray; may be >= cap); HUGE_VAL when no
+  // boundary point is nearer than `cap`. Its cost stays that of the balls within cap.
+  double inside_distance_below(const Vec3& p, double known, double cap) const;
   // Whether q is inside a ball other than `a` and `b`, deeper than `depth` of its radius.
   bool covered_except(const Vec3& q, std::uint32_t a, std::uint32_t b, double depth = 1e-12) const;
+  // The same with three balls left out (for a point where three spheres meet).
+  bool covered_except_three(const Vec3& q, std::uint32_t a, std::uint32_t b, std::uint32_t c, double depth) const;
 
   // Calls f(i) for every ball i that may come within `margin` of p: at least every ball with
   // |p - c_i| <= r_i + margin, and some farther ones. f may return bool: false stops.
@@ -92,6 +102,10 @@ class BallGrid {
       return true;
     }
   };
+  // The last stage of the inside bounds: `best` lowered to the nearest exposed point of the
+  // spheres passing within it, of their circles and where a third sphere cuts those.
+  double nearer_boundary(const Vec3& p, double best) const;
+
   const std::vector<Ball>& balls_;
   double span_ = 0;            // the centres' bounding-box diagonal
   std::vector<Level> levels_;  // largest radii first
