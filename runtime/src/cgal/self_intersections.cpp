@@ -12,6 +12,8 @@
 
 #include <ballmesh/mesh_topology.h>
 
+#include "detail/self_intersections.h"
+
 namespace ballmesh {
 namespace {
 
@@ -23,13 +25,15 @@ struct LimitReached {};
 
 }  // namespace
 
-Status count_self_intersections(const Mesh& mesh, std::uint64_t& pairs, std::uint64_t limit) noexcept {
-  pairs = 0;
+Status detail::self_intersecting_pairs(const Mesh& mesh, std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                                       std::uint64_t limit) noexcept {
+  pairs.clear();
   try {
     SurfaceMesh sm;
     std::vector<SurfaceMesh::Vertex_index> v(mesh.vertex_count());
     for (std::size_t i = 0; i < v.size(); ++i)
       v[i] = sm.add_vertex({mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]});
+    // Faces are added in triangle order, so a face's index is its triangle's.
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
       const std::uint32_t* f = &mesh.triangles[3 * t];
       if (f[0] >= v.size() || f[1] >= v.size() || f[2] >= v.size() ||
@@ -38,11 +42,12 @@ Status count_self_intersections(const Mesh& mesh, std::uint64_t& pairs, std::uin
                 "triangle " + std::to_string(t) + " does not fit a closed oriented manifold: self-intersections are "
                                                   "counted on such meshes only"};
     }
-    auto count = [&](const std::pair<Face, Face>&) {
-      if (++pairs >= limit) throw LimitReached{};
+    auto keep = [&](const std::pair<Face, Face>& p) {
+      pairs.emplace_back(std::uint32_t(p.first), std::uint32_t(p.second));
+      if (pairs.size() >= limit) throw LimitReached{};
     };
     try {
-      CGAL::Polygon_mesh_processing::self_intersections(faces(sm), sm, boost::make_function_output_iterator(count));
+      CGAL::Polygon_mesh_processing::self_intersections(faces(sm), sm, boost::make_function_output_iterator(keep));
     } catch (const LimitReached&) {
     }
     return Status::success();
@@ -51,6 +56,14 @@ Status count_self_intersections(const Mesh& mesh, std::uint64_t& pairs, std::uin
   } catch (const std::exception& e) {
     return Status::failure(StatusCode::Internal, "self-intersections: ", e.what());
   }
+}
+
+Status count_self_intersections(const Mesh& mesh, std::uint64_t& pairs, std::uint64_t limit) noexcept {
+  pairs = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> found;
+  const Status s = detail::self_intersecting_pairs(mesh, found, limit);
+  pairs = found.size();
+  return s;
 }
 
 }  // namespace ballmesh
