@@ -23,6 +23,10 @@ add_library(ballmesh_runtime
   src/cgal/self_intersections.cpp
   src/skinning/skin_weights.cpp
   src/skinning/linear_blend.cpp
+  src/simplify/edge_collapse.cpp
+  src/simplify/boundary_distance.cpp
+  src/simplify/union_samples.cpp
+  src/simplify/triangle_grid.cpp
   src/embree/validate.cpp
   src/embree/enclosure.cpp
   src/embree/render.cpp

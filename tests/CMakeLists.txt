@@ -44,6 +44,13 @@ target_compile_definitions(test_polar PRIVATE BALLMESH_TEST_OUTPUT="${CMAKE_CURR
   BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 catch_discover_tests(test_polar PROPERTIES TIMEOUT 600)
 
+# Simplification against the union (issue 17's far levels of detail).
+add_executable(test_simplify main.cpp runtime/test_simplify.cpp)
+target_link_libraries(test_simplify PRIVATE ballmesh_test_support ballmesh::importers Catch2::Catch2)
+target_compile_definitions(test_simplify PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
+catch_discover_tests(test_simplify PROPERTIES TIMEOUT 600)
+
 # Real data: ../shared/data beside the checkout.
 add_executable(test_data main.cpp importers/test_real_data.cpp)
 target_link_libraries(test_data PRIVATE ballmesh::importers ballmesh::runtime Catch2::Catch2)
