@@ -25,6 +25,33 @@ void sphere_normal(const double* p, const Ball& b, double n[3]) {
   for (int k = 0; k < 3; ++k) n[k] = len > 0 ? d[k] / len : (k == 2 ? 1.0 : 0.0);
 }
 
+// The sphere whose normal a corner takes: the triangle's ball when the corner lies on it (every
+// corner of build_mesh's triangles does), else the one of the corner's balls facing most as
+// the triangle does (a simplified mesh's triangles span several spheres).
+std::uint32_t corner_ball(const Mesh& mesh, const BallsView& balls, std::size_t t, std::uint32_t v) {
+  const std::uint32_t own = mesh.triangle_ball[t];
+  const std::uint32_t* vb = &mesh.vertex_balls[3 * std::size_t(v)];
+  if (vb[0] == own || vb[1] == own || vb[2] == own || vb[0] == Mesh::no_ball) return own;
+  const double* p[3];
+  for (int k = 0; k < 3; ++k) p[k] = &mesh.positions[3 * mesh.triangles[3 * t + std::size_t(k)]];
+  const double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+  const double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+  const double face[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  std::uint32_t best = own;
+  double best_dot = -HUGE_VAL;
+  for (int k = 0; k < 3; ++k) {
+    if (vb[k] == Mesh::no_ball || vb[k] >= balls.count) continue;
+    double n[3];
+    sphere_normal(&mesh.positions[3 * std::size_t(v)], ball_at(balls, vb[k]), n);
+    const double d = n[0] * face[0] + n[1] * face[1] + n[2] * face[2];
+    if (d > best_dot) {
+      best_dot = d;
+      best = vb[k];
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode normals,
@@ -67,9 +94,11 @@ Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode
   if (normals == NormalMode::Exact) {
     std::unordered_map<std::uint64_t, std::uint32_t> index;
     index.reserve(2 * nv);
+    const bool have_vertex_balls = mesh.vertex_balls.size() == 3 * nv;
     for (std::size_t t = 0; t < nt; ++t)
       for (int k = 0; k < 3; ++k) {
-        const std::uint32_t v = mesh.triangles[3 * t + k], b = mesh.triangle_ball[t];
+        const std::uint32_t v = mesh.triangles[3 * t + k];
+        const std::uint32_t b = have_vertex_balls ? corner_ball(mesh, balls, t, v) : mesh.triangle_ball[t];
         const auto key = (std::uint64_t(v) << 32) | b;
         const auto [it, added] = index.emplace(key, std::uint32_t(source.size()));
         if (added) {

@@ -29,6 +29,7 @@
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/simplify.h>
 #include <ballmesh/validate.h>
 
 #include "configurations.h"
@@ -987,4 +988,57 @@ TEST_CASE("_BALL above 65,535 balls is stored as FLOAT and names the ball each v
   REQUIRE(reader.LoadBinaryFromFile(&model, &err, &warn, dir + "/ball.glb"));
   const auto& prim = model.meshes.at(0).primitives.at(0);
   CHECK(model.accessors.at(prim.attributes.at("_BALL")).componentType == TINYGLTF_COMPONENT_TYPE_FLOAT);
+}
+
+TEST_CASE("a simplified mesh's stored vertices take their normals from spheres they lie on", "[exporters][gltf][simplify]") {
+  // Simplified triangles span several spheres; a corner's exact normal must come from one its
+  // vertex lies on (the _BALL a copy names), not from a sphere the triangle merely leans on.
+  std::vector<double> xyzr;
+  {
+    Balls balls;
+    REQUIRE(importers::import_balls_file(std::string(BALLMESH_SHARED_DATA) + "/ma/camilaceles-hand-qmat-1000.ma", {}, balls).ok());
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+      double b[4];
+      read_ball(balls.view(), i, b);
+      xyzr.insert(xyzr.end(), b, b + 4);
+    }
+  }
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Context context;
+  BuildOptions bo;
+  bo.relative_tolerance = 8e-3;
+  Mesh built, simplified;
+  BuildStats stats;
+  REQUIRE(build_mesh(context, balls, bo, built, &stats).ok());
+  SimplifyOptions so;
+  so.max_error = 2 * stats.tolerance_used;
+  REQUIRE(simplify_within_union(context, balls, built, so, simplified).ok());
+  std::size_t spanning = 0;  // triangles whose corners do not all lie on the triangle's ball
+  for (std::size_t t = 0; t < simplified.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t* vb = &simplified.vertex_balls[3 * simplified.triangles[3 * t + std::size_t(k)]];
+      const std::uint32_t b = simplified.triangle_ball[t];
+      if (vb[0] != b && vb[1] != b && vb[2] != b) {
+        ++spanning;
+        break;
+      }
+    }
+  INFO(spanning << " of " << simplified.triangle_count() << " triangles span spheres");
+  REQUIRE(spanning > 0);  // else this test would not see the rule
+  const std::string dir = temp_dir();
+  exporters::GltfOptions o;
+  o.ball_attribute = true;
+  REQUIRE(exporters::write_gltf(dir + "/simplified.glb", simplified, balls, o).ok());
+  std::string error;
+  const Loaded l = load(dir + "/simplified.glb", true, Encoding::Float, error);
+  REQUIRE(l.balls.size() == l.positions.size() / 3);
+  std::size_t off = 0;
+  for (std::size_t v = 0; v < l.balls.size(); ++v) {
+    const double* c = &xyzr[4 * std::size_t(l.balls[v])];
+    const double* p = &l.positions[3 * v];
+    const double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
+    off += std::fabs(d - c[3]) > 1e-6 * c[3];
+  }
+  CHECK(off == 0);
+  CHECK(validate(dir + "/simplified.glb").first == 0);
 }
