@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <ballmesh/enclose.h>
+#include <ballmesh/simplify.h>
 #include <ballmesh/exporters/ball_colliders.h>
 #include <ballmesh/exporters/file.h>
 #include <ballmesh/exporters/obj.h>
@@ -168,6 +169,8 @@ struct Result {
     std::string spec;          // "paper" or the relative tolerance as given
     double tolerance = 0;      // absolute, 0 in paper mode
     double grown = 0;          // --lod-close: how much the balls grew
+    std::size_t built_triangles = 0;  // before simplification (0: not simplified)
+    std::string note;                 // why a level meant to be simplified is not
     double error_bound = 0;    // tolerance + grown (paper: the measured error), before encoding
     std::size_t triangles = 0, bytes = 0;
     double position_error_bound = 0;
@@ -227,33 +230,74 @@ std::size_t drop_inner_shells(Mesh& m) {
   return dropped;
 }
 
+// A simplified level starts from the mesh at its tolerance over this (more vertices on the
+// union to keep from than its own mesh has; 2 rather than 4: 1 to 3% more triangles on
+// ubiquitin, a quarter less time).
+constexpr double kSimplifyFrom = 2;
+
 // Builds level `spec` of `balls` (grown by `grow` when > 0, its voids then dropped), measures
 // it against the input's union and fills `level`; the mesh goes to `mesh`. With `built` (the
 // first level, which the conversion built already), that mesh and its stats are taken as they
-// are.
-Status build_level(Context& context, const Balls& balls, const std::string& spec, double grow, Mesh& mesh,
-                   Result::Level& level, Balls& grown, const Mesh* built = nullptr, const BuildStats* built_stats = nullptr) {
+// are. With `simplify` (tolerance levels), the level is the mesh at half its tolerance
+// simplified against the union down to it; should that fail, the validator find it outside
+// its bound, or it not have fewer triangles, the level is the mesh at its tolerance and
+// `level.note` says why.
+Status build_level(Context& context, const Balls& balls, const std::string& spec, double grow, bool simplify,
+                   Mesh& mesh, Result::Level& level, Balls& grown, const Mesh* built = nullptr,
+                   const BuildStats* built_stats = nullptr) {
   BuildOptions b;
   if (!parse_lod(spec, b)) return {StatusCode::InvalidArgument, "--lod: '" + spec + "' is neither paper nor a relative tolerance in (0, 1)"};
+  const BallsView view = built || grow <= 0 ? balls.view()
+                         : grow_balls(balls.view(), grow, grown).ok() ? grown.view()
+                                                                      : BallsView{};
+  if (view.count == 0) return {StatusCode::InvalidArgument, "--lod-close: cannot grow the balls"};
+  simplify = simplify && !built && b.mode == MeshMode::Tolerance;
   BuildStats stats;
   if (built && built_stats) {
     mesh = *built;
     stats = *built_stats;
   } else {
-    const BallsView view =
-        grow > 0 ? (grow_balls(balls.view(), grow, grown).ok() ? grown.view() : BallsView{}) : balls.view();
-    if (grow > 0 && view.count == 0) return {StatusCode::InvalidArgument, "--lod-close: cannot grow the balls"};
     if (Status st = build_mesh(context, view, b, mesh, &stats); !st.ok()) return st;
     if (grow > 0) drop_inner_shells(mesh);
   }
+  ValidationOptions vo;
+  vo.max_error = stats.tolerance_used > 0 ? stats.tolerance_used + grow : 1e-3 * stats.diagonal;
+  ValidationReport v;
+  level.built_triangles = 0;
+  if (simplify) {
+    // The mesh at half the tolerance simplified down to it, kept when the validator finds it
+    // within the bound (a grown level on the mesh's side only, see error_bound below) and it
+    // has fewer triangles than the mesh at the tolerance.
+    BuildOptions half = b;
+    half.relative_tolerance /= kSimplifyFrom;
+    Mesh finer, simplified;
+    BuildStats finer_stats;
+    if (Status st = build_mesh(context, view, half, finer, &finer_stats); !st.ok()) return st;
+    if (grow > 0) drop_inner_shells(finer);
+    SimplifyOptions so;
+    so.max_error = stats.tolerance_used;
+    const Status st = simplify_within_union(context, view, finer, so, simplified);
+    if (st.code == StatusCode::Cancelled || st.code == StatusCode::OutOfMemory) return st;
+    if (!st.ok()) {
+      level.note = "not simplified (" + st.message + ")";
+    } else if (simplified.triangle_count() >= mesh.triangle_count()) {
+      level.note = "not simplified (no fewer triangles than the mesh at its tolerance)";
+    } else {
+      if (Status vs = validate_mesh(context, balls.view(), simplified, vo, v); !vs.ok()) return vs;
+      if (grow > 0 ? v.mesh_to_union_max <= vo.max_error : v.passed) {
+        level.built_triangles = finer.triangle_count();
+        mesh = std::move(simplified);
+      } else {
+        level.note = "not simplified (the simplified mesh failed validation: " + v.failures + ")";
+      }
+    }
+  }
+  if (level.built_triangles == 0)
+    if (Status st = validate_mesh(context, balls.view(), mesh, vo, v); !st.ok()) return st;
   level.spec = spec;
   level.tolerance = stats.tolerance_used;
   level.grown = grow;
   level.triangles = mesh.triangle_count();
-  ValidationOptions vo;
-  vo.max_error = stats.tolerance_used > 0 ? stats.tolerance_used + grow : 1e-3 * stats.diagonal;
-  ValidationReport v;
-  if (Status st = validate_mesh(context, balls.view(), mesh, vo, v); !st.ok()) return st;
   level.mesh_to_union = v.mesh_to_union_max;
   level.union_to_mesh = v.union_to_mesh_max;
   level.shells = v.mesh_shells;
@@ -402,7 +446,8 @@ Result convert_one(const std::string& input, const std::string& output, const Co
       r.levels.assign(s.lod.size(), Result::Level{});
       for (std::size_t i = 0; i < s.lod.size(); ++i) {
         Mesh level_mesh;
-        if (Status st = build_level(context, balls, s.lod[i], i == 0 ? 0 : s.lod_close, level_mesh, r.levels[i],
+        if (Status st = build_level(context, balls, s.lod[i], i == 0 ? 0 : s.lod_close, i > 0 && s.lod_simplify,
+                                    level_mesh, r.levels[i],
                                     grown_balls[i], i == 0 ? &mesh : nullptr, i == 0 ? &r.stats : nullptr);
             !st.ok()) {
           err << "ballmesh: error: " << input << ": LOD " << i << " (" << s.lod[i] << "): " << st.message << "\n";
@@ -583,11 +628,13 @@ std::string result_json(const std::string& input, const std::string& output, con
       o += std::string(i ? ", " : "") + "{\"level\": " + std::to_string(i) + ", \"spec\": \"" + l.spec +
            "\", \"tolerance\": " + num(l.tolerance) + ", \"grown\": " + num(l.grown) + ", \"error_bound\": " +
            num(l.error_bound) + ", \"position_error_bound\": " + num(l.position_error_bound) + ", \"triangles\": " +
-           std::to_string(l.triangles) + ", \"bytes\": " + std::to_string(l.bytes) + ", \"mesh_to_union\": " +
+           std::to_string(l.triangles) + ", \"simplified_from\": " + std::to_string(l.built_triangles) +
+           ", \"bytes\": " + std::to_string(l.bytes) + ", \"mesh_to_union\": " +
            num(l.mesh_to_union) + ", \"union_to_mesh\": " + num(l.union_to_mesh) + ", \"shells\": " +
            std::to_string(l.shells) + ", \"genus\": " + std::to_string(l.genus) +
            (i < r.screen_coverage.size() ? ", \"screen_coverage\": " + num(r.screen_coverage[i]) : std::string()) +
-           (l.file.empty() ? std::string() : ", \"file\": " + json_string(l.file)) + "}";
+           (l.file.empty() ? std::string() : ", \"file\": " + json_string(l.file)) +
+           (l.note.empty() ? std::string() : ", \"note\": " + json_string(l.note)) + "}";
     }
     o += "]";
   }
@@ -670,11 +717,13 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
   for (std::size_t i = 0; i < r.levels.size(); ++i) {
     const Result::Level& l = r.levels[i];
     out << "LOD " << i << ":      " << l.spec << (l.grown > 0 ? " (balls grown by " + brief(l.grown) + ")" : std::string())
-        << ", " << l.triangles << " triangles, " << l.bytes << " bytes, error bound " << brief(l.error_bound)
+        << ", " << l.triangles << " triangles"
+        << (l.built_triangles ? " (simplified from " + std::to_string(l.built_triangles) + ")" : std::string()) << ", "
+        << l.bytes << " bytes, error bound " << brief(l.error_bound)
         << " + " << brief(l.position_error_bound) << ", measured " << brief(l.mesh_to_union) << " / "
         << brief(l.union_to_mesh) << " (mesh->union / union->mesh), " << l.shells << " shell(s), genus " << l.genus
         << (i < r.screen_coverage.size() ? ", until coverage " + brief(r.screen_coverage[i]) : std::string())
-        << (l.file.empty() ? std::string() : " -> " + l.file) << "\n";
+        << (l.file.empty() ? std::string() : " -> " + l.file) << (l.note.empty() ? "" : "; " + l.note) << "\n";
   }
   if (r.enclose_margin > 0)
     out << "enclosing:  every mesh point " << r.enclosure.gap_min << " to " << r.enclosure.gap_max

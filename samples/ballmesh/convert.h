@@ -72,6 +72,10 @@ struct ConvertSettings {
   // The levels after the first mesh the balls grown by this much, closing tunnels and voids
   // narrower than twice it; their error bound grows by it. 0: off.
   double lod_close = 0;
+  // The levels after the first (tolerance levels) are meshes at half their tolerance
+  // simplified against the union down to it (ballmesh/simplify.h); false keeps each level
+  // the mesh at its own tolerance, every triangle on one sphere.
+  bool lod_simplify = true;
 };
 
 // Runs the conversion. Prints a summary to `out` unless quiet, and one-line diagnostics

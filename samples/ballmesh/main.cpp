@@ -167,6 +167,10 @@ int main(int argc, char** argv) {
                       "--lod: the levels after the first mesh the balls grown by this much (input units), closing "
                       "tunnels and voids narrower than twice it; their error bound grows by it")
       ->check(CLI::PositiveNumber);
+  bool lod_no_simplify = false;
+  convert->add_flag("--lod-no-simplify", lod_no_simplify,
+                    "--lod: each level after the first is the mesh at its tolerance, every triangle on one sphere "
+                    "(default: the mesh at half of it, simplified against the union down to it)");
   convert->add_flag("--enclose", settings.enclose,
                     "an enclosing proxy: the mesh of the balls grown by twice the tolerance, checked to contain every "
                     "ball with each mesh point outside the union by at most that margin");
@@ -292,6 +296,7 @@ int main(int argc, char** argv) {
   if (tolerance > 0) settings.build.tolerance = tolerance;
   if (relative > 0) settings.build.relative_tolerance = relative;
   if (paper) settings.build.mode = MeshMode::Paper;
+  settings.lod_simplify = !lod_no_simplify;
   finish_import_options(settings.import, format, keep_waters);
   ballmesh::importers::parse_inside_test_name(inside, settings.surface.polar.inside);
   if (fixed_samples) {

@@ -77,9 +77,14 @@ ballmesh_cli_test("cli convert --enclose writes a meshopt GLB that contains ever
 ballmesh_cli_test("cli convert --lod writes one meshopt GLB of four levels, the far ones closed, valid" 0
   "LOD 0: +1e-3, 74966 triangles.*LOD 1: +4e-3 \\(balls grown by 0.5\\), [0-9]+ triangles.*1 shell\\(s\\).*LOD 3: +paper.*errors 0 warnings 0"
   "rm -f ${out}/lod.glb; ${bm} convert ${sample} ${out}/lod.glb --lod 1e-3,4e-3,1.6e-2,paper --lod-close 0.5 --meshopt && ${gltf_validator} ${out}/lod.glb")
-ballmesh_cli_test("cli convert --lod-files writes one file per level" 0
-  "LOD 2: +paper.*lodf-lod2.glb.*files-ok"
-  "rm -f ${out}/lodf-lod*.glb; ${bm} convert ${sample} ${out}/lodf.glb --lod 1e-3,4e-3,paper --lod-files && test -s ${out}/lodf-lod0.glb && test -s ${out}/lodf-lod1.glb && test -s ${out}/lodf-lod2.glb && test ! -e ${out}/lodf.glb && echo files-ok")
+# The coarser tolerance levels are simplified against the union (ballmesh/simplify.h); the
+# file records its tolerance, at which `validate` checks it again.
+ballmesh_cli_test("cli convert --lod-files writes one file per level, the coarser simplified within its bound" 0
+  "LOD 1: +4e-3, [0-9]+ triangles \\(simplified from [0-9]+\\).*LOD 2: +paper.*lodf-lod2.glb.*files-ok.*result: +passed"
+  "rm -f ${out}/lodf-lod*.glb; ${bm} convert ${sample} ${out}/lodf.glb --lod 1e-3,4e-3,paper --lod-files && test -s ${out}/lodf-lod0.glb && test -s ${out}/lodf-lod1.glb && test -s ${out}/lodf-lod2.glb && test ! -e ${out}/lodf.glb && echo files-ok && ${bm} validate ${sample} ${out}/lodf-lod1.glb")
+ballmesh_cli_test("cli convert --lod-no-simplify keeps each level the mesh at its tolerance" 0
+  "LOD 1: +4e-3, 21488 triangles, [0-9]+ bytes"
+  "rm -f ${out}/lodn.glb; ${bm} convert ${sample} ${out}/lodn.glb --lod 1e-3,4e-3 --lod-no-simplify")
 ballmesh_cli_test("cli convert --lod refuses a level that is neither paper nor a tolerance" 1 "--lod: 'coarse' is neither paper"
   "${bm} convert ${sample} ${out}/lodbad.glb --lod 1e-3,coarse")
 ballmesh_cli_test("cli convert --enclose refuses paper mode" 1 "--enclose takes static balls in tolerance mode"
