@@ -21,6 +21,7 @@ add_library(ballmesh_runtime
   src/surface_sampling.cpp
   src/cgal/surface_distance.cpp
   src/cgal/self_intersections.cpp
+  src/cgal/triangle_cuts.cpp
   src/skinning/skin_weights.cpp
   src/skinning/linear_blend.cpp
   src/simplify/edge_collapse.cpp

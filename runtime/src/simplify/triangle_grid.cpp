@@ -1,20 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "simplify/triangle_grid.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/intersections.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "detail/triangle_cuts.h"
+
 namespace ballmesh::detail {
-namespace {
-
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-K::Point_3 point(const Vec3& p) { return {p.x, p.y, p.z}; }
-
-}  // namespace
 
 TriangleGrid::TriangleGrid(const std::vector<Vec3>& positions, double cell) : P_(positions), cell_(cell) {}
 
@@ -68,7 +60,6 @@ bool TriangleGrid::cuts(const std::array<std::uint32_t, 3>& f, const std::vector
     std::fill(seen_.begin(), seen_.end(), 0);
     query_ = 1;
   }
-  const K::Triangle_3 tri(point(P_[f[0]]), point(P_[f[1]]), point(P_[f[2]]));
   for (long x = b.lo[0]; x <= b.hi[0]; ++x)
     for (long y = b.lo[1]; y <= b.hi[1]; ++y)
       for (long z = b.lo[2]; z <= b.hi[2]; ++z) {
@@ -87,16 +78,18 @@ bool TriangleGrid::cuts(const std::array<std::uint32_t, 3>& f, const std::vector
                 gi = j;
               }
           if (shared >= 2) continue;
-          const K::Triangle_3 other(point(P_[g[0]]), point(P_[g[1]]), point(P_[g[2]]));
+          const Vec3 &f0 = P_[f[0]], &f1 = P_[f[1]], &f2 = P_[f[2]], &g0 = P_[g[0]], &g1 = P_[g[1]], &g2 = P_[g[2]];
           if (shared == 0) {
-            if (CGAL::do_intersect(tri, other)) return true;
+            if (triangles_meet(f0, f1, f2, g0, g1, g2)) return true;
             continue;
           }
-          // One shared corner: they cut through each other when an edge of one, opposite the
-          // shared corner, meets the other.
-          const K::Segment_3 f_edge(point(P_[f[std::size_t((fi + 1) % 3)]]), point(P_[f[std::size_t((fi + 2) % 3)]]));
-          const K::Segment_3 g_edge(point(P_[g[std::size_t((gi + 1) % 3)]]), point(P_[g[std::size_t((gi + 2) % 3)]]));
-          if (CGAL::do_intersect(f_edge, other) || CGAL::do_intersect(g_edge, tri)) return true;
+          // One shared corner: in general position they cut through each other exactly when
+          // an edge of one, opposite the shared corner, meets the other (the cut starts at the
+          // corner and leaves one of them through such an edge; leaving through an edge at the
+          // corner would put that edge in the other's plane, which the final check catches).
+          const Vec3 &fa = P_[f[std::size_t((fi + 1) % 3)]], &fb = P_[f[std::size_t((fi + 2) % 3)]];
+          const Vec3 &ga = P_[g[std::size_t((gi + 1) % 3)]], &gb = P_[g[std::size_t((gi + 2) % 3)]];
+          if (segment_meets_triangle(fa, fb, g0, g1, g2) || segment_meets_triangle(ga, gb, f0, f1, f2)) return true;
         }
       }
   return false;
