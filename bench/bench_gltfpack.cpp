@@ -21,10 +21,16 @@
 // by validate_mesh at its default settings: bytes, triangles, closed manifold, the two-sided
 // distance (mesh to union, union to mesh), and whether the validator passes it. ACMR and ATVR
 // (FIFO cache of 16) of the stored order, from the exporter's report, before and after.
+// Then levels of detail at 4e-3 and 1.6e-2 of the diagonal on the sample, the bunny and the
+// hand: the mesh at the tolerance, the simplified level --lod writes (with the time it took
+// from the build at half the tolerance), and gltfpack's simplifier on the finest mesh at
+// the tolerance, halved until its measured two-sided error is no larger than the simplified
+// level's.
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +44,7 @@
 #include <ballmesh/exporters/gltf.h>
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
+#include <ballmesh/simplify.h>
 #include <ballmesh/validate.h>
 
 #include <nlohmann/json.hpp>
@@ -192,8 +199,9 @@ void run(const std::string& name, const std::vector<double>& xyzr, const std::st
   }
 }
 
-// Levels of detail: ballmesh's level at a coarser tolerance (a mesh of the union built at it)
-// against gltfpack's simplifier on the finest mesh (`-si 0.01 -se E -noq`: as few triangles
+// Levels of detail: ballmesh's level at a coarser tolerance (the mesh of the union at it, and
+// the mesh at half of it simplified against the union, as --lod writes) against gltfpack's
+// simplifier on the finest mesh (`-si 0.01 -se E -noq`: as few triangles
 // as it can within E of the mesh's extent, E = the level's tolerance over that extent).
 void lod_compare(const std::string& name, const std::vector<double>& xyzr, const std::string& gltfpack,
                  const std::string& dir, std::vector<Row>& rows) {
@@ -214,18 +222,37 @@ void lod_compare(const std::string& name, const std::vector<double>& xyzr, const
   if (!exporters::write_gltf(flt, finest, balls, o).ok()) return;
   std::printf("\n%s: LOD levels against gltfpack -si (finest: %zu triangles)\n", name.c_str(), finest.triangle_count());
   for (const double rel : {4e-3, 1.6e-2}) {
+    const std::string label = "lod " + std::string(rel == 4e-3 ? "4e-3" : "1.6e-2");
+    // The mesh at the level's tolerance (--lod-no-simplify), then what --lod writes: the mesh
+    // at half of it simplified against the union down to it.
     BuildOptions b;
     b.relative_tolerance = rel;
     Mesh mesh;
     BuildStats stats;
     if (!build_mesh(context, balls, b, mesh, &stats).ok()) continue;
     if (!exporters::write_gltf(level, mesh, balls, o).ok()) continue;
-    const std::string label = "lod " + std::string(rel == 4e-3 ? "4e-3" : "1.6e-2");
-    Row ours = measure(name, label + " ballmesh", level, balls, stats.tolerance_used, 0);
+    const Row plain = measure(name, label + " ballmesh at tolerance", level, balls, stats.tolerance_used, 0);
+    rows.push_back(plain);
+    std::printf("  %-30s %8zu tri  %-12s two-sided %.5g  %s\n", plain.method.c_str(), plain.triangles,
+                plain.manifold ? "manifold" : "NOT manifold", std::max(plain.mesh_to_union, plain.union_to_mesh),
+                plain.passed ? "passed" : "FAILED");
+    b.relative_tolerance = rel / 2;
+    Mesh finer, simplified;
+    BuildStats finer_stats;
+    SimplifyOptions so;
+    so.max_error = stats.tolerance_used;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!build_mesh(context, balls, b, finer, &finer_stats).ok() ||
+        !simplify_within_union(context, balls, finer, so, simplified).ok() ||
+        !exporters::write_gltf(level, simplified, balls, o).ok())
+      continue;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Row ours = measure(name, label + " ballmesh simplified", level, balls, stats.tolerance_used, 0);
     rows.push_back(ours);
     const double our_error = std::max(ours.mesh_to_union, ours.union_to_mesh);
-    std::printf("  %-26s %8zu tri  %-12s two-sided %.5g  %s\n", ours.method.c_str(), ours.triangles,
-                ours.manifold ? "manifold" : "NOT manifold", our_error, ours.passed ? "passed" : "FAILED");
+    std::printf("  %-30s %8zu tri  %-12s two-sided %.5g  %s  (from %zu, %.2f s)\n", ours.method.c_str(), ours.triangles,
+                ours.manifold ? "manifold" : "NOT manifold", our_error, ours.passed ? "passed" : "FAILED",
+                finer.triangle_count(), seconds);
     // gltfpack at E, then at E/2, E/4, ... until its measured error is no larger than ours
     // (at most 8 halvings).
     double target = stats.tolerance_used / extent;
@@ -238,7 +265,7 @@ void lod_compare(const std::string& name, const std::vector<double>& xyzr, const
       Row theirs = measure(name, label + " gltfpack -se " + e, gp, balls, stats.tolerance_used, 0);
       rows.push_back(theirs);
       const double their_error = std::max(theirs.mesh_to_union, theirs.union_to_mesh);
-      std::printf("  %-26s %8zu tri  %-12s two-sided %.5g  %s\n", theirs.method.c_str(), theirs.triangles,
+      std::printf("  %-30s %8zu tri  %-12s two-sided %.5g  %s\n", theirs.method.c_str(), theirs.triangles,
                   theirs.manifold ? "manifold" : "NOT manifold", their_error, theirs.passed ? "passed" : "FAILED");
       if (their_error <= our_error) break;
     }
