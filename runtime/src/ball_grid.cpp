@@ -137,6 +137,12 @@ namespace {
 // leave no boundary point near. The bound may come out that much short.
 constexpr double kTwinDepth = 1e-6;
 
+// The inside distance's last stage looks at the spheres passing nearest, at most this many: a
+// point deep in a crowd of balls otherwise costs the cube of the crowd (48 made the corpus's
+// paper-mode checks on interpolated medial axes 10 times slower, 16 adds 14% to the whole
+// corpus's check time, with the same figures on ubiquitin's simplified levels).
+constexpr std::size_t kMaxNearSpheres = 16;
+
 }  // namespace
 
 double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const {
@@ -193,28 +199,38 @@ double BallGrid::inside_distance_below(const Vec3& p, double known, double cap) 
 double BallGrid::nearer_boundary(const Vec3& p, double best) const {
   // Closer boundary points lie on spheres passing within `best` of p: on such a sphere, the
   // point nearest p, and on the circle where two of them meet, the point nearest p, each
-  // where it is exposed. (The nearest boundary point is one of these unless it is a vertex
-  // where three spheres meet, so the bound is exact but there.) This matters for triangles
-  // that span several spheres, as a simplified mesh's do: their normals need not point
-  // out of the nearest ball.
-  std::vector<std::uint32_t> near;
+  // where it is exposed; where that circle point is covered, the exposed points where a third
+  // sphere cuts the circle (the ends of its arcs). The nearest boundary point is one of these,
+  // so the result is exact (when no more than kMaxNearSpheres spheres pass that near). This
+  // matters for triangles that span several spheres, as a simplified mesh's do: their
+  // normals need not point out of the nearest ball.
+  //
+  // Spheres nearest first, and every stage drops those that pass farther than the best so
+  // far: a point on a sphere is at least that sphere's gap away, on a circle at least the
+  // larger gap of its two, so deep points (a paper-mode face's) stay cheap.
+  struct Near {
+    double gap;
+    std::uint32_t ball;
+    bool operator<(const Near& o) const { return gap != o.gap ? gap < o.gap : ball < o.ball; }
+  };
+  std::vector<Near> near;
   for_within(p, best, [&](std::uint32_t j) {
-    const double gap = glm::length(p - balls_[j].c) - balls_[j].r;
-    if (std::fabs(gap) < best) near.push_back(j);
+    const double gap = std::fabs(glm::length(p - balls_[j].c) - balls_[j].r);
+    if (gap < best) near.push_back({gap, j});
   });
   std::sort(near.begin(), near.end());
-  for (const std::uint32_t j : near) {
-    const Ball& bj = balls_[j];
+  if (near.size() > kMaxNearSpheres) near.resize(kMaxNearSpheres);
+  for (const Near& s : near) {
+    if (s.gap >= best) break;
+    const Ball& bj = balls_[s.ball];
     const Vec3 d = p - bj.c;
     const double len = glm::length(d);
     if (!(len > 0)) continue;
-    const double gap = std::fabs(len - bj.r);
-    if (gap >= best) continue;
-    if (!covered_except(bj.c + (bj.r / len) * d, j, j, kTwinDepth)) best = gap;
+    if (!covered_except(bj.c + (bj.r / len) * d, s.ball, s.ball, kTwinDepth)) best = s.gap;
   }
-  for (std::size_t x = 0; x < near.size(); ++x)
-    for (std::size_t y = x + 1; y < near.size(); ++y) {
-      const Ball &bi = balls_[near[x]], &bj = balls_[near[y]];
+  for (std::size_t y = 1; y < near.size() && near[y].gap < best; ++y)
+    for (std::size_t x = 0; x < y; ++x) {
+      const Ball &bi = balls_[near[x].ball], &bj = balls_[near[y].ball];
       const Vec3 a = bj.c - bi.c;
       const double aa = glm::dot(a, a);
       if (aa == 0) continue;
@@ -229,15 +245,13 @@ double BallGrid::nearer_boundary(const Vec3& p, double best) const {
       const Vec3 q = z + (rho / fl) * flat;
       const double dq = glm::length(p - q);
       if (dq >= best) continue;  // the circle's every point is farther
-      if (!covered_except(q, near[x], near[y], kTwinDepth)) {
+      if (!covered_except(q, near[x].ball, near[y].ball, kTwinDepth)) {
         best = dq;
         continue;
       }
-      // The nearest point is covered: the nearest exposed one of this circle, if nearer than
-      // `best`, ends an arc, where a third sphere cuts the circle.
-      for (std::size_t w = 0; w < near.size(); ++w) {
+      for (std::size_t w = 0; w < near.size() && near[w].gap < best; ++w) {
         if (w == x || w == y) continue;
-        const Ball& bk = balls_[near[w]];
+        const Ball& bk = balls_[near[w].ball];
         const Vec3 to = bk.c - z;
         const Vec3 in_plane = to - glm::dot(to, n) * n;
         const double m = glm::length(in_plane);
@@ -250,7 +264,8 @@ double BallGrid::nearer_boundary(const Vec3& p, double best) const {
         for (const double side : {-1.0, 1.0}) {
           const Vec3 vertex = z + rho * (cosine * u + side * sine * v);
           const double dv = glm::length(p - vertex);
-          if (dv < best && !covered_except_three(vertex, near[x], near[y], near[w], kTwinDepth)) best = dv;
+          if (dv < best && !covered_except_three(vertex, near[x].ball, near[y].ball, near[w].ball, kTwinDepth))
+            best = dv;
         }
       }
     }

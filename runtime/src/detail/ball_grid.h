@@ -30,7 +30,8 @@ class BallGrid {
   // circles where two of them meet (exposed: covered by no ball deeper than 1e-6 of its
   // radius, so that a ball's twin a float rounding away does not hide its arcs), and where
   // such a circle's nearest point is covered, the exposed points where a third sphere cuts
-  // it: so the exact distance, but for floating point and that depth.
+  // it: so the exact distance, but for floating point, that depth, and points with more than
+  // 16 spheres passing within the first bound (the 16 nearest are looked at).
   double inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const;
   // The distance from p (inside) to the boundary when it is below `cap` (finite), found as
   // the last stage of inside_distance_bound does from `known` (a distance to a boundary
