@@ -132,6 +132,7 @@ class Collapser {
       triangles_.insert(std::uint32_t(t), T_[t]);
     }
     in_star_.assign(nt, 0);
+    changed_.assign(nv, 0);
     front_distance_.assign(nt, 0.0);
     attached_.assign(nt, {});
     for (std::size_t s = 0; s < in.samples.points.size(); ++s) attached_[in.samples.triangle[s]].push_back(std::uint32_t(s));
@@ -205,7 +206,7 @@ class Collapser {
   std::vector<Quadric> Q_;
   std::priority_queue<Candidate> heap_;
   detail::TriangleGrid triangles_;
-  std::vector<char> in_star_;
+  std::vector<char> in_star_, changed_;
   std::size_t live_triangles_ = 0, collapses_ = 0;
   double mesh_worst_ = 0;
 
@@ -235,13 +236,15 @@ class Collapser {
     return n.size();
   }
 
-  void push_edges(std::uint32_t v) {
+  // Candidates out of v, and into v from the neighbours `also` does not mark (those that
+  // push their own): each directed edge once.
+  void push_edges(std::uint32_t v, const std::vector<char>* also = nullptr) {
     if (removed_[v]) return;
     std::vector<std::uint32_t> n;
     neighbours(v, n);
     for (const std::uint32_t w : n) {
       push(v, w);
-      push(w, v);
+      if (also && !(*also)[w]) push(w, v);
     }
   }
 
@@ -452,8 +455,12 @@ class Collapser {
     ++collapses_;
     // Every vertex whose triangles changed gets a new stamp and its edges again.
     std::vector<std::uint32_t> changed = nu_;
-    for (const std::uint32_t w : changed) ++stamp_[w];
-    for (const std::uint32_t w : changed) push_edges(w);
+    for (const std::uint32_t w : changed) {
+      ++stamp_[w];
+      changed_[w] = 1;
+    }
+    for (const std::uint32_t w : changed) push_edges(w, &changed_);
+    for (const std::uint32_t w : changed) changed_[w] = 0;
     return true;
   }
 };
