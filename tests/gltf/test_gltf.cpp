@@ -796,6 +796,23 @@ TEST_CASE("levels of detail go to one file with MSFT_lod, each level its own mes
   CHECK(exporters::write_gltf_lods(dir + "/none.glb", {}, exporters::GltfOptions{}).code == StatusCode::InvalidArgument);
 }
 
+// What three.js's GLTFLoader (with MeshoptDecoder and DRACOLoader, tests/gltf/threejs_mesh.mjs)
+// makes of a file: triangles, closed, normals, volume, bounds.
+nlohmann::json threejs_load(const std::string& file) {
+  const std::string cmd =
+      std::string(BALLMESH_NODE) + " " + BALLMESH_THREEJS_MESH_SCRIPT + " " + BALLMESH_NPM_PREFIX + " '" + file + "' 2>&1";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char line[4096];
+  while (fgets(line, sizeof line, p)) out += line;
+  const int status = pclose(p);
+  INFO(file << ": " << out);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  return nlohmann::json::parse(out);
+}
+
 TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exporters][gltf][threejs]") {
   const std::string dir = temp_dir();
   struct Variant {
@@ -837,18 +854,8 @@ TEST_CASE("three.js's GLTFLoader reads every encoding as the closed mesh", "[exp
         if (k == variants.size() - 2) o.colliders = exporters::Colliders::Balls;
         REQUIRE(exporters::write_gltf(file, b.mesh, balls, o, &report).ok());
       }
-      const std::string cmd = std::string(BALLMESH_NODE) + " " + BALLMESH_THREEJS_MESH_SCRIPT + " " + BALLMESH_NPM_PREFIX +
-                              " '" + file + "' 2>&1";
-      std::string out;
-      FILE* p = popen(cmd.c_str(), "r");
-      REQUIRE(p != nullptr);
-      char line[4096];
-      while (fgets(line, sizeof line, p)) out += line;
-      const int status = pclose(p);
-      INFO(b.name << ", encoding " << int(v.encoding) << ", " << file << ": " << out);
-      REQUIRE(WIFEXITED(status));
-      REQUIRE(WEXITSTATUS(status) == 0);
-      const nlohmann::json got = nlohmann::json::parse(out);
+      INFO(b.name << ", encoding " << int(v.encoding) << ", " << file);
+      const nlohmann::json got = threejs_load(file);
       CHECK(got["triangles"] == report.triangles);
       CHECK(got["closed"] == true);
       CHECK(got["normals"] == true);
@@ -1041,4 +1048,15 @@ TEST_CASE("a simplified mesh's stored vertices take their normals from spheres t
   }
   CHECK(off == 0);
   CHECK(validate(dir + "/simplified.glb").first == 0);
+  // As --lod writes a far level: meshopt, which three.js reads as the same closed mesh.
+  o.encoding = Encoding::Meshopt;
+  o.ball_attribute = false;
+  o.max_position_error = 0.1 * so.max_error;
+  exporters::GltfReport report;
+  REQUIRE(exporters::write_gltf(dir + "/simplified-meshopt.glb", simplified, balls, o, &report).ok());
+  CHECK(validate(dir + "/simplified-meshopt.glb").first == 0);
+  const nlohmann::json got = threejs_load(dir + "/simplified-meshopt.glb");
+  CHECK(got["triangles"] == simplified.triangle_count());
+  CHECK(got["closed"] == true);
+  CHECK(got["normals"] == true);
 }
