@@ -137,6 +137,34 @@ namespace {
 // leave no boundary point near. The bound may come out that much short.
 constexpr double kTwinDepth = 1e-6;
 
+// The circle where spheres a and b meet: centre z, unit normal n (from a towards b), radius.
+struct Circle {
+  Vec3 z, n;
+  double rho = 0, rho2 = 0;
+};
+
+bool circle_of(const Ball& a, const Ball& b, Circle& c) {
+  const Vec3 ab = b.c - a.c;
+  const double aa = glm::dot(ab, ab);
+  if (aa == 0) return false;
+  const double lambda = (aa + a.r * a.r - b.r * b.r) / (2 * aa);
+  c.rho2 = a.r * a.r - lambda * lambda * aa;
+  if (c.rho2 <= 0) return false;
+  c.rho = std::sqrt(c.rho2);
+  c.z = a.c + lambda * ab;
+  c.n = ab / std::sqrt(aa);
+  return true;
+}
+
+// The circle's point nearest p; false when p is on its axis (every point is as near).
+bool nearest_on_circle(const Circle& c, const Vec3& p, Vec3& q) {
+  const Vec3 flat = (p - c.z) - glm::dot(p - c.z, c.n) * c.n;
+  const double fl = glm::length(flat);
+  if (fl == 0) return false;
+  q = c.z + (c.rho / fl) * flat;
+  return true;
+}
+
 // The inside distance's last stage looks at the spheres passing nearest, at most this many: a
 // point deep in a crowd of balls otherwise costs the cube of the crowd (48 made the corpus's
 // paper-mode checks on interpolated medial axes 10 times slower, 16 adds 14% to the whole
@@ -145,7 +173,7 @@ constexpr std::size_t kMaxNearSpheres = 16;
 
 }  // namespace
 
-double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const {
+double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball, double enough) const {
   // Along the normal, looked at up to a few ball diameters: still inside there means no
   // bound from this direction.
   const double rmax = levels_.empty() ? 0 : levels_.front().rmax;
@@ -169,17 +197,9 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     if (j == ball) return;
     const Ball& bj = balls_[j];
     if (glm::length(p - bj.c) >= bj.r + best) return;
-    const Vec3 a = bj.c - bi.c;
-    const double aa = glm::dot(a, a);
-    if (aa == 0) return;
-    const double lambda = (aa + bi.r * bi.r - bj.r * bj.r) / (2 * aa);
-    const double rho2 = bi.r * bi.r - lambda * lambda * aa;
-    if (rho2 <= 0) return;
-    const Vec3 z = bi.c + lambda * a, n = a / std::sqrt(aa);
-    const Vec3 flat = (p - z) - glm::dot(p - z, n) * n;
-    const double fl = glm::length(flat);
-    if (fl == 0) return;
-    const Vec3 q = z + (std::sqrt(rho2) / fl) * flat;
+    Circle c;
+    Vec3 q;
+    if (!circle_of(bi, bj, c) || !nearest_on_circle(c, p, q)) return;
     if (!covered_except(q, ball, j, kTwinDepth)) best = std::min(best, glm::length(p - q));
   });
   if (best == HUGE_VAL) {
@@ -187,7 +207,7 @@ double BallGrid::inside_distance_bound(const Vec3& p, const Vec3& normal, std::u
     const double far = 64 * rmax;
     best = std::min(exit_distance(p, normal, far), exit_distance(p, -normal, far));
   }
-  if (!(best < HUGE_VAL)) return best;
+  if (!(best < HUGE_VAL) || best <= enough) return best;
   return nearer_boundary(p, best);
 }
 
@@ -230,19 +250,11 @@ double BallGrid::nearer_boundary(const Vec3& p, double best) const {
   }
   for (std::size_t y = 1; y < near.size() && near[y].gap < best; ++y)
     for (std::size_t x = 0; x < y; ++x) {
-      const Ball &bi = balls_[near[x].ball], &bj = balls_[near[y].ball];
-      const Vec3 a = bj.c - bi.c;
-      const double aa = glm::dot(a, a);
-      if (aa == 0) continue;
-      const double lambda = (aa + bi.r * bi.r - bj.r * bj.r) / (2 * aa);
-      const double rho2 = bi.r * bi.r - lambda * lambda * aa;
-      if (rho2 <= 0) continue;
-      const double rho = std::sqrt(rho2);
-      const Vec3 z = bi.c + lambda * a, n = a / std::sqrt(aa);
-      const Vec3 flat = (p - z) - glm::dot(p - z, n) * n;
-      const double fl = glm::length(flat);
-      if (fl == 0) continue;
-      const Vec3 q = z + (rho / fl) * flat;
+      Circle c;
+      Vec3 q;
+      if (!circle_of(balls_[near[x].ball], balls_[near[y].ball], c) || !nearest_on_circle(c, p, q)) continue;
+      const Vec3 &z = c.z, &n = c.n;
+      const double rho = c.rho, rho2 = c.rho2;
       const double dq = glm::length(p - q);
       if (dq >= best) continue;  // the circle's every point is farther
       if (!covered_except(q, near[x].ball, near[y].ball, kTwinDepth)) {

@@ -32,7 +32,10 @@ class BallGrid {
   // such a circle's nearest point is covered, the exposed points where a third sphere cuts
   // it: so the exact distance, but for floating point, that depth, and points with more than
   // 16 spheres passing within the first bound (the 16 nearest are looked at).
-  double inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball) const;
+  // A first bound at most `enough` is returned as it is, without that last stage (the
+  // validator asks for exactness only where a point may come near its threshold: the stage
+  // costs most where balls crowd, 18% more check time on polar balls otherwise).
+  double inside_distance_bound(const Vec3& p, const Vec3& normal, std::uint32_t ball, double enough = 0) const;
   // The distance from p (inside) to the boundary when it is below `cap` (finite), found as
   // the last stage of inside_distance_bound does from `known` (a distance to a boundary
   // point already found, such as an exit along a ray; may be >= cap); HUGE_VAL when no

@@ -113,11 +113,11 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
   const double radius = 0.6 * diag + 1e-300;
   const double eps = 1e-7 * diag;
   // Distance of a mesh point (on triangle t) to the union's boundary: exact outside, an upper
-  // bound inside.
+  // bound inside, exact where that bound is above half the threshold (BallGrid).
   auto mesh_point_distance = [&](const Vec3& p, std::size_t t) {
     const double sd = grid.signed_distance(p);
     if (sd >= 0) return sd;
-    return grid.inside_distance_bound(p, normal[t], triangle_ball[t]);
+    return grid.inside_distance_bound(p, normal[t], triangle_ball[t], 0.5 * thr);
   };
   if (o.per_triangle) {
     r.triangle_deviation.resize(nt);
