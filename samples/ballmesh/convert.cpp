@@ -19,7 +19,6 @@
 #include <vector>
 
 #include <ballmesh/enclose.h>
-#include <ballmesh/simplify.h>
 #include <ballmesh/exporters/ball_colliders.h>
 #include <ballmesh/exporters/file.h>
 #include <ballmesh/exporters/obj.h>
@@ -32,6 +31,7 @@
 #include <ballmesh/mesh_topology.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/render.h>
+#include <ballmesh/simplify.h>
 #include <ballmesh/surface.h>
 #include <ballmesh/validate.h>
 

@@ -21,6 +21,7 @@
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/simplify.h>
 #include <ballmesh/validate.h>
 
 #include "configurations.h"
@@ -169,6 +170,29 @@ TEST_CASE("validate_mesh, the importers and the glTF writer return OutOfMemory w
   CHECK(importers::import_mesh_file(path, back).ok());
   inject("import_mesh_file", [&] { return importers::import_mesh_file(path, back); },
          [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
+}
+
+TEST_CASE("simplify_within_union returns OutOfMemory and an empty mesh when any allocation fails", "[runtime][faults]") {
+  const std::vector<double> xyzr = sample_balls();
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Mesh mesh;
+  BuildStats stats;
+  {
+    Context context;
+    BuildOptions coarse;  // a small mesh: every failure point runs a whole simplification
+    coarse.relative_tolerance = 2e-2;
+    REQUIRE(build_mesh(context, balls, coarse, mesh, &stats).ok());
+  }
+  SimplifyOptions so;
+  so.max_error = 2 * stats.tolerance_used;
+  Mesh out;
+  inject("simplify_within_union", [&] {
+    Context context;
+    return simplify_within_union(context, balls, mesh, so, out);
+  }, [&](const Status& s) {
+    if (s.ok()) CHECK(analyze_mesh_topology(out).closed_manifold());
+    else CHECK((s.code == StatusCode::OutOfMemory && out.triangle_count() == 0));
+  }, 80);
 }
 
 TEST_CASE("after an out-of-memory inside CGAL's triangulation a thread's later builds fail loudly, others build", "[runtime][faults]") {

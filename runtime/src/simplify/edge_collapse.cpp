@@ -478,6 +478,7 @@ Status simplify(Context& context, const BallsView& view, const Mesh& mesh, const
   const std::size_t nv = mesh.vertex_count(), nt = mesh.triangle_count();
   r.triangles_in = nt;
   const MeshTopologyReport topology = analyze_mesh_topology(mesh);
+  if (topology.triangle_shell.size() != nt) throw std::bad_alloc();  // it ran out of memory
   if (nt == 0 || !topology.closed_manifold() || topology.unused_vertices > 0)
     return {StatusCode::InvalidArgument, "simplification needs a closed, oriented manifold mesh with every vertex used"};
 
@@ -556,6 +557,7 @@ Status simplify(Context& context, const BallsView& view, const Mesh& mesh, const
     r.union_to_mesh_max = c.union_to_mesh_max();
     r.locked_vertices = std::size_t(std::count(locked.begin(), locked.end(), 1));
     const MeshTopologyReport after = analyze_mesh_topology(out);
+    if (after.triangle_shell.size() != out.triangle_count()) throw std::bad_alloc();
     if (!after.closed_manifold() || after.shells != topology.shells || after.total_genus != topology.total_genus) {
       out.clear();
       return {StatusCode::Internal, "simplification changed the mesh's topology (a bug: collapses keep the link condition)"};

@@ -31,6 +31,7 @@ UnionSamples sample_union_near_mesh(const ContextHooks& hooks, const BallGrid& g
   parallel_for(hooks, blocks, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t k = b0; k < b1; ++k) {
       UnionSamples& part = parts[k];
+      part = UnionSamples{};  // set, not added to: a block run again gives the same points
       for (std::size_t t = k * kBlock; t < std::min(nt, (k + 1) * kBlock); ++t) {
         const std::uint32_t ball = triangle_ball[t];
         if (ball >= balls.size()) continue;
