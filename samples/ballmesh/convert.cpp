@@ -271,8 +271,7 @@ Status build_level(Context& context, const Balls& balls, const std::string& spec
     BuildOptions half = b;
     half.relative_tolerance /= kSimplifyFrom;
     Mesh finer, simplified;
-    BuildStats finer_stats;
-    if (Status st = build_mesh(context, view, half, finer, &finer_stats); !st.ok()) return st;
+    if (Status st = build_mesh(context, view, half, finer); !st.ok()) return st;
     if (grow > 0) drop_inner_shells(finer);
     SimplifyOptions so;
     so.max_error = stats.tolerance_used;

@@ -11,8 +11,10 @@ namespace {
 
 constexpr int kMaxDepth = 6;
 
-// The distance from p as boundary_distance_above gives it, over the balls in `near` (those
-// that may come within `enough` of p) rather than the grid's cells.
+// The distance from p to the union's boundary when it is at most `enough`, else a value above
+// `enough`, over the balls in `near` (those that may come within `enough` of p): exact outside
+// the union; inside, the exit along `normal` when shorter, else the exact distance as BallGrid
+// finds it from that exit (its nearer exposed sphere, circle and vertex points).
 double distance_above(const BallGrid& grid, const std::vector<std::uint32_t>& near, const Vec3& p,
                       const Vec3& normal, double enough, std::vector<std::pair<double, double>>& spans) {
   const std::vector<Ball>& balls = grid.balls();
@@ -70,15 +72,6 @@ bool within(Query& q, const Vec3& a, const Vec3& b, const Vec3& c, int depth, do
 }
 
 }  // namespace
-
-double boundary_distance_above(const BallGrid& grid, const Vec3& p, const Vec3& normal, double enough) {
-  // Every ball that may come within `enough` of p: so the signed distance, when it is at
-  // most `enough`, and every ball the segment along the normal crosses.
-  std::vector<std::uint32_t> near;
-  grid.for_within(p, enough, [&](std::uint32_t i) { near.push_back(i); });
-  std::vector<std::pair<double, double>> spans;
-  return distance_above(grid, near, p, normal, enough, spans);
-}
 
 bool triangle_within(const BallGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal,
                      double bound, double& worst) {

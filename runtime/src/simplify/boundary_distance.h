@@ -7,11 +7,6 @@
 
 namespace ballmesh::detail {
 
-// The distance from p to the union's boundary when it is at most `enough`, else a value
-// above `enough`: exact outside the union; inside, the exact distance as BallGrid finds it
-// from the exit along `normal` (its nearer exposed sphere, circle and vertex points).
-double boundary_distance_above(const BallGrid& grid, const Vec3& p, const Vec3& normal, double enough);
-
 // Whether every point of triangle (a, b, c) is within `bound` of the union's boundary, with
 // its corners on it. The distance is 1-Lipschitz, so at a sub-triangle's centroid g it bounds
 // the whole sub-triangle once the sub-triangle's radius (the farthest corner from g) is added;

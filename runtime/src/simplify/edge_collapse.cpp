@@ -154,18 +154,16 @@ class Collapser {
 
   // The surviving mesh, vertices in input order; `representative[v]` the output vertex input
   // vertex v ended in (its own, or the one it collapsed into).
-  void output(Mesh& out, std::vector<std::uint32_t>& kept_vertex, std::vector<std::uint32_t>& representative) const {
+  void output(Mesh& out, std::vector<std::uint32_t>& representative) const {
     const std::size_t nv = in_.P.size();
     std::vector<std::uint32_t> index(nv, kNone);
-    kept_vertex.clear();
     for (std::size_t t = 0; t < T_.size(); ++t)
       if (!dead_[t])
         for (const std::uint32_t v : T_[t]) index[v] = 0;
     out.clear();
     for (std::uint32_t v = 0; v < nv; ++v) {
       if (index[v] == kNone) continue;
-      index[v] = std::uint32_t(kept_vertex.size());
-      kept_vertex.push_back(v);
+      index[v] = std::uint32_t(out.vertex_count());
       const Vec3 p = in_.P[v] + in_.origin;
       out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
       out.vertex_balls.insert(out.vertex_balls.end(), &in_.vertex_balls[3 * v], &in_.vertex_balls[3 * v] + 3);
@@ -189,7 +187,7 @@ class Collapser {
     double m = 0;
     for (std::size_t t = 0; t < T_.size(); ++t)
       if (!dead_[t])
-        for (const std::uint32_t s : attached_[t]) m = std::max(m, distance_to(s, std::uint32_t(t), T_[t]));
+        for (const std::uint32_t s : attached_[t]) m = std::max(m, distance_to(s, T_[t]));
     return m;
   }
 
@@ -216,7 +214,7 @@ class Collapser {
   std::vector<double> front_distance_;  // per triangle, the distance of its first sample
   std::vector<std::uint32_t> nu_, nv_;
 
-  double distance_to(std::uint32_t s, std::uint32_t /*t*/, const std::array<std::uint32_t, 3>& f) const {
+  double distance_to(std::uint32_t s, const std::array<std::uint32_t, 3>& f) const {
     const Vec3& p = in_.samples.points[s];
     return glm::length(p - detail::closest_on_triangle(p, in_.P[f[0]], in_.P[f[1]], in_.P[f[2]]));
   }
@@ -362,7 +360,7 @@ class Collapser {
       for (const std::uint32_t s : attached_[t]) {
         // Most samples stay near the triangle they were on, once it has v for u.
         if (survives) {
-          const double d = distance_to(s, t, moved_t);
+          const double d = distance_to(s, moved_t);
           if (d <= sample_bound_) {
             sample_to_.push_back(t);
             sample_distance_.push_back(d);
@@ -372,7 +370,7 @@ class Collapser {
         double best = HUGE_VAL;
         std::uint32_t to = kNone;
         for (const std::uint32_t g : targets) {
-          const double d = distance_to(s, g, moved(g));
+          const double d = distance_to(s, moved(g));
           if (d < best) {
             best = d;
             to = g;
@@ -548,8 +546,8 @@ Status simplify(Context& context, const BallsView& view, const Mesh& mesh, const
       out.clear();
       return {StatusCode::Cancelled, "simplification cancelled"};
     }
-    std::vector<std::uint32_t> kept, representative;
-    c.output(out, kept, representative);
+    std::vector<std::uint32_t> representative;
+    c.output(out, representative);
     r.rounds = round + 1;
     r.collapses = c.collapses();
     r.triangles_out = out.triangle_count();
