@@ -1,6 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(ballmesh_runtime
   src/build.cpp
+  src/canonical_order.cpp
+  src/mesh_union.cpp
+  src/meeting_balls.cpp
+  src/tiles/tile_plan.cpp
+  src/tiles/tiled_build.cpp
   src/patch_stage.cpp
   src/parallel_tbb.cpp
   src/balls.cpp

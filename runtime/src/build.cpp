@@ -19,15 +19,14 @@
 
 #include <glm/geometric.hpp>
 
+#include "detail/canonical_order.h"
 #include "detail/contact_rule.h"
-#include "detail/dual_complex.h"
-#include "detail/mesh_cleanup.h"
 #include "detail/mesh_self_check.h"
-#include "detail/patch_stage.h"
-#include "detail/patch_tessellation.h"
+#include "detail/mesh_union.h"
 #include "detail/progress.h"
 #include "detail/scratch.h"
 #include "detail/working_frame.h"
+#include "tiles/tiled_build.h"
 
 namespace ballmesh {
 namespace {
@@ -38,6 +37,79 @@ using detail::Vec3;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void write_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
+                const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
+                const Vec3& origin, Mesh& out) {
+  out.positions.resize(3 * positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const Vec3 p = positions[v] + origin;
+    out.positions[3 * v] = p.x;
+    out.positions[3 * v + 1] = p.y;
+    out.positions[3 * v + 2] = p.z;
+  }
+  out.triangles = triangles;
+  out.triangle_ball = triangle_ball;
+  out.vertex_balls = std::move(vertex_balls);
+}
+
+// The default is one tile: on the two cores of the build machine tiles do not pay (the 1M
+// blob: 11.7 s in 2 tiles against 11.9 s untiled; the loose 1M union: 50.8 s against 45.0 s),
+// since everything but the regular triangulation already runs on both cores, and the tiles
+// add their halos, the search for meeting balls and the join. Where tiles pay off (more
+// cores, less memory at a time) they are asked for.
+std::uint32_t tile_count(const BuildOptions& options, std::size_t balls) {
+  if (options.tiles == 0) return 1;
+  return std::uint32_t(std::min<std::size_t>(options.tiles, std::max<std::size_t>(balls, 1)));
+}
+
+// The tiled build (BuildOptions::tiles), from the balls in their working frame. `built`
+// says whether `out` and `stats` now hold the mesh; when not (the tiles could not be shown to
+// give the untiled mesh), the caller builds untiled.
+Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, std::uint32_t tiles,
+                      const detail::WorkingFrame& frame, detail::Progress& progress, Mesh& out,
+                      BuildStats& stats, bool& built) {
+  built = false;
+  detail::TiledMesh tiled;
+  bool equal = false;
+  std::string why;
+  if (Status st = detail::build_tiled(s.balls, meshing, tiles, progress, tiled, equal, why); !st.ok()) return st;
+  if (equal) {
+    const auto t_check = std::chrono::steady_clock::now();
+    detail::SelfCheckInput check;
+    check.positions = &tiled.positions;
+    check.triangles = &tiled.triangles;
+    check.triangle_ball = &tiled.triangle_ball;
+    check.balls = &s.balls;
+    check.topology.components = tiled.components;
+    check.voids_from_mesh = true;
+    check.euler = tiled.euler;
+    check.filled_voids = tiled.stats.filled_voids;
+    check.diagonal = meshing.diagonal;
+    check.scratch = &s.check;
+    const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
+    if (verdict.ok) {
+      const BuildStats frame_stats = stats;
+      stats = std::move(tiled.stats);
+      stats.balls = frame_stats.balls;
+      stats.diagonal = frame_stats.diagonal;
+      stats.tolerance_used = frame_stats.tolerance_used;
+      stats.topology = {tiled.components, verdict.genus, verdict.inner_shells + stats.filled_voids};
+      stats.tiles = tiles;
+      stats.seconds_check = seconds_since(t_check);
+      for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k)
+        stats.filled_void_boxes[k] += frame.origin[int(k % 3)];
+      write_mesh(tiled.positions, tiled.triangles, tiled.triangle_ball, tiled.vertex_balls, frame.origin, out);
+      progress.report("cleanup", 1, 1);
+      built = true;
+      return Status::success();
+    }
+    why = "the joined mesh failed the check: " + verdict.message;
+  }
+  const std::string message = "the tiled build fell back to one tile: " + why;
+  progress.log(LogLevel::Warning, message.c_str());
+  return Status::success();
 }
 
 Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
@@ -72,76 +144,22 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   detail::MergeScale merge;
   if (options.mode == MeshMode::Tolerance) merge.cap = 0.5 * tolerance;
 
-  // Dual complex: boundary vertices, arcs, isolated balls.
-  const auto t_complex = std::chrono::steady_clock::now();
-  detail::DualComplex& complex = s.complex;
-  if (Status st = detail::compute_dual_complex(s.balls, progress, complex); !st.ok()) return st;
-  stats.seconds_complex = seconds_since(t_complex);
-  stats.seconds_triangulation = complex.seconds_triangulation;
-  stats.hidden_balls = complex.hidden_balls;
-  stats.topology = complex.topology;
-  const std::uint32_t merged_boundary =
-      detail::collapse_short_arcs(complex, s.balls, merge);
-  stats.boundary_vertices = std::uint32_t(complex.vertices.size()) - merged_boundary;
-  stats.arcs = std::uint32_t(complex.arcs.size());
-
-  // Patches: arc points shared by both sides, loops, and each ball's tessellation.
-  const auto t_patches = std::chrono::steady_clock::now();
-  detail::PatchStageStats patch_stats;
-  if (Status st = detail::mesh_patches(s, options, tolerance, progress, patch_stats); !st.ok())
-    return st;
-  stats.patches = patch_stats.patches;
-  stats.loops = patch_stats.loops;
-  stats.exposed_balls = patch_stats.exposed_balls;
-  stats.resampled_balls = patch_stats.resampled_balls;
-  for (const std::uint32_t i : complex.isolated_balls) {
-    if (!detail::tessellate_sphere(s.balls[i], options.mode, tolerance, options.max_triangles,
-                                   s.positions, s.triangles) ||
-        s.triangles.size() / 3 > options.max_triangles)
-      return {StatusCode::InvalidArgument,
-              "the tolerance asks for more triangles than max_triangles allows"};
-    s.triangle_ball.resize(s.triangles.size() / 3, i);
-    ++stats.patches;
-    ++stats.exposed_balls;
-  }
-  stats.seconds_patches = seconds_since(t_patches);
-
-  // Per-vertex balls: boundary vertices lie on three, arc points on two, the rest on one.
-  std::vector<std::uint32_t> vertex_balls(3 * s.positions.size(), Mesh::no_ball);
-  for (std::size_t v = 0; v < complex.vertices.size(); ++v)
-    for (int k = 0; k < 3; ++k) vertex_balls[3 * v + k] = complex.vertices[v].ball[k];
-  for (std::size_t a = 0; a < complex.arcs.size(); ++a)
-    for (const std::uint32_t p : s.arc_points[a])
-      if (p >= complex.vertices.size()) {
-        vertex_balls[3 * p] = complex.arcs[a].i;
-        vertex_balls[3 * p + 1] = complex.arcs[a].j;
-      }
-  for (std::size_t t = 0; t < s.triangle_ball.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t v = s.triangles[3 * t + k];
-      if (vertex_balls[3 * v] == Mesh::no_ball) vertex_balls[3 * v] = s.triangle_ball[t];
+  detail::UnionMeshing meshing;
+  meshing.options = &options;
+  meshing.tolerance = tolerance;
+  meshing.merge = merge;
+  meshing.diagonal = diagonal;
+  const std::uint32_t tiles = tile_count(options, n);
+  if (tiles > 1) {
+    bool built = false;
+    if (Status st = build_in_tiles(s, meshing, tiles, frame, progress, out, stats, built); !st.ok() || built) {
+      if (st.ok()) stats.seconds_total = seconds_since(t_start);
+      return st;
     }
-
-  // Every ball the complex exposes must come out of the patch stage with triangles (the
-  // clean-up below may then collapse a patch smaller than the merge distance away).
-  {
-    std::vector<std::uint8_t> exposed(s.balls.size(), 0);
-    for (const detail::CircleArc& a : complex.arcs) exposed[a.i] = exposed[a.j] = 1;
-    for (const std::uint32_t i : complex.isolated_balls) exposed[i] = 1;
-    const std::uint32_t lost = detail::exposed_ball_without_triangle(exposed, s.triangle_ball);
-    if (lost != detail::kNone)
-      return {StatusCode::MeshCheckFailed,
-              "mesh check failed: ball " + std::to_string(lost) + " is exposed but its patch has no triangle"};
   }
 
-  if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
-  detail::CleanupStats cleanup;
-  detail::clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls,
-                        s.balls, merge, diagonal, cleanup);
-  stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
-  stats.filled_voids = detail::fill_tiny_voids(s.positions, s.triangles, s.triangle_ball, vertex_balls,
-                                               s.balls, detail::void_fill_scale(merge.cap), diagonal,
-                                               &stats.filled_void_boxes);
+  std::vector<std::uint32_t> vertex_balls;
+  if (Status st = detail::mesh_union(s, meshing, progress, stats, vertex_balls); !st.ok()) return st;
   for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k) stats.filled_void_boxes[k] += origin[int(k % 3)];
 
   // The mesh must be the union's boundary before it is returned (always on; linear).
@@ -151,24 +169,16 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   check.triangles = &s.triangles;
   check.triangle_ball = &s.triangle_ball;
   check.balls = &s.balls;
-  check.topology = complex.topology;
+  check.topology = s.complex.topology;
   check.topology.voids -= stats.filled_voids;
   check.diagonal = diagonal;
   check.scratch = &s.check;
   const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
   stats.seconds_check = seconds_since(t_check);
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
+  detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls.size());
 
-  out.positions.resize(3 * s.positions.size());
-  for (std::size_t v = 0; v < s.positions.size(); ++v) {
-    const Vec3 p = s.positions[v] + origin;
-    out.positions[3 * v] = p.x;
-    out.positions[3 * v + 1] = p.y;
-    out.positions[3 * v + 2] = p.z;
-  }
-  out.triangles = s.triangles;
-  out.triangle_ball = s.triangle_ball;
-  out.vertex_balls = std::move(vertex_balls);
+  write_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
   progress.report("cleanup", 1, 1);
   stats.seconds_total = seconds_since(t_start);
   return Status::success();

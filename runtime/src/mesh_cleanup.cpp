@@ -4,6 +4,7 @@
 #include "detail/mesh_self_check.h"
 
 #include <algorithm>
+#include <array>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -293,7 +294,8 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill, double diagonal, std::vector<double>* boxes) {
+                              const MergeScale& fill, double diagonal, std::vector<double>* boxes,
+                              bool closed_only, std::vector<std::uint32_t>* lowest_balls) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
   // Only a shell with a sliver is filled: most shells have none and need no sums.
   std::vector<std::uint32_t> slivers;
@@ -317,6 +319,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   struct Shell {
     std::uint32_t root;
     double rmax = 0;
+    std::uint32_t lowest_ball = kNone;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
   std::vector<std::uint32_t> slot(nv, kNone);  // a shell with a sliver, by its root vertex
@@ -334,10 +337,28 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     if (slot[sh] == kNone) continue;
     Shell& s = shells[slot[sh]];
     s.rmax = std::max(s.rmax, balls[triangle_ball[t]].r);
+    s.lowest_ball = std::min(s.lowest_ball, triangle_ball[t]);
     for (int k = 0; k < 3; ++k) {
       s.lo = glm::min(s.lo, positions[f[k]]);
       s.hi = glm::max(s.hi, positions[f[k]]);
     }
+  }
+  auto tiny = [&](const Shell& s) { return glm::length(s.hi - s.lo) < void_fill_width(fill, s.rmax); };
+  // A tile's shell cut open at the halo's edge: every directed edge of a closed shell has its
+  // reverse in the same shell (asked of the tiny shells only).
+  std::vector<std::uint8_t> open_shell(shells.size(), 0);
+  if (closed_only) {
+    std::vector<std::array<std::uint32_t, 3>> edges;  // (slot, from, to)
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t* f = &triangles[3 * t];
+      const std::uint32_t k = slot[find(f[0])];
+      if (k == kNone || !tiny(shells[k])) continue;
+      for (int c = 0; c < 3; ++c) edges.push_back({k, f[c], f[(c + 1) % 3]});
+    }
+    std::sort(edges.begin(), edges.end());
+    for (const auto& e : edges)
+      if (!std::binary_search(edges.begin(), edges.end(), std::array<std::uint32_t, 3>{e[0], e[2], e[1]}))
+        open_shell[e[0]] = 1;
   }
   std::vector<std::uint8_t> drop(nv, 0);
   std::uint32_t filled = 0;
@@ -349,12 +370,15 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
   // The largest ball, not the smallest: a void among unit balls that a ball of r = 3e-4 also
   // cuts is just as far below what the unit balls' patches resolve. Never wider than the cap
   // (half the tolerance), which the floor of the distance could pass.
-  for (const Shell& s : shells)
-    if (glm::length(s.hi - s.lo) < void_fill_width(fill, s.rmax)) {
+  for (std::size_t k = 0; k < shells.size(); ++k) {
+    const Shell& s = shells[k];
+    if (!open_shell[k] && tiny(s)) {
       drop[s.root] = 1;
       ++filled;
       if (boxes) boxes->insert(boxes->end(), {s.lo.x, s.lo.y, s.lo.z, s.hi.x, s.hi.y, s.hi.z});
+      if (lowest_balls) lowest_balls->push_back(s.lowest_ball);
     }
+  }
   if (filled == 0) return 0;
   std::size_t w = 0;
   for (std::size_t t = 0; t < nt; ++t) {

@@ -203,7 +203,14 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     else return fail("a shell through " + ball_name(shell_ball[sh]) + " encloses no volume");
   }
   r.genus = std::uint32_t(genus);
-  const Topology& b = in.topology;
+  Topology b = in.topology;
+  if (in.voids_from_mesh) {
+    b.voids = r.inner_shells;
+    const std::int64_t b1 = std::int64_t(b.components) + std::int64_t(r.inner_shells) +
+                            std::int64_t(in.filled_voids) - in.euler;
+    if (b1 < 0) return fail("the tiles' complexes have a negative first Betti number");
+    b.tunnels = std::uint32_t(b1);
+  }
   if (r.outer_shells != b.components || r.inner_shells != b.voids || r.genus != b.tunnels) {
     // Name a ball of the smallest shell: the likeliest to be the wrong one.
     std::uint32_t smallest = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "detail/arc_sampling.h"
 #include "detail/boundary_loops.h"
@@ -195,10 +196,45 @@ void add_arcs_to_refine(const Context::Scratch& s, const BallLoops& bl, const Pa
   if (refine.size() == before) refine.insert(refine.end(), bl.arcs.begin(), bl.arcs.end());
 }
 
+// A tile's imposed requests (TileRole::imposed) in its own indices, sorted by round and ball.
+std::vector<TileRole::Refine> imposed_requests(const DualComplex& complex, const TileRole& tile) {
+  const std::vector<std::uint32_t>& ids = *tile.ids;
+  auto local = [&](std::uint32_t global) {
+    const auto it = std::lower_bound(ids.begin(), ids.end(), global);
+    return it != ids.end() && *it == global ? std::uint32_t(it - ids.begin()) : kNone;
+  };
+  // Every arc's key (as in TileRole::Request, from element 2), for lookup.
+  std::vector<std::pair<std::array<std::uint32_t, 6>, std::uint32_t>> keys;
+  keys.reserve(complex.arcs.size());
+  for (std::uint32_t a = 0; a < complex.arcs.size(); ++a) {
+    const CircleArc& arc = complex.arcs[a];
+    std::array<std::uint32_t, 6> key{ids[arc.i], ids[arc.j], kNone, kNone, kNone, kNone};
+    if (arc.start >= 0) {
+      const BoundaryVertex& v = complex.vertices[std::size_t(arc.start)];
+      key = {ids[arc.i], ids[arc.j], ids[v.ball[0]], ids[v.ball[1]], ids[v.ball[2]], v.side};
+    }
+    keys.emplace_back(key, a);
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<TileRole::Refine> out;
+  for (const TileRole::Request& q : tile.imposed) {
+    const std::uint32_t ball = local(q[0]);
+    if (ball == kNone) continue;
+    const std::array<std::uint32_t, 6> key{q[2], q[3], q[4], q[5], q[6], q[7]};
+    const auto it = std::lower_bound(keys.begin(), keys.end(), std::make_pair(key, 0u));
+    if (it == keys.end() || it->first != key) continue;
+    out.push_back({q[1], ball, it->second});
+  }
+  std::sort(out.begin(), out.end(), [](const TileRole::Refine& x, const TileRole::Refine& y) {
+    return std::tie(x.round, x.ball, x.arc) < std::tie(y.round, y.ball, y.arc);
+  });
+  return out;
+}
+
 }  // namespace
 
 Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tolerance,
-                    Progress& progress, PatchStageStats& stats) {
+                    Progress& progress, PatchStageStats& stats, TileRole* tile) {
   stats = PatchStageStats{};
   const DualComplex& complex = s.complex;
   const std::size_t arcs = complex.arcs.size();
@@ -232,8 +268,28 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())
     return st;
   index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
-  std::vector<std::uint32_t> pending(s.loops.size());
-  for (std::uint32_t k = 0; k < pending.size(); ++k) pending[k] = k;
+  auto meshed = [&](std::uint32_t ball) {
+    return !tile || (*tile->ring)[ball] != tile->edge_ring;
+  };
+  // A rerun tile's imposed requests, by (round, ball), in this tile's arcs. A request on an
+  // arc this tile does not have (between ring 2 and ring 3, cut differently for want of
+  // ring 4) cannot reach an owned ball and is dropped.
+  std::vector<TileRole::Refine> imposed;
+  std::uint32_t last_imposed_round = 0;
+  if (tile && tile->impose) imposed = imposed_requests(complex, *tile);
+  for (const TileRole::Refine& r : imposed) last_imposed_round = std::max(last_imposed_round, r.round);
+  auto is_imposed = [&](std::uint32_t ball) {
+    return tile && tile->impose && (*tile->ring)[ball] != 0 && (*tile->ring)[ball] != tile->edge_ring;
+  };
+  auto imposed_at = [&](std::uint32_t round, std::uint32_t ball) {
+    return std::equal_range(imposed.begin(), imposed.end(), TileRole::Refine{round, ball, 0},
+                            [](const TileRole::Refine& x, const TileRole::Refine& y) {
+                              return std::tie(x.round, x.ball) < std::tie(y.round, y.ball);
+                            });
+  };
+  std::vector<std::uint32_t> pending;
+  for (std::uint32_t k = 0; k < s.loops.size(); ++k)
+    if (meshed(s.loops[k].ball)) pending.push_back(k);
   std::vector<std::uint8_t> redo;
   std::vector<std::uint32_t> failed;
   std::vector<std::uint32_t> refine;  // arcs to sample finer after this round
@@ -244,6 +300,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   constexpr std::size_t kBlock = 1024, kGrain = 8;
   std::vector<PatchJob> jobs(std::min(kBlock, pending.size()));
   std::size_t redone = 0;  // patches tessellated again, over all rounds
+  bool resampled = false;
   for (int round = 0;; ++round) {
     failed.clear();
     refine.clear();
@@ -263,13 +320,30 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
         const std::uint32_t k = pending[first + x];
         const BallLoops& bl = s.loops[k];
         PatchJob& job = jobs[x];
+        if (is_imposed(bl.ball)) {
+          // Its owner's requests, not its own; without any, its triangles if it has them.
+          const auto [lo, hi] = imposed_at(std::uint32_t(round), bl.ball);
+          if (lo != hi) {
+            failed.push_back(k);
+            for (auto r = lo; r != hi; ++r) {
+              refine.push_back(r->arc);
+              tile->refines.push_back(*r);
+            }
+            continue;
+          }
+          if (!job.status.ok() || job.result.needs_finer_arcs) continue;
+        }
         if (!job.status.ok()) {
           job.status.message += " (ball " + std::to_string(bl.ball) + ")";
           return job.status;
         }
         if (job.result.needs_finer_arcs) {
           failed.push_back(k);
+          const std::size_t before = refine.size();
           add_arcs_to_refine(s, bl, job.result, refine);
+          if (tile)
+            for (std::size_t x = before; x < refine.size(); ++x)
+              tile->refines.push_back({std::uint32_t(round), bl.ball, refine[x]});
           continue;
         }
         if (s.positions.size() + job.points.size() >= kNewPointBase) return too_many();
@@ -282,11 +356,21 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
         if (s.triangles.size() / 3 > options.max_triangles) return too_many();
       }
     }
-    if (failed.empty()) break;
+    if (failed.empty() && (imposed.empty() || std::uint32_t(round) >= last_imposed_round)) break;
+    if (failed.empty()) {
+      // Nothing failed here, but a halo ball's owner saw a request in a later round.
+      pending.clear();
+      for (std::uint32_t k = 0; k < s.loops.size(); ++k) {
+        const auto [lo, hi] = imposed_at(std::uint32_t(round + 1), s.loops[k].ball);
+        if (lo != hi && meshed(s.loops[k].ball)) pending.push_back(k);
+      }
+      continue;
+    }
     if (round == kMaxResampling)
       return {StatusCode::Internal, "the arcs of ball " + std::to_string(s.loops[failed[0]].ball) +
                                         " still cross after resampling"};
-    stats.resampled_balls += std::uint32_t(failed.size());
+    for (const std::uint32_t k : failed) stats.resampled_balls += !tile || (*tile->ring)[s.loops[k].ball] == 0;
+    resampled = true;
 
     // Sample the offending arcs finer. The balls on both sides of those arcs must be
     // tessellated again: drop their triangles and queue them.
@@ -318,7 +402,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     s.triangle_ball.resize(w);
     pending.clear();
     for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-      if (redo[s.loops[k].ball]) {
+      if ((redo[s.loops[k].ball] || imposed_at(std::uint32_t(round + 1), s.loops[k].ball).first !=
+                                        imposed_at(std::uint32_t(round + 1), s.loops[k].ball).second) &&
+          meshed(s.loops[k].ball)) {
         pending.push_back(k);
         if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k]); !st.ok()) return st;
       }
@@ -329,8 +415,11 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
                                         std::to_string(kResamplingBudget * s.loops.size() + kResamplingSlack) +
                                         " patches redone is spent)"};
   }
-  if (stats.resampled_balls > 0) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
+  // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
+  // a tile's triangles in the untiled build's order.
+  if (resampled) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
   for (const BallLoops& bl : s.loops) {
+    if (tile && (*tile->ring)[bl.ball] != 0) continue;  // a tile counts its owned balls
     stats.patches += components[bl.ball];
     stats.loops += std::uint32_t(bl.loops.size());
     if (components[bl.ball] > 0) ++stats.exposed_balls;

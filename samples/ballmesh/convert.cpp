@@ -603,6 +603,7 @@ std::string result_json(const std::string& input, const std::string& output, con
   o += ", \"patches\": " + std::to_string(r.stats.patches) + ", \"vertices\": " + std::to_string(r.vertices) +
        ", \"triangles\": " + std::to_string(r.triangles);
   o += ", \"tolerance\": " + num(r.stats.tolerance_used) + ", \"seconds\": " + num(r.stats.seconds_total);
+  o += ", \"tiles\": " + std::to_string(r.stats.tiles);
   if (r.skinned)
     o += ", \"skin\": {\"joints\": " + std::to_string(r.joints) + ", \"animations\": " + std::to_string(r.animations) +
          ", \"blended_vertices\": " + std::to_string(r.weights.blended_vertices) + ", \"truncated_vertices\": " +
@@ -694,6 +695,8 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
       << "vertices:   " << r.vertices << "\n"
       << "triangles:  " << r.triangles << "\n"
       << "build time: " << r.stats.seconds_total << " s\n";
+  if (r.stats.tiles > 1)
+    out << "tiles:      " << r.stats.tiles << " (" << r.stats.tile_reruns << " run again)\n";
   if (r.skinned)
     out << "skin:       " << r.joints << " joints, " << r.animations << " animation(s), " << r.weights.blended_vertices
         << " vertices blended" << (r.weights.truncated_vertices ? ", " + std::to_string(r.weights.truncated_vertices) +

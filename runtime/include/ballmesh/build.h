@@ -37,6 +37,15 @@ struct BuildOptions {
   // Upper bound on the triangles emitted; a build that would exceed it fails with
   // InvalidArgument instead of exhausting memory. [Default: 50 million]
   std::uint64_t max_triangles = 50'000'000;
+  // Tiles to split the build into (DESIGN.md §8): a k-d split of the balls by count, each
+  // tile meshing the balls it owns with a halo of the balls within three steps of meeting
+  // ones, run through the context's parallel_for. The mesh is the untiled build's, the same
+  // arrays bit for bit: a tile whose halo balls asked for other finer arcs than the tiles
+  // owning them did (a chain of resampling reaching past the halo) runs again with the
+  // owners' requests; after 8 such passes, or when a tile fails, the build falls back to one
+  // tile, logged as a warning and seen in BuildStats::tiles. Never more tiles than balls. [Default: 0, which is one tile (untiled) today: on two cores tiles are slower;
+  // README "Tiled builds" has the figures]
+  std::uint32_t tiles = 0;
 };
 
 // The dual complex's Betti numbers: what the union's topology is.
@@ -70,6 +79,14 @@ struct BuildStats {
   double seconds_patches = 0.0;
   double seconds_check = 0.0;        // build_mesh's check of its own output
   double seconds_total = 0.0;
+  // Tiles the mesh was built in (1: untiled, also after a tiled build fell back). A tiled
+  // build counts each simplex, patch and ball once, in the tile owning it, does not count
+  // merged_vertices (0), and sums the seconds of the complex and the patches over its tiles
+  // (time on all threads, not elapsed time).
+  std::uint32_t tiles = 1;
+  // Tiles run again with their halo's requests for finer arcs taken from the tiles owning
+  // those balls (a chain of resampling that reached past a halo; DESIGN.md §8).
+  std::uint32_t tile_reruns = 0;
 };
 
 // Contact rule: radii are shrunk by a relative 1e-9 first, so balls that only touch (tangent,

@@ -180,7 +180,8 @@ void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::
 
 Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base,
                            std::size_t progress_total, DualComplex& out,
-                           std::vector<std::uint8_t>& ball_in_complex, UnionFind& components) {
+                           std::vector<std::uint8_t>& ball_in_complex, UnionFind& components,
+                           const std::vector<std::uint8_t>* owned) {
   // Each edge once, from its lower-numbered ball, found among that ball's cells (CGAL's edge
   // iterator walks around every edge of every cell to find its canonical cell, which costs
   // more than the classification). Blocks of balls run through the context's parallel_for
@@ -212,6 +213,7 @@ Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base
         ++out.complex_edges;
         ball_in_complex[bi] = ball_in_complex[bj] = 1;
         components.unite(bi, bj);
+        if (owned && (*owned)[bi]) out.owned_edge_list.emplace_back(bi, bj);
       }
     }
   }

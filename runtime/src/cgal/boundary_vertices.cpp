@@ -13,6 +13,7 @@ namespace {
 // z ± d·n̂, with n̂ pointing towards c's apex. Returns false when they do not meet.
 struct FacetPoints {
   Vec3 toward_c, away_from_c;
+  std::uint8_t side_of_c;  // BoundaryVertex::side of toward_c
 };
 
 FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
@@ -40,7 +41,7 @@ FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
   const CGAL::Orientation side =
       CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
                         c->vertex(k)->point().point());
-  return side == CGAL::NEGATIVE ? FacetPoints{minus, plus} : FacetPoints{plus, minus};
+  return side == CGAL::NEGATIVE ? FacetPoints{minus, plus, 0} : FacetPoints{plus, minus, 1};
 }
 
 }  // namespace
@@ -59,19 +60,18 @@ void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_ha
   const FacetPoints pts = facet_points(balls, c, k);
   BoundaryVertex base{{c->vertex((k + 1) & 3)->info(), c->vertex((k + 2) & 3)->info(),
                        c->vertex((k + 3) & 3)->info()},
-                      kNone, Vec3(0)};
+                      0, Vec3(0)};
   std::sort(base.ball, base.ball + 3);
   std::int32_t at = first;
-  auto add = [&](Cell_handle side, int index, const Vec3& p) {
-    side->info().bv[index] = at;
+  auto add = [&](Cell_handle cell, int index, const Vec3& p, std::uint8_t side) {
+    cell->info().bv[index] = at;
     BoundaryVertex& v = out.vertices[std::size_t(at++)];
     v = base;
-    const Vertex_handle apex = side->vertex(index);
-    v.apex = rt.is_infinite(apex) ? kNone : apex->info();
+    v.side = side;
     v.p = p;
   };
-  if (c_out) add(c, k, pts.toward_c);
-  if (c2_out) add(c2, k2, pts.away_from_c);
+  if (c_out) add(c, k, pts.toward_c, pts.side_of_c);
+  if (c2_out) add(c2, k2, pts.away_from_c, std::uint8_t(1 - pts.side_of_c));
 }
 
 }  // namespace ballmesh::detail::cgal

@@ -36,7 +36,7 @@ thread_local bool t_insertion_interrupted = false;
 
 using namespace cgal;
 
-// Sorts vertices by (balls, apex) and arcs by (i, j, start), with i < j on every arc, so the
+// Sorts vertices by (balls, side) and arcs by (i, j, start), with i < j on every arc, so the
 // output does not depend on the triangulation's internal storage order (its point location
 // walks are randomised).
 void canonicalize(DualComplex& out) {
@@ -45,7 +45,7 @@ void canonicalize(DualComplex& out) {
   std::iota(order.begin(), order.end(), 0u);
   auto key = [&](std::uint32_t v) {
     const BoundaryVertex& b = out.vertices[v];
-    return std::make_tuple(b.ball[0], b.ball[1], b.ball[2], b.apex);
+    return std::make_tuple(b.ball[0], b.ball[1], b.ball[2], b.side);
   };
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   std::vector<std::int32_t> rank(nv);
@@ -73,7 +73,7 @@ void canonicalize(DualComplex& out) {
 }  // namespace
 
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
-                            DualComplex& out) {
+                            DualComplex& out, const std::vector<std::uint8_t>* owned) {
   out = DualComplex{};
   const std::size_t n = balls.size();
 
@@ -93,10 +93,25 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   const Vec3 phantom[4] = {mid + s * Vec3(1, 1, 1), mid + s * Vec3(1, -1, -1),
                            mid + s * Vec3(-1, 1, -1), mid + s * Vec3(-1, -1, 1)};
 
+  // Of identical balls the triangulation keeps whichever it meets first, which depends on
+  // the other balls (a tile's differ from the whole input's): keep the lowest-numbered one,
+  // and leave the others out (they are hidden).
+  std::vector<std::uint8_t> duplicate(n, 0);
+  {
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    auto key = [&](std::uint32_t i) { return std::make_tuple(balls[i].c.x, balls[i].c.y, balls[i].c.z, balls[i].r); };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const auto ka = key(a), kb = key(b);
+      return ka < kb || (ka == kb && a < b);
+    });
+    for (std::size_t k = 1; k < n; ++k) duplicate[order[k]] = key(order[k]) == key(order[k - 1]);
+  }
   std::vector<std::pair<WPoint, std::uint32_t>> points;
   points.reserve(n + 4);
   for (std::uint32_t i = 0; i < n; ++i)
-    points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z),
+    if (!duplicate[i])
+      points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z),
                                balls[i].r * balls[i].r),
                         i);
   for (std::uint32_t k = 0; k < 4; ++k)
@@ -149,7 +164,17 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
                                                 c->vertex(2)->point(), c->vertex(3)->point());
     }
   });
-  for (const Cell_handle c : cells) out.complex_cells += c->info().in_complex;
+  // A tile's share of K: the simplices whose lowest ball it owns.
+  auto lowest_owned = [&](Cell_handle c, int skip) {
+    std::uint32_t lowest = kNone;
+    for (int k = 0; k < 4; ++k)
+      if (k != skip) lowest = std::min(lowest, c->vertex(k)->info());
+    return (*owned)[lowest] != 0;
+  };
+  for (const Cell_handle c : cells) {
+    out.complex_cells += c->info().in_complex;
+    if (owned && c->info().in_complex) out.owned_cells += lowest_owned(c, -1);
+  }
   if (!progress.report("classification", 1, 4)) return {StatusCode::Cancelled, "cancelled"};
 
   // 2. Facets: in K iff a side cell is, or (both out) the facet is unattached and its own
@@ -187,10 +212,11 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   // The triangles of K and their boundary vertices: blocks of cells count theirs, then
   // write them at their block's offset, so the numbering does not depend on threads.
   const std::size_t blocks = (cells.size() + kGrain - 1) / kGrain;
-  std::vector<std::size_t> block_first(blocks + 1, 0), block_triangles(blocks, 0);
+  std::vector<std::size_t> block_first(blocks + 1, 0), block_triangles(blocks, 0),
+      block_owned_triangles(blocks, 0);
   parallel_for(progress.hooks(), blocks, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
-      block_triangles[b] = block_first[b + 1] = 0;
+      block_triangles[b] = block_owned_triangles[b] = block_first[b + 1] = 0;
       for (std::size_t x = b * kGrain; x < std::min(cells.size(), (b + 1) * kGrain); ++x) {
         const Cell_handle c = cells[x];
         for (int k = 0; k < 4; ++k) {
@@ -199,6 +225,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
           c->info().facet_in_complex |= std::uint8_t(1u << k);
           if (state != 2) continue;
           ++block_triangles[b];
+          if (owned && lowest_owned(c, k)) ++block_owned_triangles[b];
           block_first[b + 1] += std::size_t(boundary_vertex_count(c, k));
         }
       }
@@ -207,6 +234,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   for (std::size_t b = 0; b < blocks; ++b) {
     block_first[b + 1] += block_first[b];
     out.complex_triangles += block_triangles[b];
+    out.owned_triangles += block_owned_triangles[b];
   }
   if (block_first[blocks] > std::size_t(INT32_MAX))
     return {StatusCode::InvalidArgument, "the union has more boundary vertices than ballmesh can index"};
@@ -233,7 +261,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   std::vector<std::uint8_t> ball_in_complex(n, 0);
   UnionFind components(n);
   if (Status st = trace_boundary_arcs(rt, progress, facet_total, work_total, out,
-                                      ball_in_complex, components);
+                                      ball_in_complex, components, owned);
       !st.ok())
     return st;
 
@@ -268,6 +296,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
       continue;
     }
     ++out.complex_vertices;
+    if (owned && (*owned)[i]) ++out.owned_vertices;
     if (components.find(i) == i) ++b0;
   }
   UnionFind outside(cell_count);
@@ -290,6 +319,8 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   const std::int64_t b1 = std::int64_t(b0) + std::int64_t(out.topology.voids) - chi;
   if (b1 < 0) return {StatusCode::Internal, "dual complex has a negative Betti number"};
   out.topology.tunnels = std::uint32_t(b1);
+  out.owned_edges = out.owned_edge_list.size();
+  std::sort(out.owned_edge_list.begin(), out.owned_edge_list.end());
   canonicalize(out);
   progress.report("classification", 1, 1);
   return Status::success();

@@ -77,9 +77,11 @@ void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_ha
 
 // Walks around every edge of R between real balls: edges of K become arcs between boundary
 // vertices, or full circles (DESIGN.md §3). Marks the balls of K's edges in
-// `ball_in_complex`, joins them in `components`, counts K's edges.
+// `ball_in_complex`, joins them in `components`, counts K's edges (and, with `owned`, lists
+// those from an owned ball).
 Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base,
                            std::size_t progress_total, DualComplex& out,
-                           std::vector<std::uint8_t>& ball_in_complex, UnionFind& components);
+                           std::vector<std::uint8_t>& ball_in_complex, UnionFind& components,
+                           const std::vector<std::uint8_t>* owned);
 
 }  // namespace ballmesh::detail::cgal

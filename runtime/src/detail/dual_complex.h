@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <ballmesh/build.h>
@@ -18,7 +19,10 @@ namespace ballmesh::detail {
 // A point on the union's boundary where spheres ball[0..2] meet.
 struct BoundaryVertex {
   std::uint32_t ball[3];  // ascending
-  std::uint32_t apex;     // the fourth vertex of the dual cell on this vertex's side
+  // Which of the two points where the three spheres meet: 1 on the side the normal
+  // (c1 - c0) × (c2 - c0) points to, else 0. Exact (from the orientation of the dual cell on
+  // this side), and unlike that cell's fourth ball the same in a tile as in the whole input.
+  std::uint8_t side;
   Vec3 p;
 };
 
@@ -44,13 +48,19 @@ struct DualComplex {
   std::uint64_t complex_vertices = 0, complex_edges = 0, complex_triangles = 0,
                 complex_cells = 0;
   double seconds_triangulation = 0;  // building the regular triangulation alone
+  // Computed for a tile only (compute_dual_complex with `owned`): K's simplices whose lowest
+  // ball is owned, and K's edges (i, j), i < j, with i owned. Over the tiles they add up to
+  // the whole input's: K near an owned ball depends only on the balls meeting it.
+  std::uint64_t owned_vertices = 0, owned_edges = 0, owned_triangles = 0, owned_cells = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> owned_edge_list;
 };
 
 // Computes the dual complex of `balls` (at least one ball, all radii > 0). The output is in
-// a canonical order (vertices by balls, arcs by balls and start), independent of how the
+// a canonical order (vertices by balls and side, arcs by balls and start), independent of how the
 // triangulation happens to store its cells.
 // Returns Cancelled when `progress` asks to stop.
+// With `owned` (a flag per ball), also counts the owned simplices above.
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
-                            DualComplex& out);
+                            DualComplex& out, const std::vector<std::uint8_t>* owned = nullptr);
 
 }  // namespace ballmesh::detail

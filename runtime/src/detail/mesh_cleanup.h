@@ -65,11 +65,14 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
 // less than that distance (at most half the tolerance). Returns the number of voids filled;
 // `boxes`, when given, receives each filled shell's box (lo x, y, z, hi x, y, z), in the
-// order of their first sliver.
+// order of their first sliver. With `closed_only` (a tile, whose mesh is open at the halo's
+// edge), a shell with an edge on one triangle is not a void and is kept; `lowest_balls`, when
+// given, receives the lowest ball of each filled shell (which tile counts it).
 std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                               std::vector<std::uint32_t>& triangle_ball,
                               std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                              const MergeScale& fill, double diagonal, std::vector<double>* boxes = nullptr);
+                              const MergeScale& fill, double diagonal, std::vector<double>* boxes = nullptr,
+                              bool closed_only = false, std::vector<std::uint32_t>* lowest_balls = nullptr);
 
 struct CleanupStats {
   std::uint32_t merged_vertices = 0;

@@ -37,6 +37,12 @@ struct SelfCheckInput {
   const std::vector<std::uint32_t>* triangle_ball = nullptr;
   const std::vector<Ball>* balls = nullptr;
   Topology topology;  // the dual complex's Betti numbers
+  // A tiled build knows the complex's components and Euler characteristic (which add up over
+  // tiles), not its voids: the mesh's inner shells must then be its voids less
+  // `filled_voids`, and its genus b0 + b2 - χ.
+  bool voids_from_mesh = false;
+  std::int64_t euler = 0;
+  std::uint32_t filled_voids = 0;
   double diagonal = 0;
   SelfCheckScratch* scratch = nullptr;  // reused when given
 };

@@ -18,10 +18,25 @@ class Progress {
   explicit Progress(const ContextHooks& hooks) noexcept
       : hooks_(hooks), owner_(std::this_thread::get_id()) {}
 
+  // The progress of a build inside this one (a tile), made on any thread: it has no
+  // callbacks of its own (its stages are not the caller's), reports `*done` of `total` to
+  // `parent` as `stage`, and stops when `parent` is cancelled.
+  Progress(Progress& parent, const char* stage, const std::atomic<std::size_t>* done, std::size_t total) noexcept
+      : hooks_(parent.hooks_), owner_(std::this_thread::get_id()), parent_(&parent), parent_stage_(stage),
+        parent_done_(done), parent_total_(total) {
+    hooks_.progress = nullptr;
+    hooks_.log = nullptr;
+  }
+
   // Reports `done` of `total` for a stage; returns false when the caller cancelled.
   // Cheap to call often: it forwards at most about 100 reports per stage.
   bool report(const char* stage, std::size_t done, std::size_t total) {
     if (cancelled_.load(std::memory_order_relaxed)) return false;
+    if (parent_) {
+      if (!parent_->report(parent_stage_, parent_done_->load(std::memory_order_relaxed), parent_total_))
+        cancelled_ = true;
+      return !cancelled_;
+    }
     if (!hooks_.progress || std::this_thread::get_id() != owner_) return true;
     const double fraction = total == 0 ? 1.0 : double(std::min(done, total)) / double(total);
     if (stage == last_stage_ && fraction < last_fraction_ + 0.01 && fraction < 1.0) return true;
@@ -43,6 +58,10 @@ class Progress {
   const char* last_stage_ = nullptr;
   double last_fraction_ = 0;
   std::atomic<bool> cancelled_{false};
+  Progress* parent_ = nullptr;
+  const char* parent_stage_ = nullptr;
+  const std::atomic<std::size_t>* parent_done_ = nullptr;
+  std::size_t parent_total_ = 0;
 };
 
 }  // namespace ballmesh::detail

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The meshing stages of build_mesh, from the balls in their working frame to the cleaned-up
+// mesh: dual complex, patches, isolated spheres, clean-up, tiny voids. build_mesh runs them
+// on the whole input; a tiled build runs them on each tile (DESIGN.md §8).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <ballmesh/build.h>
+
+#include "detail/mesh_cleanup.h"
+#include "detail/patch_stage.h"
+#include "detail/progress.h"
+#include "detail/scratch.h"
+
+namespace ballmesh::detail {
+
+struct UnionMeshing {
+  const BuildOptions* options = nullptr;
+  double tolerance = 0;  // absolute; 0 in paper mode
+  MergeScale merge;
+  double diagonal = 0;  // of the whole input's box
+  // A tile: its owned balls and its rings (TileRole). Isolated spheres and the check that
+  // every exposed ball has triangles are then for owned balls only, and open shells are
+  // never filled as voids.
+  const std::vector<std::uint8_t>* owned = nullptr;
+  TileRole* tile = nullptr;
+  std::vector<std::uint32_t>* filled_lowest_balls = nullptr;  // out: each filled void's lowest ball
+};
+
+// Meshes s.balls (working frame, contact rule applied) into s.positions, s.triangles,
+// s.triangle_ball and `vertex_balls` (three slots per vertex, Mesh::no_ball when unused),
+// filling the stats of those stages (not the frame's, the check's or the totals).
+Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progress, BuildStats& stats,
+                  std::vector<std::uint32_t>& vertex_balls);
+
+}  // namespace ballmesh::detail

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "detail/mesh_union.h"
+
+#include <chrono>
+#include <string>
+
+#include "detail/dual_complex.h"
+#include "detail/mesh_self_check.h"
+#include "detail/patch_tessellation.h"
+
+namespace ballmesh::detail {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progress, BuildStats& stats,
+                  std::vector<std::uint32_t>& vertex_balls) {
+  const BuildOptions& options = *in.options;
+  auto owned = [&](std::uint32_t ball) { return !in.owned || (*in.owned)[ball]; };
+
+  // Dual complex: boundary vertices, arcs, isolated balls.
+  const auto t_complex = std::chrono::steady_clock::now();
+  DualComplex& complex = s.complex;
+  if (Status st = compute_dual_complex(s.balls, progress, complex, in.owned); !st.ok()) return st;
+  stats.seconds_complex = seconds_since(t_complex);
+  stats.seconds_triangulation = complex.seconds_triangulation;
+  stats.hidden_balls = complex.hidden_balls;
+  stats.topology = complex.topology;
+  const std::uint32_t merged_boundary = collapse_short_arcs(complex, s.balls, in.merge);
+  stats.boundary_vertices = std::uint32_t(complex.vertices.size()) - merged_boundary;
+  stats.arcs = std::uint32_t(complex.arcs.size());
+
+  // Patches: arc points shared by both sides, loops, and each ball's tessellation.
+  const auto t_patches = std::chrono::steady_clock::now();
+  PatchStageStats patch_stats;
+  if (Status st = mesh_patches(s, options, in.tolerance, progress, patch_stats, in.tile); !st.ok())
+    return st;
+  stats.patches = patch_stats.patches;
+  stats.loops = patch_stats.loops;
+  stats.exposed_balls = patch_stats.exposed_balls;
+  stats.resampled_balls = patch_stats.resampled_balls;
+  for (const std::uint32_t i : complex.isolated_balls) {
+    if (!owned(i)) continue;
+    if (!tessellate_sphere(s.balls[i], options.mode, in.tolerance, options.max_triangles,
+                           s.positions, s.triangles) ||
+        s.triangles.size() / 3 > options.max_triangles)
+      return {StatusCode::InvalidArgument,
+              "the tolerance asks for more triangles than max_triangles allows"};
+    s.triangle_ball.resize(s.triangles.size() / 3, i);
+    ++stats.patches;
+    ++stats.exposed_balls;
+  }
+  stats.seconds_patches = seconds_since(t_patches);
+
+  // Per-vertex balls: boundary vertices lie on three, arc points on two, the rest on one.
+  vertex_balls.assign(3 * s.positions.size(), Mesh::no_ball);
+  for (std::size_t v = 0; v < complex.vertices.size(); ++v)
+    for (int k = 0; k < 3; ++k) vertex_balls[3 * v + k] = complex.vertices[v].ball[k];
+  for (std::size_t a = 0; a < complex.arcs.size(); ++a)
+    for (const std::uint32_t p : s.arc_points[a])
+      if (p >= complex.vertices.size()) {
+        vertex_balls[3 * p] = complex.arcs[a].i;
+        vertex_balls[3 * p + 1] = complex.arcs[a].j;
+      }
+  for (std::size_t t = 0; t < s.triangle_ball.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = s.triangles[3 * t + k];
+      if (vertex_balls[3 * v] == Mesh::no_ball) vertex_balls[3 * v] = s.triangle_ball[t];
+    }
+
+  // Every ball the complex exposes must come out of the patch stage with triangles (the
+  // clean-up below may then collapse a patch smaller than the merge distance away).
+  {
+    std::vector<std::uint8_t> exposed(s.balls.size(), 0);
+    for (const CircleArc& a : complex.arcs) exposed[a.i] = exposed[a.j] = 1;
+    for (const std::uint32_t i : complex.isolated_balls) exposed[i] = 1;
+    if (in.owned)
+      for (std::size_t i = 0; i < exposed.size(); ++i) exposed[i] = exposed[i] && (*in.owned)[i];
+    const std::uint32_t lost = exposed_ball_without_triangle(exposed, s.triangle_ball);
+    if (lost != kNone)
+      return {StatusCode::MeshCheckFailed,
+              "mesh check failed: ball " + std::to_string(lost) + " is exposed but its patch has no triangle"};
+  }
+
+  if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+  CleanupStats cleanup;
+  clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls, in.merge, in.diagonal,
+                cleanup);
+  stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
+  stats.filled_voids = fill_tiny_voids(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls,
+                                       void_fill_scale(in.merge.cap), in.diagonal, &stats.filled_void_boxes,
+                                       in.owned != nullptr, in.filled_lowest_balls);
+  return Status::success();
+}
+
+}  // namespace ballmesh::detail
