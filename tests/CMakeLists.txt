@@ -51,6 +51,12 @@ target_compile_definitions(test_simplify PRIVATE BALLMESH_SHARED_DATA="${PROJECT
   BALLMESH_SAMPLE_XYZR="${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr")
 catch_discover_tests(test_simplify PROPERTIES TIMEOUT 600)
 
+# Tiled builds (issue 18): the untiled mesh, array for array.
+add_executable(test_tiles main.cpp runtime/test_tiles.cpp)
+target_link_libraries(test_tiles PRIVATE ballmesh_test_support ballmesh::importers Catch2::Catch2)
+target_compile_definitions(test_tiles PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+catch_discover_tests(test_tiles PROPERTIES TIMEOUT 600)
+
 # Real data: ../shared/data beside the checkout.
 add_executable(test_data main.cpp importers/test_real_data.cpp)
 target_link_libraries(test_data PRIVATE ballmesh::importers ballmesh::runtime Catch2::Catch2)
@@ -135,10 +141,18 @@ target_link_libraries(ballmesh_stress PRIVATE ballmesh_test_support)
 # the reason) are run and reported but do not fail; any other failure does.
 set(corpus_known ${CMAKE_CURRENT_SOURCE_DIR}/corpus/corpus_known_failures.txt)
 # Four parts of about equal time, so that ctest -j runs them side by side.
-set(corpus_parts "files" "random" "polar --skip 32k" "polar --only 32k")
+# The files and random parts are built in 2 and 7 tiles too, which must give the untiled
+# mesh array for array (issue 18); not the interpolated medial axis of 144k heavily
+# overlapping balls, whose three-ring halos would add a minute (test_tiles has 100k).
+set(tiled "--tiles 2,7 --tiles-max-balls 100000")
+set(corpus_parts "files ${tiled}" "random ${tiled}" "polar --skip 32k" "polar --only 32k")
 foreach(part IN LISTS corpus_parts)
   separate_arguments(args UNIX_COMMAND "--suite ${part}")
-  set(name "corpus: ${part} pass the validator, topology, orientation and sliver checks in both modes")
+  string(REPLACE " ${tiled}" "" label "${part}")
+  set(name "corpus: ${label} pass the validator, topology, orientation and sliver checks in both modes")
+  if(part MATCHES "--tiles")
+    set(name "${name}, and in 2 and 7 tiles are the untiled mesh")
+  endif()
   add_test(NAME "${name}" COMMAND ballmesh_corpus ${args} --known ${corpus_known})
   set_tests_properties("${name}" PROPERTIES TIMEOUT 1500)
 endforeach()

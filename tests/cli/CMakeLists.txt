@@ -82,6 +82,12 @@ ballmesh_cli_test("cli convert --lod writes one meshopt GLB of four levels, the 
 ballmesh_cli_test("cli convert --lod-files writes one file per level, the coarser simplified within its bound" 0
   "LOD 1: +4e-3, [0-9]+ triangles \\(simplified from [0-9]+\\).*LOD 2: +paper.*lodf-lod2.glb.*files-ok.*result: +passed"
   "rm -f ${out}/lodf-lod*.glb; ${bm} convert ${sample} ${out}/lodf.glb --lod 1e-3,4e-3,paper --lod-files && test -s ${out}/lodf-lod0.glb && test -s ${out}/lodf-lod1.glb && test -s ${out}/lodf-lod2.glb && test ! -e ${out}/lodf.glb && echo files-ok && ${bm} validate ${sample} ${out}/lodf-lod1.glb")
+# Tiles (issue 18): the same file in 7 tiles as untiled, GLB and paper-mode PLY, and the
+# report says how the build was split.
+ballmesh_cli_test("cli convert --tiles writes the untiled build's bytes" 0
+  "tiles: +7 .*\"tiles\": 7.*same-glb.*same-ply"
+  "rm -f ${out}/tl-*; ${bm} convert ${sample} ${out}/tl-7.glb --tiles 7 --report ${out}/tl-7.json && cat ${out}/tl-7.json && ${bm} convert -q ${sample} ${out}/tl-1.glb --tiles 1 && cmp ${out}/tl-1.glb ${out}/tl-7.glb && echo same-glb && ${bm} convert -q ${sample} ${out}/tl-p7.ply --paper --tiles 7 && ${bm} convert -q ${sample} ${out}/tl-p1.ply --paper --tiles 1 && cmp ${out}/tl-p1.ply ${out}/tl-p7.ply && echo same-ply")
+
 ballmesh_cli_test("cli convert --lod-no-simplify keeps each level the mesh at its tolerance" 0
   "LOD 1: +4e-3, 21488 triangles, [0-9]+ bytes"
   "rm -f ${out}/lodn.glb; ${bm} convert ${sample} ${out}/lodn.glb --lod 1e-3,4e-3 --lod-no-simplify")

@@ -7,8 +7,12 @@
 //
 //   ballmesh_corpus [--data DIR] [--suite files|polar|random|all]... [--random-sizes N,N]
 //                   [--seeds S,S] [--modes tolerance,paper] [--threads T] [--list]
-//                   [--known FILE] [--only TEXT] [--skip TEXT]
+//                   [--known FILE] [--only TEXT] [--skip TEXT] [--tiles N,N]
+//                   [--tiles-max-balls N]
 //
+// --tiles also builds every case (of at most --tiles-max-balls balls) in N tiles and fails
+// it unless the mesh is the untiled one, array for array, with the same topology and counts
+// (DESIGN.md §8).
 // Prints one line per case and mode, then "corpus: N passed, M failed"; exits 1 on a failure.
 // --known names cases that fail today ("name | mode" per line, # comments): they are still
 // run and reported, as KNOWN, and do not fail the run; one that passes is reported as FIXED
@@ -16,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -60,12 +65,11 @@ double sliver_bound(double r, double diagonal) {
   return 1e-8 * s * s;
 }
 
-Outcome check(Context& context, const Balls& balls, MeshMode mode) {
+Outcome check(Context& context, const Balls& balls, MeshMode mode, Mesh& mesh, BuildStats& stats) {
   Outcome o;
   BuildOptions options;
   options.mode = mode;
-  Mesh mesh;
-  BuildStats stats;
+  options.tiles = 1;
   const auto t0 = std::chrono::steady_clock::now();
   const Status s = build_mesh(context, balls.view(), options, mesh, &stats);
   o.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -141,6 +145,35 @@ Outcome check(Context& context, const Balls& balls, MeshMode mode) {
   return o;
 }
 
+// The same union built in `tiles` tiles must be the untiled mesh, array for array (DESIGN.md
+// §8). Returns what differs, or empty; `note` says how the tiles went.
+std::string check_tiled(Context& context, const Balls& balls, MeshMode mode, std::uint32_t tiles,
+                        const Mesh& untiled, const BuildStats& untiled_stats, std::string& note) {
+  BuildOptions options;
+  options.mode = mode;
+  options.tiles = tiles;
+  Mesh mesh;
+  BuildStats stats;
+  const Status s = build_mesh(context, balls.view(), options, mesh, &stats);
+  if (!s.ok()) return "tiles " + std::to_string(tiles) + ": " + s.message;
+  // A build never has more tiles than balls.
+  const std::uint32_t expected = std::uint32_t(std::min<std::size_t>(tiles, balls.size()));
+  note += "  tiles " + std::to_string(tiles) +
+          (stats.tiles != expected ? ": fell back" : stats.tile_reruns ? ": " + std::to_string(stats.tile_reruns) + " reruns" : ": ok");
+  std::string why;
+  if (mesh.positions != untiled.positions) why += " positions";
+  if (mesh.triangles != untiled.triangles) why += " triangles";
+  if (mesh.triangle_ball != untiled.triangle_ball) why += " triangle_ball";
+  if (mesh.vertex_balls != untiled.vertex_balls) why += " vertex_balls";
+  const Topology &a = stats.topology, &b = untiled_stats.topology;
+  if (a.components != b.components || a.tunnels != b.tunnels || a.voids != b.voids) why += " topology";
+  if (stats.patches != untiled_stats.patches || stats.arcs != untiled_stats.arcs ||
+      stats.boundary_vertices != untiled_stats.boundary_vertices || stats.hidden_balls != untiled_stats.hidden_balls ||
+      stats.filled_voids != untiled_stats.filled_voids)
+    why += " counts";
+  return why.empty() ? why : "tiles " + std::to_string(tiles) + " differ in" + why;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,6 +182,8 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes = {20000, 50000};
   std::vector<std::uint64_t> seeds = {1};
   int threads = 0;
+  std::vector<std::uint32_t> tile_counts;  // also build in these many tiles, and compare
+  std::size_t tiles_max_balls = SIZE_MAX;  // but only cases of at most this many balls
   bool list = false;
   std::set<std::string> known;  // "name | mode" of the cases that fail today
   std::string only;             // run only the cases whose name holds this
@@ -172,6 +207,10 @@ int main(int argc, char** argv) {
       for (const std::string& x : split(value())) seeds.push_back(std::stoull(x));
     } else if (arg == "--modes") modes = split(value());
     else if (arg == "--threads") threads = std::stoi(value());
+    else if (arg == "--tiles-max-balls") tiles_max_balls = std::stoul(value());
+    else if (arg == "--tiles") {
+      for (const std::string& x : split(value())) tile_counts.push_back(std::uint32_t(std::stoul(x)));
+    }
     else if (arg == "--list") list = true;
     else if (arg == "--only") only = value();
     else if (arg == "--skip") skip = value();
@@ -215,7 +254,7 @@ int main(int argc, char** argv) {
   ContextHooks hooks;
   use_tbb(hooks, parallel);
   Context context(hooks);
-  std::size_t passed = 0, failed = 0, known_failed = 0;
+  std::size_t passed = 0, failed = 0, known_failed = 0, fell_back = 0;
   for (const corpus::Case& c : cases) {
     if (list) {
       std::printf("%s\n", c.name.c_str());
@@ -232,19 +271,32 @@ int main(int argc, char** argv) {
     }
     for (const std::string& m : modes) {
       const MeshMode mode = m == "paper" ? MeshMode::Paper : MeshMode::Tolerance;
-      const Outcome o = check(context, balls, mode);
+      Mesh mesh;
+      BuildStats stats;
+      Outcome o = check(context, balls, mode, mesh, stats);
+      std::string tiles_note;
+      for (const std::uint32_t t : tile_counts) {
+        if (!o.passed || balls.size() > tiles_max_balls) break;
+        const std::string why = check_tiled(context, balls, mode, t, mesh, stats, tiles_note);
+        if (!why.empty()) {
+          o.passed = false;
+          o.why = why;
+        }
+        fell_back += tiles_note.size() >= 11 && tiles_note.compare(tiles_note.size() - 11, 11, ": fell back") == 0;
+      }
       const bool is_known = known.count(c.name + " | " + m) != 0;
       const char* verdict = o.passed ? (is_known ? "FIXED" : "ok  ") : (is_known ? "KNOWN" : "FAIL");
-      std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e/%.1e%s%s%s\n",
+      std::printf("%s  %-52s %-9s %7zu balls %9zu triangles  build %7.3f s  check %6.2f s  offset %.1e/%.1e%s%s%s%s\n",
                   verdict, c.name.c_str(), m.c_str(), balls.size(), o.triangles,
                   o.build_seconds, o.check_seconds, o.offset, o.boundary_offset,
                   o.filled_voids ? ("  filled " + std::to_string(o.filled_voids) + " tiny voids").c_str() : "",
-                  o.passed ? "" : "  ", o.why.c_str());
+                  tiles_note.c_str(), o.passed ? "" : "  ", o.why.c_str());
       std::fflush(stdout);
       (o.passed ? passed : is_known ? known_failed : failed) += 1;
     }
   }
   if (list) return 0;
+  if (!tile_counts.empty()) std::printf("corpus: %zu tiled builds fell back to one tile\n", fell_back);
   std::printf("corpus: %zu passed, %zu failed, %zu known failures\n", passed, failed, known_failed);
   return failed ? 1 : 0;
 }

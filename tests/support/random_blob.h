@@ -24,4 +24,20 @@ inline std::vector<double> random_blob(std::size_t n, std::uint64_t seed) {
   return out;
 }
 
+// The loose random union of issue 18: radii uniform in [0.75, 1.25], centres uniform in a
+// cube of side 60.6 at 100,000 balls (130.6 at 1M), the same density at any n. Much of each
+// sphere is exposed: about 22 triangles per ball at the default tolerance.
+inline std::vector<double> loose_blob(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double side = 60.6 * std::cbrt(double(n) / 100000.0);
+  std::uniform_real_distribution<double> pos(0, side), rad(0.75, 1.25);
+  std::vector<double> out;
+  out.reserve(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = pos(rng), y = pos(rng), z = pos(rng);
+    out.insert(out.end(), {x, y, z, rad(rng)});
+  }
+  return out;
+}
+
 }  // namespace ballmesh::test
