@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // ballmesh against its peers, on the same inputs in the same run, with ratios.
 //
-//   bench_peers [--repeat N] [--threads T] [--blobs N,N,...] [--data DIR] [--no-files]
-//               [--only TEXT] [--skin-max-balls N] [--vdb-max-balls N] [--json FILE]
+//   bench_peers [--repeat N] [--threads T] [--blobs N,N,...] [--loose N,N,...] [--data DIR]
+//               [--no-files] [--only TEXT] [--skin-max-balls N] [--vdb-max-balls N]
+//               [--tiles N,N,...] [--json FILE]
 //
-// Inputs: random blobs (default 10000,100000,1000000; one connected union, seed = size) and
+// Inputs: random blobs (default 10000,100000,1000000; one connected union, seed = size),
+// loose random unions (--loose, none by default: radii uniform in [0.75, 1.25], centres in
+// a cube of 60.6 units at 100,000 balls, the same density at other sizes; seed = size) and
 // the molecules and sphere trees under DIR (default ../shared/data beside the checkout).
 // Methods, each in its own child process so that its peak resident memory is its own:
-//   ballmesh     build_mesh at the default tolerance (1e-3 of the diagonal), T threads
+//   ballmesh     build_mesh at the default tolerance (1e-3 of the diagonal), T threads, in
+//                its default tiles (BuildOptions::tiles = 0)
+//   tiles N      the same in N tiles (--tiles; 1 is untiled), for inputs of 100,000 balls
+//                or more; "same mesh" when its arrays hash as the default build's do
 //   paper        build_mesh in paper mode
 //   floor        CGAL's Regular_triangulation_3 of the same weighted points, alone
 //   floor-tbb    the same with CGAL's parallel (TBB) insertion
@@ -55,6 +61,8 @@ struct Settings {
   int repeat = 3;
   int threads = 0;
   std::vector<std::size_t> blobs = {10000, 100000, 1000000};
+  std::vector<std::size_t> loose;
+  std::vector<std::size_t> tiles = {1, 2};
   std::string data = BALLMESH_SHARED_DATA;
   bool files = true;
   std::string only;
@@ -80,6 +88,8 @@ struct Measure {
   int topology_ok = -1;     // closed manifold with the union's shells and genus
   double tolerance = 0;     // ballmesh: the tolerance used
   std::uint64_t ignored = 0;  // openvdb: particles skipped
+  std::uint64_t mesh_hash = 0;  // ballmesh: FNV-1a of the mesh's arrays
+  std::uint32_t tiles = 0;      // ballmesh: BuildStats::tiles
   char message[200] = {};
 };
 
@@ -130,7 +140,9 @@ Measure measure(const Settings& s, const Input& in, int repeat,
     m.error = std::max(r.mesh_to_union_max, r.union_to_mesh_max);
     m.mesh_to_union = r.mesh_to_union_max;
     m.union_to_mesh = r.union_to_mesh_max;
-    m.topology_ok = r.closed_manifold && r.mesh_shells == r.union_topology.components + r.union_topology.voids &&
+    // Voids below the merge scale may be filled (ValidationReport::fillable_voids).
+    const std::uint32_t shells = r.union_topology.components + r.union_topology.voids;
+    m.topology_ok = r.closed_manifold && r.mesh_shells <= shells && r.mesh_shells + r.fillable_voids >= shells &&
                     r.mesh_genus == r.union_topology.tunnels;
   }
   m.ok = 1;
@@ -169,18 +181,31 @@ Measure in_child(const std::function<Measure()>& body) {
   return m;
 }
 
-Measure run_ballmesh(const Settings& s, const Input& in, MeshMode mode) {
+template <class T>
+void hash_into(std::uint64_t& h, const std::vector<T>& v) {
+  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+  for (std::size_t k = 0; k < v.size() * sizeof(T); ++k) h = (h ^ p[k]) * 1099511628211ull;
+}
+
+Measure run_ballmesh(const Settings& s, const Input& in, MeshMode mode, std::uint32_t tiles = 0) {
   return in_child([&] {
     return measure(s, in, s.repeat, [&](Measure& m) {
       TbbParallel parallel{s.threads};
       Context context(threaded_hooks(parallel));
       BuildOptions o;
       o.mode = mode;
+      o.tiles = tiles;
       Mesh mesh;
       BuildStats stats;
       const Status st = build_mesh(context, BallsView::from_doubles(in.xyzr.data(), in.balls()), o, mesh, &stats);
       if (!st.ok()) throw std::runtime_error(st.message);
       m.tolerance = mode == MeshMode::Tolerance ? stats.tolerance_used : 1e-3 * stats.diagonal;
+      m.tiles = stats.tiles;
+      m.mesh_hash = 14695981039346656037ull;
+      hash_into(m.mesh_hash, mesh.positions);
+      hash_into(m.mesh_hash, mesh.triangles);
+      hash_into(m.mesh_hash, mesh.triangle_ball);
+      hash_into(m.mesh_hash, mesh.vertex_balls);
       return mesh;
     }, 0);
   });
@@ -250,6 +275,7 @@ Measure run_validate(const Settings& s, const Input& in) {
 std::vector<Input> load_inputs(const Settings& s) {
   std::vector<Input> inputs;
   for (const std::size_t n : s.blobs) inputs.push_back({"blob-" + std::to_string(n), test::random_blob(n, n)});
+  for (const std::size_t n : s.loose) inputs.push_back({"loose-" + std::to_string(n), test::loose_blob(n, n)});
   if (!s.files) return inputs;
   for (const char* folder : {"molecules", "sph", "sofa-sph"}) {
     const std::string dir = s.data + "/" + folder;
@@ -352,6 +378,11 @@ int main(int argc, char** argv) {
     if (a == "--repeat" && has) s.repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--threads" && has) s.threads = std::max(0, std::atoi(argv[++i]));
     else if (a == "--blobs" && has) s.blobs = parse_sizes(argv[++i]);
+    else if (a == "--loose" && has) s.loose = parse_sizes(argv[++i]);
+    else if (a == "--tiles" && has) {
+      s.tiles.clear();
+      for (const std::size_t t : parse_sizes(argv[++i])) s.tiles.push_back(std::uint32_t(t));
+    }
     else if (a == "--data" && has) s.data = argv[++i];
     else if (a == "--no-files") s.files = false;
     else if (a == "--only" && has) s.only = argv[++i];
@@ -384,7 +415,15 @@ int main(int argc, char** argv) {
     add("floor-tbb", "parallel", run_floor(s, in, true), floor_s, ballmesh);
     char setting[64];
     std::snprintf(setting, sizeof setting, "tol %.3g", ballmesh.tolerance);
+    std::snprintf(setting, sizeof setting, "tol %.3g, %u tiles", ballmesh.tolerance, ballmesh.tiles);
     add("ballmesh", setting, ballmesh, floor_s, ballmesh);
+    if (in.balls() >= 100000)
+      for (const std::uint32_t t : s.tiles) {
+        const Measure m = run_ballmesh(s, in, MeshMode::Tolerance, t);
+        std::snprintf(setting, sizeof setting, "%u tiles%s: %s", m.tiles, m.tiles != t ? " (fell back)" : "",
+                      !m.ok || !ballmesh.ok ? "-" : m.mesh_hash == ballmesh.mesh_hash ? "same mesh" : "DIFFERENT MESH");
+        add("tiles " + std::to_string(t), setting, m, floor_s, ballmesh);
+      }
     add("paper", "paper mode", run_ballmesh(s, in, MeshMode::Paper), floor_s, ballmesh);
     if (!ballmesh.ok) continue;
     const double tol = ballmesh.tolerance;
