@@ -54,6 +54,20 @@ void write_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint3
   out.vertex_balls = std::move(vertex_balls);
 }
 
+// The self-check's input for a mesh of s.balls (the topology to be filled in).
+detail::SelfCheckInput check_input(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
+                                   const std::vector<std::uint32_t>& triangle_ball, Context::Scratch& s,
+                                   double diagonal) {
+  detail::SelfCheckInput check;
+  check.positions = &positions;
+  check.triangles = &triangles;
+  check.triangle_ball = &triangle_ball;
+  check.balls = &s.balls;
+  check.diagonal = diagonal;
+  check.scratch = &s.check;
+  return check;
+}
+
 // The default is one tile: on the two cores of the build machine tiles do not pay (the 1M
 // blob: 11.7 s in 2 tiles against 11.9 s untiled; the loose 1M union: 50.8 s against 45.0 s),
 // since everything but the regular triangulation already runs on both cores, and the tiles
@@ -77,17 +91,11 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
   if (Status st = detail::build_tiled(s.balls, meshing, tiles, progress, tiled, equal, why); !st.ok()) return st;
   if (equal) {
     const auto t_check = std::chrono::steady_clock::now();
-    detail::SelfCheckInput check;
-    check.positions = &tiled.positions;
-    check.triangles = &tiled.triangles;
-    check.triangle_ball = &tiled.triangle_ball;
-    check.balls = &s.balls;
+    detail::SelfCheckInput check = check_input(tiled.positions, tiled.triangles, tiled.triangle_ball, s, meshing.diagonal);
     check.topology.components = tiled.components;
     check.voids_from_mesh = true;
     check.euler = tiled.euler;
     check.filled_voids = tiled.stats.filled_voids;
-    check.diagonal = meshing.diagonal;
-    check.scratch = &s.check;
     const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
     if (verdict.ok) {
       const BuildStats frame_stats = stats;
@@ -164,15 +172,9 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
 
   // The mesh must be the union's boundary before it is returned (always on; linear).
   const auto t_check = std::chrono::steady_clock::now();
-  detail::SelfCheckInput check;
-  check.positions = &s.positions;
-  check.triangles = &s.triangles;
-  check.triangle_ball = &s.triangle_ball;
-  check.balls = &s.balls;
+  detail::SelfCheckInput check = check_input(s.positions, s.triangles, s.triangle_ball, s, diagonal);
   check.topology = s.complex.topology;
   check.topology.voids -= stats.filled_voids;
-  check.diagonal = diagonal;
-  check.scratch = &s.check;
   const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
   stats.seconds_check = seconds_since(t_check);
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
