@@ -43,8 +43,9 @@ struct BuildOptions {
   // arrays bit for bit: a tile whose halo balls asked for other finer arcs than the tiles
   // owning them did (a chain of resampling reaching past the halo) runs again with the
   // owners' requests; after 8 such passes, or when a tile fails, the build falls back to one
-  // tile, logged as a warning and seen in BuildStats::tiles. Never more tiles than balls. [Default: 0, which is one tile (untiled) today: on two cores tiles are slower;
-  // README "Tiled builds" has the figures]
+  // tile, logged as a warning and seen in BuildStats::tiles. Never more tiles than balls.
+  // [Default: 0, which is one tile (untiled) today: on two cores tiles do not pay; README
+  // "Tiled builds" has the figures]
   std::uint32_t tiles = 0;
 };
 
