@@ -11,8 +11,8 @@
 //                   [--tiles-max-balls N]
 //
 // --tiles also builds every case (of at most --tiles-max-balls balls) in N tiles and fails
-// it unless the mesh is the untiled one, array for array, with the same topology and counts
-// (DESIGN.md §8).
+// it unless the mesh is the untiled one, array for array, with the same topology and counts,
+// without falling back to one tile (DESIGN.md §8).
 // Prints one line per case and mode, then "corpus: N passed, M failed"; exits 1 on a failure.
 // --known names cases that fail today ("name | mode" per line, # comments): they are still
 // run and reported, as KNOWN, and do not fail the run; one that passes is reported as FIXED
@@ -160,7 +160,9 @@ std::string check_tiled(Context& context, const Balls& balls, MeshMode mode, std
   const std::uint32_t expected = std::uint32_t(std::min<std::size_t>(tiles, balls.size()));
   note += "  tiles " + std::to_string(tiles) +
           (stats.tiles != expected ? ": fell back" : stats.tile_reruns ? ": " + std::to_string(stats.tile_reruns) + " reruns" : ": ok");
-  std::string why;
+  // A fallback gives the untiled mesh trivially: it is a failure of the tiles, which no case
+  // of the corpus shows today.
+  std::string why = stats.tiles != expected ? " fell back to one tile" : "";
   if (mesh.positions != untiled.positions) why += " positions";
   if (mesh.triangles != untiled.triangles) why += " triangles";
   if (mesh.triangle_ball != untiled.triangle_ball) why += " triangle_ball";
@@ -171,7 +173,7 @@ std::string check_tiled(Context& context, const Balls& balls, MeshMode mode, std
       stats.boundary_vertices != untiled_stats.boundary_vertices || stats.hidden_balls != untiled_stats.hidden_balls ||
       stats.filled_voids != untiled_stats.filled_voids)
     why += " counts";
-  return why.empty() ? why : "tiles " + std::to_string(tiles) + " differ in" + why;
+  return why.empty() ? why : "tiles " + std::to_string(tiles) + ":" + why;
 }
 
 }  // namespace
