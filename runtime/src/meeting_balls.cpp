@@ -17,8 +17,8 @@ struct Level {
   std::int64_t dims[3] = {0, 0, 0};
   std::vector<std::uint32_t> start, balls;
   std::int64_t coord(double x, int axis) const {
-    const double c = std::floor((x - lo[axis]) / cell);
-    return std::clamp<std::int64_t>(std::int64_t(std::max(-1.0, std::min(c, double(dims[axis])))), 0, dims[axis] - 1);
+    // Clamped as a double first: a point far outside would overflow the integer.
+    return std::int64_t(std::clamp(std::floor((x - lo[axis]) / cell), 0.0, double(dims[axis] - 1)));
   }
 };
 

@@ -287,6 +287,10 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
                               return std::tie(x.round, x.ball) < std::tie(y.round, y.ball);
                             });
   };
+  auto has_imposed = [&](std::uint32_t round, std::uint32_t ball) {
+    const auto [lo, hi] = imposed_at(round, ball);
+    return lo != hi;
+  };
   std::vector<std::uint32_t> pending;
   for (std::uint32_t k = 0; k < s.loops.size(); ++k)
     if (meshed(s.loops[k].ball)) pending.push_back(k);
@@ -360,10 +364,8 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     if (failed.empty()) {
       // Nothing failed here, but a halo ball's owner saw a request in a later round.
       pending.clear();
-      for (std::uint32_t k = 0; k < s.loops.size(); ++k) {
-        const auto [lo, hi] = imposed_at(std::uint32_t(round + 1), s.loops[k].ball);
-        if (lo != hi && meshed(s.loops[k].ball)) pending.push_back(k);
-      }
+      for (std::uint32_t k = 0; k < s.loops.size(); ++k)
+        if (has_imposed(std::uint32_t(round + 1), s.loops[k].ball) && meshed(s.loops[k].ball)) pending.push_back(k);
       continue;
     }
     if (round == kMaxResampling)
@@ -402,9 +404,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     s.triangle_ball.resize(w);
     pending.clear();
     for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-      if ((redo[s.loops[k].ball] || imposed_at(std::uint32_t(round + 1), s.loops[k].ball).first !=
-                                        imposed_at(std::uint32_t(round + 1), s.loops[k].ball).second) &&
-          meshed(s.loops[k].ball)) {
+      if ((redo[s.loops[k].ball] || has_imposed(std::uint32_t(round + 1), s.loops[k].ball)) && meshed(s.loops[k].ball)) {
         pending.push_back(k);
         if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k]); !st.ok()) return st;
       }
