@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
                       "threads per build and validation (default 0: all cores; 1: no threads); same output")
       ->check(CLI::Range(0, 1024));
   convert->add_option("--tiles", settings.build.tiles,
-                      "build in this many tiles (default 0: by ball count and cores; 1: untiled); same output")
+                      "build in this many tiles, each with its own triangulation (default 0 and 1: untiled); same output")
       ->check(CLI::Range(0, 65536));
   convert->add_flag("--static", settings.static_mesh,
                     "balls on a skeleton: write the bind-pose mesh alone, not a skinned glTF");
