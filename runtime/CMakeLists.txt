@@ -5,6 +5,7 @@ add_library(ballmesh_runtime
   src/mesh_union.cpp
   src/meeting_balls.cpp
   src/tiles/tile_plan.cpp
+  src/tiles/tile_run.cpp
   src/tiles/tiled_build.cpp
   src/patch_stage.cpp
   src/parallel_tbb.cpp

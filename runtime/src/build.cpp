@@ -39,21 +39,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void write_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
-                const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
-                const Vec3& origin, Mesh& out) {
-  out.positions.resize(3 * positions.size());
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    const Vec3 p = positions[v] + origin;
-    out.positions[3 * v] = p.x;
-    out.positions[3 * v + 1] = p.y;
-    out.positions[3 * v + 2] = p.z;
-  }
-  out.triangles = triangles;
-  out.triangle_ball = triangle_ball;
-  out.vertex_balls = std::move(vertex_balls);
-}
-
 // The self-check's input for a mesh of s.balls (the topology to be filled in).
 detail::SelfCheckInput check_input(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
                                    const std::vector<std::uint32_t>& triangle_ball, Context::Scratch& s,
@@ -89,31 +74,11 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
   bool equal = false;
   std::string why;
   if (Status st = detail::build_tiled(s.balls, meshing, tiles, progress, tiled, equal, why); !st.ok()) return st;
-  if (equal) {
-    const auto t_check = std::chrono::steady_clock::now();
-    detail::SelfCheckInput check = check_input(tiled.positions, tiled.triangles, tiled.triangle_ball, s, meshing.diagonal);
-    check.topology.components = tiled.components;
-    check.voids_from_mesh = true;
-    check.euler = tiled.euler;
-    check.filled_voids = tiled.stats.filled_voids;
-    const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
-    if (verdict.ok) {
-      const BuildStats frame_stats = stats;
-      stats = std::move(tiled.stats);
-      stats.balls = frame_stats.balls;
-      stats.diagonal = frame_stats.diagonal;
-      stats.tolerance_used = frame_stats.tolerance_used;
-      stats.topology = {tiled.components, verdict.genus, verdict.inner_shells + stats.filled_voids};
-      stats.tiles = tiles;
-      stats.seconds_check = seconds_since(t_check);
-      for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k)
-        stats.filled_void_boxes[k] += frame.origin[int(k % 3)];
-      write_mesh(tiled.positions, tiled.triangles, tiled.triangle_ball, tiled.vertex_balls, frame.origin, out);
-      progress.report("cleanup", 1, 1);
-      built = true;
-      return Status::success();
-    }
-    why = "the joined mesh failed the check: " + verdict.message;
+  if (equal && detail::finish_tiled_mesh(tiled, s.balls, meshing.diagonal, frame.origin, tiles, &s.check,
+                                         progress.hooks(), out, stats, why)) {
+    progress.report("cleanup", 1, 1);
+    built = true;
+    return Status::success();
   }
   const std::string message = "the tiled build fell back to one tile: " + why;
   progress.log(LogLevel::Warning, message.c_str());
@@ -135,28 +100,9 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   detail::apply_contact_rule(s.balls);
   stats.diagonal = diagonal;
 
-  double tolerance = 0;
-  if (options.mode == MeshMode::Tolerance) {
-    if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
-      return {StatusCode::InvalidArgument, "tolerance must be a finite value >= 0"};
-    if (options.tolerance == 0 &&
-        !(options.relative_tolerance > 0 && std::isfinite(options.relative_tolerance)))
-      return {StatusCode::InvalidArgument, "relative tolerance must be a finite value > 0"};
-    tolerance = options.tolerance > 0 ? options.tolerance : options.relative_tolerance * diagonal;
-    // Below about 1e-7 of the diagonal, double precision cannot honour the bound.
-    tolerance = std::max(tolerance, 1e-7 * diagonal);
-  }
-  stats.tolerance_used = tolerance;
-  // Boundary points closer than 1e-5 of their balls' radii are merged into one: the clusters
-  // that many spheres through one point leave after the contact shrink.
-  detail::MergeScale merge;
-  if (options.mode == MeshMode::Tolerance) merge.cap = 0.5 * tolerance;
-
   detail::UnionMeshing meshing;
-  meshing.options = &options;
-  meshing.tolerance = tolerance;
-  meshing.merge = merge;
-  meshing.diagonal = diagonal;
+  if (Status st = detail::meshing_parameters(options, diagonal, meshing); !st.ok()) return st;
+  stats.tolerance_used = meshing.tolerance;
   const std::uint32_t tiles = tile_count(options, n);
   if (tiles > 1) {
     bool built = false;
@@ -180,7 +126,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
   detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls.size());
 
-  write_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
+  detail::write_output_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
   progress.report("cleanup", 1, 1);
   stats.seconds_total = seconds_since(t_start);
   return Status::success();

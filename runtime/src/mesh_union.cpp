@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/mesh_union.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "detail/dual_complex.h"
@@ -16,6 +18,44 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+Status meshing_parameters(const BuildOptions& options, double diagonal, UnionMeshing& out) {
+  double tolerance = 0;
+  if (options.mode == MeshMode::Tolerance) {
+    if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+      return {StatusCode::InvalidArgument, "tolerance must be a finite value >= 0"};
+    if (options.tolerance == 0 &&
+        !(options.relative_tolerance > 0 && std::isfinite(options.relative_tolerance)))
+      return {StatusCode::InvalidArgument, "relative tolerance must be a finite value > 0"};
+    tolerance = options.tolerance > 0 ? options.tolerance : options.relative_tolerance * diagonal;
+    // Below about 1e-7 of the diagonal, double precision cannot honour the bound.
+    tolerance = std::max(tolerance, 1e-7 * diagonal);
+  }
+  // Boundary points closer than 1e-5 of their balls' radii are merged into one: the clusters
+  // that many spheres through one point leave after the contact shrink.
+  MergeScale merge;
+  if (options.mode == MeshMode::Tolerance) merge.cap = 0.5 * tolerance;
+  out.options = &options;
+  out.tolerance = tolerance;
+  out.merge = merge;
+  out.diagonal = diagonal;
+  return Status::success();
+}
+
+void write_output_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
+                       const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
+                       const Vec3& origin, Mesh& out) {
+  out.positions.resize(3 * positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const Vec3 p = positions[v] + origin;
+    out.positions[3 * v] = p.x;
+    out.positions[3 * v + 1] = p.y;
+    out.positions[3 * v + 2] = p.z;
+  }
+  out.triangles = triangles;
+  out.triangle_ball = triangle_ball;
+  out.vertex_balls = std::move(vertex_balls);
+}
 
 Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progress, BuildStats& stats,
                   std::vector<std::uint32_t>& vertex_balls) {

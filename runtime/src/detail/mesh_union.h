@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <ballmesh/build.h>
+#include <ballmesh/mesh.h>
 
 #include "detail/mesh_cleanup.h"
 #include "detail/patch_stage.h"
@@ -28,6 +29,15 @@ struct UnionMeshing {
   TileRole* tile = nullptr;
   std::vector<std::uint32_t>* filled_lowest_balls = nullptr;  // out: each filled void's lowest ball
 };
+
+// The absolute tolerance and merge scale of `options` for a union whose box has this
+// diagonal, into `out` (options, tolerance, merge and diagonal; the tile fields untouched).
+Status meshing_parameters(const BuildOptions& options, double diagonal, UnionMeshing& out);
+
+// A mesh in the working frame moved back to the input's (by `origin`) into a Mesh.
+void write_output_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
+                       const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
+                       const Vec3& origin, Mesh& out);
 
 // Meshes s.balls (working frame, contact rule applied) into s.positions, s.triangles,
 // s.triangle_ball and `vertex_balls` (three slots per vertex, Mesh::no_ball when unused),

@@ -9,17 +9,11 @@
 
 #include <ballmesh/build.h>
 
+#include "detail/mesh_self_check.h"
 #include "detail/mesh_union.h"
+#include "tiles/tile_run.h"
 
 namespace ballmesh::detail {
-
-struct TiledMesh {
-  std::vector<Vec3> positions;  // working frame
-  std::vector<std::uint32_t> triangles, triangle_ball, vertex_balls;
-  std::uint32_t components = 0;  // b0 of the whole complex
-  std::int64_t euler = 0;        // χ of the whole complex
-  BuildStats stats;              // the counts of the meshing stages, over owned parts
-};
 
 // Meshes `balls` (working frame, contact rule applied) in `tiles` tiles. On success,
 // `equal` says whether the joined mesh is the untiled build's: false (with `why` saying
@@ -28,5 +22,13 @@ struct TiledMesh {
 // memory) ends the build.
 Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
                    Progress& progress, TiledMesh& out, bool& equal, std::string& why);
+
+// Checks the joined mesh of `balls` (working frame) as build_mesh checks its own and, when it
+// passes, moves it into `out` (back in the input's frame, by `origin`) and its figures into
+// `stats`, which comes in with the frame's (balls, diagonal, tolerance_used). When it fails,
+// returns false with `why`.
+bool finish_tiled_mesh(TiledMesh& tiled, const std::vector<Ball>& balls, double diagonal, const Vec3& origin,
+                       std::uint32_t tiles, SelfCheckScratch* scratch, const ContextHooks& hooks, Mesh& out,
+                       BuildStats& stats, std::string& why);
 
 }  // namespace ballmesh::detail
