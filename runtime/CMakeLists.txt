@@ -6,6 +6,8 @@ add_library(ballmesh_runtime
   src/meeting_balls.cpp
   src/tiles/tile_plan.cpp
   src/tiles/tile_run.cpp
+  src/tiles/tile_files.cpp
+  src/tiles/out_of_core.cpp
   src/tiles/tiled_build.cpp
   src/patch_stage.cpp
   src/parallel_tbb.cpp

@@ -6,9 +6,11 @@
 #include <ballmesh/build.h>
 #include <ballmesh/importers/import.h>
 #include <ballmesh/parallel.h>
+#include <ballmesh/tiles.h>
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -186,4 +188,110 @@ TEST_CASE("a tiled build reports progress on the calling thread only and stops w
       CHECK(mesh.triangle_count() == 0);
     }
   }
+}
+
+namespace {
+
+// A folder of its own under the test's working directory, emptied.
+std::string fresh_folder(const std::string& name) {
+  const std::filesystem::path p = std::filesystem::current_path() / ("tiles-test-" + name);
+  std::filesystem::remove_all(p);
+  return p.string();
+}
+
+// Plans, builds every tile with a context of its own (as separate processes would) and joins.
+Built out_of_core(const std::vector<double>& xyzr, MeshMode mode, std::uint32_t tiles, const std::string& folder,
+                  TileJoinReport* report = nullptr, std::vector<double>* balls = nullptr) {
+  BuildOptions o;
+  o.mode = mode;
+  o.tiles = tiles;
+  Built b;
+  {
+    Context context;
+    TilePlanInfo info;
+    b.status = plan_tiles(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, folder, &info);
+    if (!b.status.ok()) return b;
+    REQUIRE(info.tiles == tiles);
+    REQUIRE(info.owned_balls.size() == tiles);
+  }
+  for (std::uint32_t k = 0; k < tiles; ++k) {
+    Context context;
+    b.status = build_tile(context, folder, k);
+    if (!b.status.ok()) return b;
+  }
+  Context context;
+  b.status = join_tiles(context, folder, b.mesh, &b.stats, report, balls);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("tiles planned built and joined through files return the untiled mesh array for array") {
+  const std::vector<double> xyzr = test::random_blob(10000, 42);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    const Built untiled = build(xyzr, mode, 1);
+    REQUIRE(untiled.status.ok());
+    for (const std::uint32_t tiles : {2u, 7u}) {
+      INFO((mode == MeshMode::Paper ? "paper" : "tolerance") << ", " << tiles << " tiles");
+      TileJoinReport report;
+      std::vector<double> balls;
+      const Built joined = out_of_core(xyzr, mode, tiles, fresh_folder("blob"), &report, &balls);
+      CHECK(joined.stats.tiles == tiles);
+      require_same(joined, untiled);
+      CHECK(balls == xyzr);
+      REQUIRE(report.ball_tile.size() == xyzr.size() / 4);
+      CHECK(*std::max_element(report.ball_tile.begin(), report.ball_tile.end()) == tiles - 1);
+    }
+  }
+}
+
+TEST_CASE("a join runs again the tiles whose halo asked for other arcs and matches") {
+  // Ubiquitin in paper mode in 64 tiles: some halos see other requests than their owners.
+  const std::vector<double> xyzr = shared_balls("molecules/apbs-ubq.pqr");
+  const Built untiled = build(xyzr, MeshMode::Paper, 1);
+  TileJoinReport report;
+  const std::string folder = fresh_folder("ubq");
+  const Built joined = out_of_core(xyzr, MeshMode::Paper, 64, folder, &report);
+  CHECK(report.reruns > 0);
+  CHECK(joined.stats.tile_reruns == report.reruns);
+  require_same(joined, untiled);
+  // The reruns were written back: joined again, nothing runs.
+  Context context;
+  Built again;
+  TileJoinReport second;
+  REQUIRE(join_tiles(context, folder, again.mesh, &again.stats, &second).ok());
+  CHECK(second.reruns == 0);
+  CHECK(again.mesh.triangles == untiled.mesh.triangles);
+}
+
+TEST_CASE("a tile plan refuses what it cannot do and a join names the tiles not built") {
+  const std::vector<double> xyzr = test::random_blob(500, 7);
+  const BallsView view = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  Context context;
+  BuildOptions o;
+  const std::string folder = fresh_folder("bad");
+  o.tiles = 0;
+  CHECK(plan_tiles(context, view, o, folder).code == StatusCode::InvalidArgument);
+  o.tiles = 501;
+  CHECK(plan_tiles(context, view, o, folder).code == StatusCode::InvalidArgument);
+  o.tiles = 4;
+  REQUIRE(plan_tiles(context, view, o, folder).ok());
+  CHECK(build_tile(context, folder, 4).code == StatusCode::InvalidArgument);
+  REQUIRE(build_tile(context, folder, 1).ok());
+  Mesh mesh;
+  TileJoinReport report;
+  const Status st = join_tiles(context, folder, mesh, nullptr, &report);
+  CHECK(st.code == StatusCode::InvalidArgument);
+  CHECK(report.missing_tiles == 0);  // the report is filled on success only
+  CHECK(st.message.find("3 of 4 tiles are not built (tile 0, 2, 3)") != std::string::npos);
+  CHECK(mesh.triangle_count() == 0);
+  // A new plan in the same folder removes the old plan's tiles.
+  o.tiles = 3;
+  REQUIRE(plan_tiles(context, view, o, folder).ok());
+  CHECK(!std::filesystem::exists(folder + "/tile-1.bin"));
+  TilePlanInfo info;
+  REQUIRE(read_tile_plan(folder, info).ok());
+  CHECK(info.tiles == 3);
+  CHECK(info.balls == 500);
+  CHECK(read_tile_plan(folder + "/nothing", info).code == StatusCode::IoError);
 }

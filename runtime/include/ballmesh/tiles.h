@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tiled builds out of core (DESIGN.md §8): a plan written to a folder, each tile meshed by a
+// process of its own that reads only its tile and halo, and a join. The joined mesh is
+// build_mesh's with BuildOptions::tiles, which is the untiled mesh, array for array.
+//
+//   plan_tiles(context, balls, options, "plan")      once, on a machine that holds the balls
+//   build_tile(context, "plan", k)                   for every k < tiles, anywhere, in any order
+//   join_tiles(context, "plan", mesh, ...)           once every tile is built
+//
+// The folder holds tiles.bin (a header, the tile index, then each tile's balls and halo in
+// the build's working frame, so every process starts from the same bits), input.bin (the
+// balls as given, for the join's output) and tile-K.bin (tile K's owned triangles and what
+// the join checks). Files are written under temporary names and renamed into place.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ballmesh/balls.h>
+#include <ballmesh/build.h>
+#include <ballmesh/context.h>
+#include <ballmesh/mesh.h>
+#include <ballmesh/status.h>
+
+namespace ballmesh {
+
+// What a plan holds.
+struct TilePlanInfo {
+  std::uint32_t balls = 0;
+  std::uint32_t tiles = 0;
+  MeshMode mode = MeshMode::Tolerance;
+  double tolerance_used = 0;  // absolute, in input units (0 in paper mode)
+  double diagonal = 0;        // of the union's bounding box
+  // Per tile: the balls it owns and the balls its process reads (owned and halo).
+  std::vector<std::uint32_t> owned_balls, tile_balls;
+};
+
+// Splits the balls into `options.tiles` tiles (>= 1, at most the ball count; the k-d split of
+// BuildOptions::tiles) and writes the plan to `directory` (created if missing; an existing
+// plan there is replaced, and its tile-K.bin files removed). The build options are fixed here:
+// every tile and the join read them from the plan. Finding each tile's halo needs every ball
+// in memory, about 200 bytes per ball.
+[[nodiscard]] Status plan_tiles(Context& context, const BallsView& balls, const BuildOptions& options,
+                                const std::string& directory, TilePlanInfo* info = nullptr) noexcept;
+
+// Reads the plan's header and index (not its balls).
+[[nodiscard]] Status read_tile_plan(const std::string& directory, TilePlanInfo& out) noexcept;
+
+// Meshes tile `tile` of the plan into directory/tile-K.bin, reading only that tile's balls
+// and halo. `stats` gets the tile's counts (owned parts) and seconds.
+[[nodiscard]] Status build_tile(Context& context, const std::string& directory, std::uint32_t tile,
+                                BuildStats* stats = nullptr) noexcept;
+
+// What the join found besides the mesh.
+struct TileJoinReport {
+  std::uint32_t missing_tiles = 0;  // tiles whose tile-K.bin is absent (the join then fails)
+  std::uint32_t reruns = 0;         // tiles the join ran again, their halo having met other
+                                    // requests for finer arcs than their owners (rewritten)
+  std::vector<std::uint32_t> ball_tile;  // per ball of the input: the tile owning it
+};
+
+// Joins the built tiles into `out`, the untiled build's mesh, checked as build_mesh checks
+// its own (closed, manifold, oriented, the complex's topology). A tile whose halo saw other
+// requests for finer arcs than the tiles owning those balls is run again here with theirs
+// (DESIGN.md §8), up to 8 passes; after that the join fails with MeshCheckFailed, naming the
+// tile and ball, and the balls must be built untiled. `balls_out`, when given, receives the
+// input balls (x, y, z, r per ball, as given to plan_tiles) the mesh's ball indices refer to.
+[[nodiscard]] Status join_tiles(Context& context, const std::string& directory, Mesh& out,
+                                BuildStats* stats = nullptr, TileJoinReport* report = nullptr,
+                                std::vector<double>* balls_out = nullptr) noexcept;
+
+}  // namespace ballmesh

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The files of an out-of-core tiled build (ballmesh/tiles.h): tiles.bin (the plan), input.bin
+// (the balls as given) and tile-K.bin (one tile's output). Little-endian, fixed-width, each
+// with a magic and a version; a reader that meets anything else says which file, at which
+// byte, and what it expected.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+
+#include "tiles/tile_run.h"
+
+namespace ballmesh::detail {
+
+// What every tile and the join must agree on: the meshing options and the working frame.
+struct PlanHeader {
+  std::uint32_t tiles = 0;
+  std::uint64_t balls = 0;
+  MeshMode mode = MeshMode::Tolerance;
+  std::uint64_t max_triangles = 0;
+  double tolerance = 0;  // absolute, working frame (= input units)
+  MergeScale merge;
+  double diagonal = 0;
+  Vec3 origin{0.0};
+  // A hash of the header and index: a tile-K.bin carries its plan's, so that an output of
+  // another plan in the same folder is refused.
+  std::uint64_t key = 0;
+};
+
+struct PlanTile {
+  std::uint64_t offset = 0;  // of the tile's first record in tiles.bin
+  std::uint32_t count = 0;   // its balls and halo
+  std::uint32_t owned = 0;
+};
+
+std::string plan_path(const std::string& directory);
+std::string input_path(const std::string& directory);
+std::string tile_output_path(const std::string& directory, std::uint32_t tile);
+
+// Writes tiles.bin: the header, then for tile k its balls (ids ascending, rings, working-frame
+// balls), each tile's from gather(k, ids, ring). Fills header.key.
+Status write_plan(const std::string& directory, PlanHeader& header, const std::vector<Ball>& balls,
+                  void (*gather)(void* user, std::uint32_t tile, std::vector<std::uint32_t>& ids,
+                                 std::vector<std::uint8_t>& ring),
+                  void* user, std::vector<PlanTile>& index);
+Status write_input(const std::string& directory, const BallsView& balls);
+
+Status read_plan(const std::string& directory, PlanHeader& header, std::vector<PlanTile>& index);
+// Tile k's balls: ids ascending, their rings and working-frame balls.
+Status read_plan_tile(const std::string& directory, const PlanHeader& header, const PlanTile& tile,
+                      std::vector<std::uint32_t>& ids, std::vector<std::uint8_t>& ring, std::vector<Ball>& balls);
+Status read_input(const std::string& directory, std::uint64_t balls, std::vector<double>& xyzr);
+
+Status write_tile_output(const std::string& directory, const PlanHeader& header, std::uint32_t tile,
+                         const TileOutput& out);
+// `found` false (and success) when the file does not exist.
+Status read_tile_output(const std::string& directory, const PlanHeader& header, std::uint32_t tile, TileOutput& out,
+                        bool& found);
+
+}  // namespace ballmesh::detail
