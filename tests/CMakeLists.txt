@@ -68,6 +68,7 @@ catch_discover_tests(test_data PROPERTIES TIMEOUT 900)
 # scripts/install-npm.sh; a missing validator fails these tests, it does not skip them).
 find_program(BALLMESH_NODE_EXECUTABLE node REQUIRED)
 add_subdirectory(cli)
+add_subdirectory(tiles)
 add_executable(test_gltf main.cpp gltf/test_gltf.cpp gltf/tinygltf_with_draco.cpp)
 target_link_libraries(test_gltf PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters
   TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer Catch2::Catch2)

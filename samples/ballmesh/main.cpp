@@ -7,6 +7,7 @@
 #include <ballmesh/version.h>
 
 #include "convert.h"
+#include "tiles_command.h"
 
 namespace {
 
@@ -275,12 +276,109 @@ int main(int argc, char** argv) {
   add_import_options(info, is.import, iformat, ikeep);
   info->add_flag("--json", is.json, "print JSON");
 
+  // tiles
+  CLI::App* tiles = app.add_subcommand("tiles", "Build in tiles, one process per tile (out of core, across machines)");
+  tiles->require_subcommand(1);
+  tiles->footer(std::string(
+      "The tiles' joined mesh is the untiled build's, array for array (.ply and .obj are the bytes\n"
+      "`ballmesh convert` writes). Each tile process reads only its tile and halo.\n\n"
+      "Example:\n"
+      "  ballmesh tiles plan balls.xyzr -o plan --tile-balls 1000000\n"
+      "  ballmesh tiles build plan 0        # ... for every tile K, anywhere, in any order\n"
+      "  ballmesh tiles join plan mesh.ply  # or mesh.glb, or tileset/tileset.json (3D Tiles 1.1)\n"
+      "  ballmesh tiles slurm plan          # job scripts: plan/slurm/submit.sh\n\n") + kExitCodes);
+  cli::TilesPlanSettings tps;
+  std::string tformat = "auto";
+  bool tkeep = false, tpaper = false;
+  double ttol = 0, trel = 0;
+  CLI::App* tplan = tiles->add_subcommand("plan", "Split the balls into tiles with halos and write the plan folder");
+  tplan->add_option("input", tps.input, "balls file")->required();
+  tplan->add_option("-o,--output", tps.plan, "the plan folder (created; a plan there is replaced)")->required();
+  auto* tcount = tplan->add_option("--tiles", tps.build.tiles, "this many tiles (a k-d split by count)")
+                     ->check(CLI::Range(1u, 1u << 24));
+  auto* tballs = tplan->add_option("--tile-balls", tps.tile_balls, "tiles of about this many owned balls each")
+                     ->check(CLI::Range(1u, 0xFFFFFFFEu));
+  tcount->excludes(tballs);
+  add_import_options(tplan, tps.import, tformat, tkeep);
+  auto* ttol_o = tplan->add_option("--tolerance", ttol, "largest distance between mesh and union, in input units")
+                     ->check(CLI::PositiveNumber);
+  auto* trel_o = tplan->add_option("--relative-tolerance", trel, "tolerance as a fraction of the diagonal (default 1e-3)")
+                     ->check(CLI::PositiveNumber);
+  auto* tpap_o = tplan->add_flag("--paper", tpaper, "the seed paper's coarse surface");
+  ttol_o->excludes(trel_o);
+  tpap_o->excludes(ttol_o);
+  tpap_o->excludes(trel_o);
+  tplan->add_option("--threads", tps.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
+  tplan->add_flag("--json", tps.json, "print a JSON summary");
+  tplan->add_flag("-q,--quiet", tps.quiet, "print nothing on success");
+
+  cli::TilesBuildSettings tbs;
+  bool tall = false;
+  CLI::App* tbuild = tiles->add_subcommand("build", "Mesh one tile of a plan (reads only that tile and its halo)");
+  tbuild->add_option("plan", tbs.plan, "the plan folder")->required();
+  auto* tk = tbuild->add_option("tile", tbs.tile, "the tile, 0 to tiles - 1")->check(CLI::NonNegativeNumber);
+  auto* tall_o = tbuild->add_flag("--all", tall, "every tile, one after the other, in this process");
+  tk->excludes(tall_o);
+  tbuild->add_option("--threads", tbs.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
+  tbuild->add_flag("--json", tbs.json, "print a JSON line per tile");
+  tbuild->add_flag("-q,--quiet", tbs.quiet, "print nothing on success");
+
+  cli::TilesJoinSettings tjs;
+  std::string tnormals = "exact";
+  CLI::App* tjoin = tiles->add_subcommand("join", "Join the built tiles into one mesh file or a 3D Tiles tileset");
+  tjoin->add_option("plan", tjs.plan, "the plan folder")->required();
+  tjoin->add_option("output", tjs.output,
+                    ".ply, .obj, .glb or .gltf (the whole mesh), or a .json tileset (tile GLBs in tiles/ beside it)")
+      ->required();
+  tjoin->add_flag("--ascii", tjs.ascii_ply, "write ASCII PLY instead of binary");
+  tjoin->add_option("--normals", tnormals, "glTF normals: exact (default), smooth, none")
+      ->check(CLI::IsMember({"exact", "smooth", "none"}));
+  tjoin->add_flag("--validate", tjs.validate, "check the joined mesh with the Embree validator; exit 5 if it fails");
+  tjoin->add_option("--max-error", tjs.max_error, "validation threshold in input units (default: the plan's tolerance)")
+      ->check(CLI::PositiveNumber);
+  tjoin->add_option("--threads", tjs.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
+  tjoin->add_flag("--json", tjs.json, "print a JSON summary");
+  tjoin->add_flag("-q,--quiet", tjs.quiet, "print nothing on success");
+
+  cli::TilesSlurmSettings tss;
+  CLI::App* tslurm = tiles->add_subcommand("slurm", "Write Slurm job scripts: a job array of tiles, then the join");
+  tslurm->add_option("plan", tss.plan, "the plan folder")->required();
+  tslurm->add_option("-o,--output", tss.script, "folder for tiles.sbatch, join.sbatch and submit.sh (default PLAN/slurm)");
+  tslurm->add_option("--mesh", tss.output, "what the join writes (default PLAN/mesh.ply)");
+  tslurm->add_option("--ballmesh", tss.ballmesh, "the ballmesh executable on the cluster (default: this one)");
+  tslurm->add_option("--partition", tss.partition, "Slurm partition (default: the cluster's)");
+  tslurm->add_option("--time", tss.time, "time limit per task (default 01:00:00)");
+  tslurm->add_option("--cpus", tss.cpus, "CPUs per task (default 2)")->check(CLI::Range(1, 1024));
+  tslurm->add_option("--max-parallel", tss.max_parallel, "at most this many tiles at once (default: no limit)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? cli::kExitOk : cli::kExitUsage;
   }
+  if (tplan->parsed()) {
+    finish_import_options(tps.import, tformat, tkeep);
+    if (ttol > 0) tps.build.tolerance = ttol;
+    if (trel > 0) tps.build.relative_tolerance = trel;
+    if (tpaper) tps.build.mode = MeshMode::Paper;
+    return cli::tiles_plan(tps, std::cout, std::cerr);
+  }
+  if (tbuild->parsed()) {
+    if (!tall && tk->count() == 0) {
+      std::cerr << "ballmesh: error: tiles build: give a tile number or --all\n";
+      return cli::kExitUsage;
+    }
+    if (tall) tbs.tile = -1;
+    return cli::tiles_build(tbs, std::cout, std::cerr);
+  }
+  if (tjoin->parsed()) {
+    tjs.gltf.normals = tnormals == "smooth" ? exporters::NormalMode::Smooth
+                       : tnormals == "none" ? exporters::NormalMode::None
+                                            : exporters::NormalMode::Exact;
+    return cli::tiles_join(tjs, std::cout, std::cerr);
+  }
+  if (tslurm->parsed()) return cli::tiles_slurm(tss, std::cout, std::cerr);
   if (validate->parsed()) {
     finish_import_options(vs.import, vformat, vkeep);
     return cli::validate(vs, std::cout, std::cerr);

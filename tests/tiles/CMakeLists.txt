@@ -1,0 +1,36 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The out-of-core tiled build end to end (issue 18): `ballmesh tiles plan | build | join | slurm`,
+# each tile in a process of its own, through ctest. Same convention as tests/cli: the script's
+# last status is printed as "exit=N" and must be `exit_code`.
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(bm $<TARGET_FILE:ballmesh>)
+set(ubq ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
+set(actin ${PROJECT_SOURCE_DIR}/../shared/data/molecules/apbs-actin-dimer-complex.pqr)
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/tiles_cli.sh)
+function(ballmesh_tiles_test name exit_code regex)
+  list(JOIN ARGN " " args)
+  add_test(NAME "${name}" COMMAND sh -c "bash ${script} ${args}; echo \"exit=$?\"")
+  set_tests_properties("${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}.*exit=${exit_code}[^0-9]" TIMEOUT 600)
+endfunction()
+set(env "${bm} ${out}")
+
+# One process per tile, two at a time; the joined files are convert's bytes.
+ballmesh_tiles_test("tiles in separate processes join to the bytes ballmesh convert writes" 0
+  "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
+  same ${env} ${ubq} ${actin})
+
+# The tileset streams into 3d-tiles-renderer (TilesRenderer under Node), and every tile's
+# GLB passes the Khronos validator.
+ballmesh_tiles_test("tiles join writes a 3D Tiles tileset that 3d-tiles-renderer loads" 0
+  "tileset: 7 tiles with content.*\"tiles\":7,\"wanted\":7,\"triangles\":[0-9]+,\"failures\":\\[\\].*validator: 7 of 7 tiles errors 0"
+  tileset ${env} ${ubq} ${BALLMESH_NODE_EXECUTABLE} ${CMAKE_BINARY_DIR}/npm
+  ${PROJECT_SOURCE_DIR}/tests/tiles/tileset_client.mjs ${PROJECT_SOURCE_DIR}/tests/gltf/validate.cjs)
+
+# The Slurm scripts, run as their array tasks and the join would be.
+ballmesh_tiles_test("tiles slurm scripts run as array tasks then join" 0
+  "array=0-6, mem [0-9]+M.*syntax ok.*slurm join: ply same"
+  slurm ${env} ${ubq})
+
+ballmesh_tiles_test("tiles commands refuse bad plans and missing tiles with clear errors" 0
+  "missing: .*2 of 7 tiles are not built \\(tile 2, 5\\).*exit 2.*no output.*range: .*tile 9 is not in the plan.*exit 1.*truncated: .*tiles.bin: at byte [0-9]+, expected.*exit 2.*other plan: .*tile-0.bin: built for another plan.*exit 2.*no plan: .*tiles.bin: cannot be opened.*exit 2.*too many: .*at most one tile per ball.*exit 1.*bad cases done"
+  bad ${env} ${ubq})
