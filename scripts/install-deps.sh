@@ -29,6 +29,9 @@ packages=(
   xvfb              # the viewer's screenshot test: a virtual X server (xvfb-run)
   xauth             # xvfb-run needs it
   libgl1-mesa-dri   # Mesa's software OpenGL (llvmpipe) for that test
+  slurmctld         # `ballmesh tiles slurm`'s scripts run on a single-node cluster the test starts
+  slurmd
+  slurm-client      # sbatch, squeue, sinfo
 )
 
 missing=()

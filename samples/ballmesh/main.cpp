@@ -350,6 +350,7 @@ int main(int argc, char** argv) {
   tslurm->add_option("--time", tss.time, "time limit per task (default 01:00:00)");
   tslurm->add_option("--cpus", tss.cpus, "CPUs per task (default 2)")->check(CLI::Range(1, 1024));
   tslurm->add_option("--max-parallel", tss.max_parallel, "at most this many tiles at once (default: no limit)");
+  tslurm->add_flag("-q,--quiet", tss.quiet, "print nothing on success");
 
   try {
     app.parse(argc, argv);

@@ -288,7 +288,8 @@ int tiles_slurm(const TilesSlurmSettings& s, std::ostream& out, std::ostream& er
                                            std::filesystem::perms::others_exec,
                                  std::filesystem::perm_options::add, ec);
   }
-  out << folder << "/submit.sh submits " << info.tiles << " array tasks (" << mem_mib << " MiB, " << s.cpus
+  if (!s.quiet)
+    out << folder << "/submit.sh submits " << info.tiles << " array tasks (" << mem_mib << " MiB, " << s.cpus
       << " CPUs each) and the join to " << output << "\n";
   return kExitOk;
 }

@@ -53,6 +53,7 @@ struct TilesSlurmSettings {
   std::string time = "01:00:00";  // per array task
   int cpus = 2;            // per array task (its build's threads)
   std::uint32_t max_parallel = 0;  // array throttle (%N); 0: none
+  bool quiet = false;
 };
 int tiles_slurm(const TilesSlurmSettings& settings, std::ostream& out, std::ostream& err);
 

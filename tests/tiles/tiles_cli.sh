@@ -84,6 +84,25 @@ slurm)
   "$bm" convert "$ubq" c.ply -q || exit 1
   echo "slurm join: ply $(same_or_differ s7.ply c.ply)"
   ;;
+slurm-cluster)
+  # Inside slurm_cluster.sh: the scripts submitted to a real slurmctld and slurmd.
+  ubq=$1
+  rm -rf q7 q7.ply
+  "$bm" tiles plan "$ubq" -o q7 --tiles 7 -q || exit 1
+  "$bm" tiles slurm q7 --mesh "$work/q7.ply" --cpus 1 --time 00:10:00 -q || exit 1
+  bash q7/slurm/submit.sh || exit 1
+  for _ in $(seq 1 600); do
+    [ -z "$(squeue -h -o %i)" ] && break
+    sleep 0.2
+  done
+  [ -z "$(squeue -h -o %i)" ] || { echo "jobs still queued"; squeue; exit 1; }
+  ok=0
+  for k in 0 1 2 3 4 5 6; do grep -q '"tile": '$k q7/slurm/tile-$k.log && ok=$((ok + 1)); done
+  echo "slurm tasks: $ok of 7 tile logs"
+  grep -o '"tiles": 7, "reruns": [0-9]*' q7/slurm/join.log || { cat q7/slurm/join.log; exit 1; }
+  "$bm" convert "$ubq" c.ply -q || exit 1
+  echo "slurm cluster join: ply $(same_or_differ q7.ply c.ply)"
+  ;;
 bad)
   ubq=$1
   rm -rf b7 b3 nothing b7.ply
