@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential   # g++ 12, make
   cmake             # build system (3.25)
+  ninja-build       # ballmesh_add_tiled_asset's test: one Ninja action per tile, side by side
   libcgal-dev       # regular triangulation, exact predicates, constrained Delaunay (the core)
   libgmp-dev        # CGAL's exact number types
   libmpfr-dev

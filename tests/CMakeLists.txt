@@ -121,7 +121,7 @@ add_test(NAME "installed ballmesh works with find_package and ballmesh_add_asset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${PROJECT_SOURCE_DIR}/samples/data/ubiquitin.xyzr)
 set_tests_properties("installed ballmesh works with find_package and ballmesh_add_asset" PROPERTIES
-  PASS_REGULAR_EXPRESSION "install, find_package and ballmesh_add_asset: ok" TIMEOUT 600)
+  PASS_REGULAR_EXPRESSION "ballmesh_add_tiled_asset: 5 tile actions, convert.s bytes.*install, find_package and ballmesh_add_asset: ok" TIMEOUT 600)
 
 # The sample viewer, when its dependencies let it be built.
 if(BALLMESH_VIEWER)
