@@ -200,6 +200,9 @@ int main(int argc, char** argv) {
   convert->add_option("--threads", settings.threads,
                       "threads per build and validation (default 0: all cores; 1: no threads); same output")
       ->check(CLI::Range(0, 1024));
+  convert->add_option("--max-triangles", settings.build.max_triangles,
+                      "fail rather than emit more triangles than this (default 50000000)")
+      ->check(CLI::PositiveNumber);
   convert->add_option("--tiles", settings.build.tiles,
                       "build in this many tiles, each with its own triangulation (default 0 and 1: untiled); same output")
       ->check(CLI::Range(0, 65536));
@@ -308,6 +311,9 @@ int main(int argc, char** argv) {
   ttol_o->excludes(trel_o);
   tpap_o->excludes(ttol_o);
   tpap_o->excludes(trel_o);
+  tplan->add_option("--max-triangles", tps.build.max_triangles,
+                    "the join fails rather than emit more triangles than this (default 50000000)")
+      ->check(CLI::PositiveNumber);
   tplan->add_option("--threads", tps.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
   tplan->add_flag("--json", tps.json, "print a JSON summary");
   tplan->add_flag("-q,--quiet", tps.quiet, "print nothing on success");

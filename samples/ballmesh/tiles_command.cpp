@@ -161,10 +161,9 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
   std::vector<double> xyzr;
   if (Status st = join_tiles(context, s.plan, mesh, &stats, &report, &xyzr); !st.ok()) {
     err << "ballmesh: error: " << s.plan << ": tiles join: " << st.message << "\n";
-    return st.code == StatusCode::InvalidArgument || st.code == StatusCode::ParseError ||
-                   st.code == StatusCode::IoError
-               ? kExitInput
-               : kExitBuild;
+    // Missing tiles and unreadable files are the input's fault; anything else the build's.
+    return report.missing_tiles > 0 || st.code == StatusCode::ParseError || st.code == StatusCode::IoError ? kExitInput
+                                                                                                         : kExitBuild;
   }
   const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
   ValidationReport validation;

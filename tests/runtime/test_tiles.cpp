@@ -282,7 +282,7 @@ TEST_CASE("a tile plan refuses what it cannot do and a join names the tiles not 
   TileJoinReport report;
   const Status st = join_tiles(context, folder, mesh, nullptr, &report);
   CHECK(st.code == StatusCode::InvalidArgument);
-  CHECK(report.missing_tiles == 0);  // the report is filled on success only
+  CHECK(report.missing_tiles == 3);
   CHECK(st.message.find("3 of 4 tiles are not built (tile 0, 2, 3)") != std::string::npos);
   CHECK(mesh.triangle_count() == 0);
   // A new plan in the same folder removes the old plan's tiles.
@@ -294,4 +294,25 @@ TEST_CASE("a tile plan refuses what it cannot do and a join names the tiles not 
   CHECK(info.tiles == 3);
   CHECK(info.balls == 500);
   CHECK(read_tile_plan(folder + "/nothing", info).code == StatusCode::IoError);
+}
+
+TEST_CASE("a tiled build holds the joined mesh to max_triangles as the untiled build does") {
+  const std::vector<double> xyzr = test::random_blob(3000, 11);
+  const BallsView view = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  const Built untiled = build(xyzr, MeshMode::Tolerance, 1);
+  REQUIRE(untiled.status.ok());
+  BuildOptions o;
+  o.max_triangles = untiled.mesh.triangle_count() - 1;  // each tile holds far fewer
+  Context context;
+  Mesh mesh;
+  CHECK(build_mesh(context, view, o, mesh).code == StatusCode::InvalidArgument);
+  o.tiles = 7;
+  const Status tiled = build_mesh(context, view, o, mesh);
+  CHECK(tiled.code == StatusCode::InvalidArgument);
+  CHECK(tiled.message.find("max_triangles") != std::string::npos);
+  CHECK(mesh.triangle_count() == 0);
+  const std::string folder = fresh_folder("limit");
+  REQUIRE(plan_tiles(context, view, o, folder).ok());
+  for (std::uint32_t k = 0; k < 7; ++k) REQUIRE(build_tile(context, folder, k).ok());
+  CHECK(join_tiles(context, folder, mesh).code == StatusCode::InvalidArgument);
 }

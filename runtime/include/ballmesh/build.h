@@ -35,7 +35,8 @@ struct BuildOptions {
   // `tolerance` is 0. [Limit: > 0] [Default: 1e-3]
   double relative_tolerance = 1e-3;
   // Upper bound on the triangles emitted; a build that would exceed it fails with
-  // InvalidArgument instead of exhausting memory. [Default: 50 million]
+  // InvalidArgument instead of exhausting memory. A tiled build holds every tile to it (its
+  // halo's triangles included) and then the joined mesh. [Default: 50 million]
   std::uint64_t max_triangles = 50'000'000;
   // Tiles to split the build into (DESIGN.md §8): a k-d split of the balls by count, each
   // tile meshing the balls it owns with a halo of the balls within three steps of meeting

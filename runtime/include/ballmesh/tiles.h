@@ -40,7 +40,7 @@ struct TilePlanInfo {
 // BuildOptions::tiles) and writes the plan to `directory` (created if missing; an existing
 // plan there is replaced, and its tile-K.bin files removed). The build options are fixed here:
 // every tile and the join read them from the plan. Finding each tile's halo needs every ball
-// in memory, about 200 bytes per ball.
+// in memory: the plan of a 20M-ball packing peaked at 6.6 GiB, about 350 bytes per ball.
 [[nodiscard]] Status plan_tiles(Context& context, const BallsView& balls, const BuildOptions& options,
                                 const std::string& directory, TilePlanInfo* info = nullptr) noexcept;
 
@@ -54,7 +54,8 @@ struct TilePlanInfo {
 
 // What the join found besides the mesh.
 struct TileJoinReport {
-  std::uint32_t missing_tiles = 0;  // tiles whose tile-K.bin is absent (the join then fails)
+  std::uint32_t missing_tiles = 0;  // tiles whose tile-K.bin is absent (the join then fails;
+                                    // this count is the one figure set on failure)
   std::uint32_t reruns = 0;         // tiles the join ran again, their halo having met other
                                     // requests for finer arcs than their owners (rewritten)
   std::vector<std::uint32_t> ball_tile;  // per ball of the input: the tile owning it

@@ -184,6 +184,7 @@ Status build_tile(Context& context, const std::string& directory, std::uint32_t 
 Status join_tiles(Context& context, const std::string& directory, Mesh& out, BuildStats* stats_out,
                   TileJoinReport* report_out, std::vector<double>* balls_out) noexcept {
   out.clear();
+  if (report_out) *report_out = TileJoinReport{};
   Status result = guarded([&]() -> Status {
     const auto t0 = std::chrono::steady_clock::now();
     TileJoinReport report;
@@ -202,11 +203,13 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
       if (Status st = detail::read_tile_output(directory, header, k, parts[k], found); !st.ok()) return st;
       if (!found && ++report.missing_tiles <= 8) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
     }
-    if (report.missing_tiles)
+    if (report.missing_tiles) {
+      if (report_out) report_out->missing_tiles = report.missing_tiles;
       return {StatusCode::InvalidArgument,
               directory + ": " + std::to_string(report.missing_tiles) + " of " + std::to_string(tiles) +
                   " tiles are not built (tile " + missing + (report.missing_tiles > 8 ? ", ..." : "") +
                   "); run `ballmesh tiles build " + directory + " K` for each"};
+    }
 
     // Tiles whose halo saw other requests than the owners' run again here, with theirs.
     std::vector<std::uint32_t> rerun;
@@ -248,6 +251,7 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
     tiled.stats.tile_reruns = report.reruns;
     detail::join_tile_outputs(parts, n, tiled);
     std::vector<TileOutput>().swap(parts);
+    if (Status st = detail::check_triangle_limit(tiled, header.max_triangles); !st.ok()) return st;
     BuildStats stats;
     stats.balls = std::uint32_t(n);
     stats.diagonal = header.diagonal;

@@ -68,6 +68,14 @@ Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, 
   return Status::success();
 }
 
+Status check_triangle_limit(const TiledMesh& tiled, std::uint64_t max_triangles) {
+  const std::uint64_t triangles = tiled.triangles.size() / 3;
+  if (triangles <= max_triangles) return Status::success();
+  return {StatusCode::InvalidArgument, "the tolerance asks for more triangles than max_triangles allows (the tiles hold " +
+                                           std::to_string(triangles) + ", max_triangles is " +
+                                           std::to_string(max_triangles) + ")"};
+}
+
 bool finish_tiled_mesh(TiledMesh& tiled, const std::vector<Ball>& balls, double diagonal, const Vec3& origin,
                        std::uint32_t tiles, SelfCheckScratch* scratch, const ContextHooks& hooks, Mesh& out,
                        BuildStats& stats, std::string& why) {

@@ -23,6 +23,11 @@ namespace ballmesh::detail {
 Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
                    Progress& progress, TiledMesh& out, bool& equal, std::string& why);
 
+// The untiled build's limit on the joined mesh: its triangles above `max_triangles` give the
+// untiled build's error. (The untiled build counts as it goes, before the clean-up removes
+// a few, so within that margin of the limit it may refuse a mesh the tiles return.)
+Status check_triangle_limit(const TiledMesh& tiled, std::uint64_t max_triangles);
+
 // Checks the joined mesh of `balls` (working frame) as build_mesh checks its own and, when it
 // passes, moves it into `out` (back in the input's frame, by `origin`) and its figures into
 // `stats`, which comes in with the frame's (balls, diagonal, tolerance_used). When it fails,
