@@ -76,8 +76,14 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     if (t == nt) continue;
     const std::uint32_t* f = &T[3 * t];
     if (repeats_vertex(f)) return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
+    // Its edges say which kind: a needle (one edge far shorter) or a flat cap (three nearly
+    // collinear corners far apart).
+    const Vec3& p0 = P[f[0]];
+    const Vec3& p1 = P[f[1]];
+    const Vec3& p2 = P[f[2]];
     return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area(f)) + ", below " +
-                number(sliver_area_bound(balls[TB[t]].r, in.diagonal)) + ")");
+                number(sliver_area_bound(balls[TB[t]].r, in.diagonal)) + "; edges " + number(glm::length(p1 - p0)) +
+                ", " + number(glm::length(p2 - p1)) + ", " + number(glm::length(p0 - p2)) + ")");
   }
 
   // 2. Half-edges by their first vertex: for triangle (a, b, c), a -> b with c the link
