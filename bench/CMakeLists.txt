@@ -68,3 +68,11 @@ add_executable(bench_sphere_trees bench_sphere_trees.cpp)
 target_link_libraries(bench_sphere_trees PRIVATE ballmesh::runtime ballmesh::importers TBB::tbb)
 target_compile_definitions(bench_sphere_trees PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 ballmesh_set_warnings(bench_sphere_trees)
+
+# The out-of-core tiled build at scale: one `ballmesh tiles build` process per tile, each
+# one's peak memory (bench_tiles.cpp says what and how).
+add_executable(bench_tiles bench_tiles.cpp)
+target_include_directories(bench_tiles PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(bench_tiles PRIVATE BALLMESH_TOOL="$<TARGET_FILE:ballmesh>")
+add_dependencies(bench_tiles ballmesh)
+ballmesh_set_warnings(bench_tiles)
