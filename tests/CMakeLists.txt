@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(test_runtime PRIVATE ballmesh_test_support Catch2::Catch2 Threads::Threads glm::glm)
 # The self-check test plants defects in the check's own input (runtime/src/detail).
 target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
+target_compile_definitions(test_runtime PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 
 add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp io/test_mesh_readers.cpp importers/test_importers.cpp)

@@ -255,6 +255,7 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
   // A slot per piece on an arc (a handful per shell), not a box per vertex.
   struct Piece {
     double rmax = 0;
+    bool pinched = false;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
   std::vector<std::uint32_t> slot(nv, kNone);  // by root vertex
@@ -268,6 +269,11 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
     }
     Piece& p = piece[slot[root]];
     p.rmax = std::max({p.rmax, balls[a.i].r, balls[a.j].r});
+    // The larger radius: the build measures a pinch against its triangle's ball, one of the
+    // two, so no void the build fills goes uncounted here.
+    const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
+    const double pinch = kPinchRelative * std::max(balls[a.i].r, balls[a.j].r);
+    p.pinched = p.pinched || (!a.wraps && glm::dot(d, d) < pinch * pinch);
   }
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t k = slot[pieces.find(v)];
@@ -278,7 +284,9 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
   std::vector<std::uint8_t> tiny(piece.size(), 0);
   std::uint32_t count = 0;
   for (std::size_t k = 0; k < piece.size(); ++k) {
-    tiny[k] = glm::length(piece[k].hi - piece[k].lo) < 2 * void_fill_width(fill, piece[k].rmax);
+    const double width = piece[k].pinched ? pinched_void_fill_width(fill, piece[k].rmax)
+                                          : void_fill_width(fill, piece[k].rmax);
+    tiny[k] = glm::length(piece[k].hi - piece[k].lo) < 2 * width;
     count += tiny[k];
   }
   if (tiny_vertex) {
@@ -318,6 +326,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     }
   struct Shell {
     std::uint32_t root;
+    bool pinched = false;  // a sliver with an edge under kPinchRelative of its ball's radius
     double rmax = 0;
     std::uint32_t lowest_ball = kNone;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
@@ -329,6 +338,12 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     if (slot[sh] == kNone) {
       slot[sh] = std::uint32_t(shells.size());
       shells.push_back(Shell{sh});
+    }
+    const std::uint32_t* f = &triangles[3 * t];
+    const double pinch = kPinchRelative * balls[triangle_ball[t]].r;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
+      shells[slot[sh]].pinched = shells[slot[sh]].pinched || glm::dot(d, d) < pinch * pinch;
     }
   }
   for (std::size_t t = 0; t < nt; ++t) {
@@ -343,7 +358,10 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
       s.hi = glm::max(s.hi, positions[f[k]]);
     }
   }
-  auto tiny = [&](const Shell& s) { return glm::length(s.hi - s.lo) < void_fill_width(fill, s.rmax); };
+  auto tiny = [&](const Shell& s) {
+    return glm::length(s.hi - s.lo) <
+           (s.pinched ? pinched_void_fill_width(fill, s.rmax) : void_fill_width(fill, s.rmax));
+  };
   // A tile's shell cut open at the halo's edge: every directed edge of a closed shell has its
   // reverse in the same shell (asked of the tiny shells only).
   std::vector<std::uint8_t> open_shell(shells.size(), 0);

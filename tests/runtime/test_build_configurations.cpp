@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <random>
 
@@ -253,6 +254,57 @@ TEST_CASE("a void among unit balls that a tiny ball cuts is filled and the mesh 
     REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
     INFO(report.failures);
     CHECK(report.passed);
+  }
+}
+
+TEST_CASE("a void pinched at two corners closer than the merge floor is filled and counted", "[runtime][build][degenerate]") {
+  // bench_tiles' 20M-ball packing: a tetrahedral void 0.025 across (1.7e-2 of its largest
+  // radius, above the 1e-2 other voids are filled under) whose corners come in a pair 1.28e-5
+  // apart. Merging them would flatten the void, and no triangle on them clears the sliver
+  // bound: the build failed its own check (a sliver on ball 23), at any tolerance and in
+  // paper mode. The file keeps the packing's working frame (see its header).
+  std::vector<double> xyzr;
+  {
+    std::FILE* f = std::fopen(BALLMESH_TEST_DATA "/pinched-void.xyzr", "r");
+    REQUIRE(f);
+    char line[256];
+    while (std::fgets(line, sizeof line, f))
+      if (line[0] != '#') {
+        double b[4];
+        REQUIRE(std::sscanf(line, "%lf %lf %lf %lf", &b[0], &b[1], &b[2], &b[3]) == 4);
+        xyzr.insert(xyzr.end(), b, b + 4);
+      }
+    std::fclose(f);
+  }
+  REQUIRE(xyzr.size() == 4 * 123);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    Context context;
+    BuildOptions o;
+    o.mode = mode;
+    o.tolerance = 0.2;
+    Built b;
+    b.status = build_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, b.mesh, &b.stats);
+    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.topology.voids == 2);
+    CHECK(b.stats.filled_voids == 1);
+    REQUIRE(b.stats.filled_void_boxes.size() == 6);
+    const double* box = b.stats.filled_void_boxes.data();
+    const double across = std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]);
+    CHECK(across > 0.02);
+    CHECK(across < 0.03);
+    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+    if (mode == MeshMode::Tolerance) {
+      // The validator allows the filled void and nothing else.
+      ValidationOptions vo;
+      vo.max_error = 0.2;
+      ValidationReport report;
+      REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
+      INFO(report.failures);
+      CHECK(report.passed);
+      CHECK(report.fillable_voids == 1);
+    }
   }
 }
 

@@ -68,7 +68,9 @@ struct BuildStats {
   std::uint32_t merged_vertices = 0; // vertices removed by the degeneracy clean-up
   std::uint32_t resampled_balls = 0; // patches whose arcs had to be sampled finer and redone
   // Voids with a sliver and less than 1e-2 of their largest ball's radius across (and less
-  // than half the tolerance) are filled: their triangles cannot be made bigger. The mesh then has
+  // than half the tolerance) are filled: their triangles cannot be made bigger. So are voids
+  // pinched at two corners closer than 1e-5 of a radius (slivers at any size) up to 1e-1 of
+  // their largest radius across (and half the tolerance). The mesh then has
   // topology.voids - filled_voids inner shells.
   std::uint32_t filled_voids = 0;
   // Where: per filled void, the box of its shell's vertices (lo x, y, z, hi x, y, z).

@@ -49,17 +49,35 @@ inline double void_fill_width(const MergeScale& fill, double largest_radius) {
   return std::min(fill.distance(largest_radius), fill.cap);
 }
 
+// A void pinched at two corners closer than kPinchRelative of a radius (the merge floor),
+// which the clean-up cannot merge without flattening the void, has slivers on that pair at
+// any size: a triangle on an edge e needs a corner 2e-8 r²/e away from it, and the void may
+// have none that far (the 20M-ball packing of bench_tiles: a tetrahedral void 0.025 across,
+// 1.7e-2 of its radius, two corners 1.28e-5 apart, the apexes under 3e-3 off their line).
+// Such a void is filled when it fits within a tenth of its largest ball's radius (ten times
+// other voids' width; a component's outer shell holds that ball whole, so it cannot be one)
+// and within the cap (half the tolerance). Since the pinch makes slivers unavoidable at any
+// size, the width only bounds how much of the union's boundary a fill may leave out.
+inline constexpr double kPinchRelative = 1e-5;
+inline constexpr double kPinchedFillRelative = 1e-1;
+inline double pinched_void_fill_width(const MergeScale& fill, double largest_radius) {
+  return std::min(kPinchedFillRelative * largest_radius, fill.cap);
+}
+
 // The pieces of the boundary (boundary vertices joined by arcs) that fit in a box twice the
 // fill width (void_fill_width, for the largest ball of their arcs) across: with
 // void_fill_scale, an upper bound on the voids fill_tiny_voids fills (the factor two covers
-// the vertices the merges move, by far less than the width, along a shell).
+// the vertices the merges move, by far less than the width, along a shell). A piece with an
+// arc shorter than kPinchRelative of its larger ball's radius is measured against twice
+// pinched_void_fill_width.
 // `tiny_vertex`, when given, flags the boundary vertices of those pieces.
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
                                 const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex = nullptr);
 
 // After the clean-up: removes every shell that has a sliver (for a bounding box of this
 // `diagonal`) and fits in a box whose diagonal is below `fill`'s distance for its largest
-// ball and its cap (void_fill_scale): a shell that small can only be a void, whichever way
+// ball and its cap (void_fill_scale), or below pinched_void_fill_width when one of its
+// slivers has an edge under kPinchRelative of its ball's radius: a shell that small can only be a void, whichever way
 // its nearly flat triangles make its volume's sign (the self-check's shell counts would catch
 // it otherwise). Such a void is below what the
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
