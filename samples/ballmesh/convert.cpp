@@ -598,6 +598,11 @@ std::string result_json(const std::string& input, const std::string& output, con
   }
   o += ", \"balls\": " + std::to_string(r.report.balls) + ", \"skipped\": " + std::to_string(r.report.skipped);
   o += ", \"hidden_balls\": " + std::to_string(r.stats.hidden_balls);
+  // Voids too small to mesh without slivers, filled (BuildStats::filled_voids), with their boxes.
+  o += ", \"filled_voids\": " + std::to_string(r.stats.filled_voids) + ", \"filled_void_boxes\": [";
+  for (std::size_t k = 0; k < r.stats.filled_void_boxes.size(); ++k)
+    o += (k ? (k % 6 ? ", " : "], [") : "[") + num(r.stats.filled_void_boxes[k]);
+  o += r.stats.filled_void_boxes.empty() ? "]" : "]]";
   o += ", \"components\": " + std::to_string(r.stats.topology.components) + ", \"tunnels\": " +
        std::to_string(r.stats.topology.tunnels) + ", \"voids\": " + std::to_string(r.stats.topology.voids);
   o += ", \"patches\": " + std::to_string(r.stats.patches) + ", \"vertices\": " + std::to_string(r.vertices) +
@@ -690,7 +695,11 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
       << (s.build.mode == MeshMode::Paper ? std::string("paper") : "tolerance " + std::to_string(r.stats.tolerance_used))
       << "\n"
       << "topology:   " << r.stats.topology.components << " component(s), " << r.stats.topology.tunnels
-      << " tunnel(s), " << r.stats.topology.voids << " void(s)\n"
+      << " tunnel(s), " << r.stats.topology.voids << " void(s)"
+      << (r.stats.filled_voids ? " of which " + std::to_string(r.stats.filled_voids) +
+                                     " filled (too small to mesh without slivers)"
+                               : std::string())
+      << "\n"
       << "patches:    " << r.stats.patches << "\n"
       << "vertices:   " << r.vertices << "\n"
       << "triangles:  " << r.triangles << "\n"
