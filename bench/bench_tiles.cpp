@@ -10,7 +10,8 @@
 // a grid jittered by up to half a unit, at least a unit apart, so the union has one component per
 // globule, each with its own tunnels and voids. Seeded: the same arguments, the same balls.
 //
-//   build/bench/bench_tiles --balls 20000000 --tile-balls 1000000 --jobs 2 --work /tmp/tiles20m
+//   build/bench/bench_tiles --balls 20000000 --tile-balls 1000000 --tolerance 0.2 --jobs 2 --work /tmp/tiles20m
+// (--max-triangles, default 200M, is the plan's: the join's limit on the whole mesh)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -120,7 +121,8 @@ void write_packing(const std::string& path, std::size_t balls, std::size_t globu
 int main(int argc, char** argv) {
   std::size_t balls = 20'000'000, globule = 5000, tile_balls = 1'000'000;
   int jobs = 2, threads = 1;
-  std::string work = "/tmp/ballmesh-bench-tiles", ballmesh = BALLMESH_TOOL, tolerance = "0.1", output = "mesh.ply";
+  std::string work = "/tmp/ballmesh-bench-tiles", ballmesh = BALLMESH_TOOL, tolerance = "0.1", output = "mesh.ply",
+              max_triangles = "200000000";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--balls") balls = std::stoull(v);
@@ -132,6 +134,7 @@ int main(int argc, char** argv) {
     else if (a == "--ballmesh") ballmesh = v;
     else if (a == "--tolerance") tolerance = v;
     else if (a == "--output") output = v;
+    else if (a == "--max-triangles") max_triangles = v;
     else {
       std::fprintf(stderr, "bench_tiles: unknown option %s\n", a.c_str());
       return 1;
@@ -148,7 +151,7 @@ int main(int argc, char** argv) {
   const std::string threads_text = std::to_string(threads);
 
   const Run p = run({ballmesh, "tiles", "plan", input, "-o", plan, "--tile-balls", std::to_string(tile_balls),
-                     "--tolerance", tolerance, "--threads", "0", "--json"},
+                     "--tolerance", tolerance, "--max-triangles", max_triangles, "--threads", "0", "--json"},
                     work + "/plan.log");
   const std::string plan_log = read_file(work + "/plan.log");
   if (p.status != 0) {
