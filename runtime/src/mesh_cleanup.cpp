@@ -305,14 +305,7 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
                               const MergeScale& fill, double diagonal, std::vector<double>* boxes,
                               bool closed_only, std::vector<std::uint32_t>* lowest_balls) {
   const std::size_t nv = positions.size(), nt = triangles.size() / 3;
-  // Only a shell with a sliver is filled: most shells have none and need no sums.
-  std::vector<std::uint32_t> slivers;
-  for (std::uint32_t t = 0; t < nt; ++t) {
-    const std::uint32_t* f = &triangles[3 * t];
-    const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
-    if (area < sliver_area_bound(balls[triangle_ball[t]].r, diagonal)) slivers.push_back(t);
-  }
-  if (slivers.empty()) return 0;
+  if (nt == 0) return 0;
   std::vector<std::uint32_t> root(nv);
   for (std::uint32_t v = 0; v < nv; ++v) root[v] = v;
   auto find = [&](std::uint32_t x) {
@@ -324,41 +317,49 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
       const std::uint32_t x = find(triangles[3 * t]), y = find(triangles[3 * t + k]);
       if (x != y) root[std::max(x, y)] = std::min(x, y);
     }
+  // Every shell's box, largest ball and volume: a shell is filled when it is tiny and has a
+  // sliver, or tiny and encloses no negative volume (a void flat to 1e-6 of its width, whose
+  // chords turned it over: the sign of its volume is then rounding of the geometry).
   struct Shell {
     std::uint32_t root;
+    bool sliver = false;
     bool pinched = false;  // a sliver with an edge under kPinchRelative of its ball's radius
     double rmax = 0;
+    double volume = 0;
     std::uint32_t lowest_ball = kNone;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
-  std::vector<std::uint32_t> slot(nv, kNone);  // a shell with a sliver, by its root vertex
+  std::vector<std::uint32_t> slot(nv, kNone);  // a shell, by its root vertex
   std::vector<Shell> shells;
-  for (const std::uint32_t t : slivers) {
-    const std::uint32_t sh = find(triangles[3 * t]);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* f = &triangles[3 * t];
+    const std::uint32_t sh = find(f[0]);
     if (slot[sh] == kNone) {
       slot[sh] = std::uint32_t(shells.size());
       shells.push_back(Shell{sh});
     }
-    const std::uint32_t* f = &triangles[3 * t];
-    const double pinch = kPinchRelative * balls[triangle_ball[t]].r;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
-      shells[slot[sh]].pinched = shells[slot[sh]].pinched || glm::dot(d, d) < pinch * pinch;
-    }
-  }
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::uint32_t* f = &triangles[3 * t];
-    const std::uint32_t sh = find(f[0]);
-    if (slot[sh] == kNone) continue;
     Shell& s = shells[slot[sh]];
-    s.rmax = std::max(s.rmax, balls[triangle_ball[t]].r);
+    const double r = balls[triangle_ball[t]].r;
+    s.rmax = std::max(s.rmax, r);
     s.lowest_ball = std::min(s.lowest_ball, triangle_ball[t]);
+    const Vec3& o = positions[sh];
+    s.volume += glm::dot(positions[f[0]] - o, glm::cross(positions[f[1]] - o, positions[f[2]] - o)) / 6.0;
     for (int k = 0; k < 3; ++k) {
       s.lo = glm::min(s.lo, positions[f[k]]);
       s.hi = glm::max(s.hi, positions[f[k]]);
     }
+    const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
+    if (area < sliver_area_bound(r, diagonal)) {
+      s.sliver = true;
+      const double pinch = kPinchRelative * r;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
+        s.pinched = s.pinched || glm::dot(d, d) < pinch * pinch;
+      }
+    }
   }
   auto tiny = [&](const Shell& s) {
+    if (!s.sliver && !(s.volume >= 0)) return false;
     return glm::length(s.hi - s.lo) <
            (s.pinched ? pinched_void_fill_width(fill, s.rmax) : void_fill_width(fill, s.rmax));
   };

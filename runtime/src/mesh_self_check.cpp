@@ -222,11 +222,24 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     std::uint32_t smallest = 0;
     for (std::uint32_t sh = 1; sh < shells; ++sh)
       if (std::fabs(volume[sh]) < std::fabs(volume[smallest])) smallest = sh;
+    // And what it is: its triangles, volume and width say whether it is a tiny void turned over.
+    std::size_t shell_triangles = 0;
+    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (std::size_t t = 0; t < nt; ++t)
+      if (shell_of[T[3 * t]] == smallest) {
+        ++shell_triangles;
+        for (int k = 0; k < 3; ++k) {
+          lo = glm::min(lo, P[T[3 * t + k]]);
+          hi = glm::max(hi, P[T[3 * t + k]]);
+        }
+      }
     return fail("the mesh has " + std::to_string(r.outer_shells) + " outer shells, " +
                 std::to_string(r.inner_shells) + " inner shells and genus " + std::to_string(r.genus) +
                 " where the union has " + std::to_string(b.components) + " components, " +
                 std::to_string(b.voids) + " voids and " + std::to_string(b.tunnels) +
-                " tunnels (smallest shell through " + ball_name(shells ? shell_ball[smallest] : kNone) + ")");
+                " tunnels (smallest shell through " + ball_name(shells ? shell_ball[smallest] : kNone) + ": " +
+                std::to_string(shell_triangles) + " triangles, volume " + number(shells ? volume[smallest] : 0.0) +
+                ", " + number(shells ? glm::length(hi - lo) : 0.0) + " across)");
   }
 
   return r;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The ballmesh tool's commands: convert (one file or a folder), validate, render, info.
 #include "convert.h"
+
 #include "animation_check.h"
+#include "cli_text.h"
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -38,34 +40,9 @@
 namespace ballmesh::cli {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
 bool is_directory(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-  }
-  return o + "\"";
-}
-
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 // A one-line progress bar on stderr (only used when stderr is a terminal).
@@ -697,7 +674,7 @@ void print_human(const Result& r, const std::string& output, const ConvertSettin
       << "topology:   " << r.stats.topology.components << " component(s), " << r.stats.topology.tunnels
       << " tunnel(s), " << r.stats.topology.voids << " void(s)"
       << (r.stats.filled_voids ? " of which " + std::to_string(r.stats.filled_voids) +
-                                     " filled (too small to mesh without slivers)"
+                                     " filled (below what the mesh resolves)"
                                : std::string())
       << "\n"
       << "patches:    " << r.stats.patches << "\n"

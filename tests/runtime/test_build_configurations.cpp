@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <cmath>
 #include <random>
 
@@ -49,6 +50,22 @@ void check_configuration(const test::Configuration& c, const std::vector<double>
   const std::string failures =
       test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance);
   CHECK(failures == "");
+}
+
+// x y z r lines of a file in tests/data ('#' lines are comments).
+std::vector<double> read_test_balls(const std::string& name) {
+  std::vector<double> xyzr;
+  std::FILE* f = std::fopen((std::string(BALLMESH_TEST_DATA) + "/" + name).c_str(), "r");
+  REQUIRE(f);
+  char line[256];
+  while (std::fgets(line, sizeof line, f))
+    if (line[0] != '#') {
+      double b[4];
+      REQUIRE(std::sscanf(line, "%lf %lf %lf %lf", &b[0], &b[1], &b[2], &b[3]) == 4);
+      xyzr.insert(xyzr.end(), b, b + 4);
+    }
+  std::fclose(f);
+  return xyzr;
 }
 
 }  // namespace
@@ -263,19 +280,7 @@ TEST_CASE("a void pinched at two corners closer than the merge floor is filled a
   // apart. Merging them would flatten the void, and no triangle on them clears the sliver
   // bound: the build failed its own check (a sliver on ball 23), at any tolerance and in
   // paper mode. The file keeps the packing's working frame (see its header).
-  std::vector<double> xyzr;
-  {
-    std::FILE* f = std::fopen(BALLMESH_TEST_DATA "/pinched-void.xyzr", "r");
-    REQUIRE(f);
-    char line[256];
-    while (std::fgets(line, sizeof line, f))
-      if (line[0] != '#') {
-        double b[4];
-        REQUIRE(std::sscanf(line, "%lf %lf %lf %lf", &b[0], &b[1], &b[2], &b[3]) == 4);
-        xyzr.insert(xyzr.end(), b, b + 4);
-      }
-    std::fclose(f);
-  }
+  const std::vector<double> xyzr = read_test_balls("pinched-void.xyzr");
   REQUIRE(xyzr.size() == 4 * 123);
   for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
     Context context;
@@ -304,6 +309,41 @@ TEST_CASE("a void pinched at two corners closer than the merge floor is filled a
       INFO(report.failures);
       CHECK(report.passed);
       CHECK(report.fillable_voids == 1);
+    }
+  }
+}
+
+TEST_CASE("a tiny void its corners' chords turn over is filled and counted", "[runtime][build][degenerate]") {
+  // bench_tiles' 20M-ball packing again: a void 0.0018 across (1.3e-3 of its radius) with four
+  // corners and no sliver, whose chord tetrahedron encloses +1.2e-15: the mesh had one outer
+  // shell more than the union has components, and the build failed its own check. A shell
+  // that small can only be a void; turned over, it is filled like one with a sliver.
+  const std::vector<double> xyzr = read_test_balls("turned-void.xyzr");
+  REQUIRE(xyzr.size() == 4 * 118);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    Context context;
+    BuildOptions o;
+    o.mode = mode;
+    o.tolerance = 0.2;
+    Built b;
+    b.status = build_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, b.mesh, &b.stats);
+    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
+    REQUIRE(b.status.ok());
+    CHECK(b.stats.topology.components == 7);
+    CHECK(b.stats.topology.voids == 1);
+    CHECK(b.stats.filled_voids == 1);
+    REQUIRE(b.stats.filled_void_boxes.size() == 6);
+    const double* box = b.stats.filled_void_boxes.data();
+    CHECK(std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]) < 0.003);
+    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+    if (mode == MeshMode::Tolerance) {
+      ValidationOptions vo;
+      vo.max_error = 0.2;
+      ValidationReport report;
+      REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
+      INFO(report.failures);
+      CHECK(report.passed);
     }
   }
 }

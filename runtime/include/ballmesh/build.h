@@ -70,8 +70,9 @@ struct BuildStats {
   // Voids with a sliver and less than 1e-2 of their largest ball's radius across (and less
   // than half the tolerance) are filled: their triangles cannot be made bigger. So are voids
   // pinched at two corners closer than 1e-5 of a radius (slivers at any size) up to 1e-1 of
-  // their largest radius across (and half the tolerance). The mesh then has
-  // topology.voids - filled_voids inner shells.
+  // their largest radius across (and half the tolerance), and voids under the first width
+  // whose corners' chords turn them over (a positive volume, flat to 1e-6 of their width).
+  // The mesh then has topology.voids - filled_voids inner shells.
   std::uint32_t filled_voids = 0;
   // Where: per filled void, the box of its shell's vertices (lo x, y, z, hi x, y, z).
   std::vector<double> filled_void_boxes;

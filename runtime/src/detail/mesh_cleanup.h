@@ -75,7 +75,8 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
                                 const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex = nullptr);
 
 // After the clean-up: removes every shell that has a sliver (for a bounding box of this
-// `diagonal`) and fits in a box whose diagonal is below `fill`'s distance for its largest
+// `diagonal`), or encloses no negative volume (a void its corners' chords turned over), and
+// fits in a box whose diagonal is below `fill`'s distance for its largest
 // ball and its cap (void_fill_scale), or below pinched_void_fill_width when one of its
 // slivers has an edge under kPinchRelative of its ball's radius: a shell that small can only be a void, whichever way
 // its nearly flat triangles make its volume's sign (the self-check's shell counts would catch
