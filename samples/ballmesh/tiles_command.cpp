@@ -23,17 +23,11 @@
 #include <ballmesh/tiles.h>
 #include <ballmesh/validate.h>
 
+#include "cli_text.h"
 #include "convert.h"
 
 namespace ballmesh::cli {
 namespace {
-
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // The process's peak resident memory so far, in MiB (what a tile process must fit in).
 double peak_mib() {
@@ -47,14 +41,6 @@ std::string fixed(double v, int digits) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
-}
-
-std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e;
 }
 
 struct Threads {
@@ -99,7 +85,7 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
     largest = std::max(largest, info.tile_balls[k]);
   }
   if (s.json) {
-    out << "{\"plan\": \"" << s.plan << "\", \"balls\": " << info.balls << ", \"tiles\": " << info.tiles
+    out << "{\"plan\": " << json_string(s.plan) << ", \"balls\": " << info.balls << ", \"tiles\": " << info.tiles
         << ", \"tile_balls_max\": " << largest << ", \"halo_fraction\": " << num(double(read) / info.balls - 1.0)
         << ", \"tolerance\": " << num(info.tolerance_used) << ", \"seconds\": " << num(seconds)
         << ", \"peak_mib\": " << num(peak_mib()) << "}\n";
@@ -147,7 +133,7 @@ int tiles_build(const TilesBuildSettings& s, std::ostream& out, std::ostream& er
 }
 
 int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err) {
-  const std::string ext = extension(s.output);
+  const std::string ext = lower_extension(s.output);
   const bool tileset = ext == "json";
   if (!tileset && ext != "ply" && ext != "obj" && ext != "glb" && ext != "gltf") {
     err << "ballmesh: error: " << s.output << ": the join writes .ply, .obj, .glb, .gltf or a tileset (.json)\n";
@@ -206,7 +192,7 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
   }
   const Topology& t = stats.topology;
   if (s.json) {
-    out << "{\"output\": \"" << s.output << "\", \"balls\": " << stats.balls << ", \"tiles\": " << stats.tiles
+    out << "{\"output\": " << json_string(s.output) << ", \"balls\": " << stats.balls << ", \"tiles\": " << stats.tiles
         << ", \"reruns\": " << report.reruns << ", \"vertices\": " << mesh.vertex_count()
         << ", \"triangles\": " << mesh.triangle_count() << ", \"topology\": {\"components\": " << t.components
         << ", \"tunnels\": " << t.tunnels << ", \"voids\": " << t.voids << "}, \"tolerance\": "
