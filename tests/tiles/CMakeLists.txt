@@ -36,7 +36,7 @@ add_test(NAME "tiles slurm scripts run on a single-node Slurm cluster"
   COMMAND sh -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster.sh ${out}/slurm-cluster bash ${script} slurm-cluster ${env} ${ubq}; echo \"exit=$?\"")
 set_tests_properties("tiles slurm scripts run on a single-node Slurm cluster" PROPERTIES
   PASS_REGULAR_EXPRESSION "node .* up.*tiles: job [0-9]+, join: job [0-9]+.*slurm tasks: 7 of 7 tile logs.*\"tiles\": 7.*slurm cluster join: ply same.*exit=0[^0-9]"
-  TIMEOUT 600 RUN_SERIAL TRUE)
+  TIMEOUT 600)
 
 ballmesh_tiles_test("tiles commands refuse bad plans and missing tiles with clear errors" 0
   "missing: .*2 of 7 tiles are not built \\(tile 2, 5\\).*exit 2.*no output.*range: .*tile 9 is not in the plan.*exit 1.*truncated: .*tiles.bin: at byte [0-9]+, expected.*exit 2.*other plan: .*tile-0.bin: built for another plan.*exit 2.*no plan: .*tiles.bin: cannot be opened.*exit 2.*too many: .*at most one tile per ball.*exit 1.*bad cases done"
