@@ -298,8 +298,10 @@ TEST_CASE("a void pinched at two corners closer than the merge floor is filled a
     const double across = std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]);
     CHECK(across > 0.02);
     CHECK(across < 0.03);
-    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
-    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+    // The independent checks without their sampled distances, whose ball grid crawls over the
+    // packing's empty box (the six balls that set the frame are 350 units apart); the
+    // validator measures the distance below.
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, 0.0, mode == MeshMode::Tolerance) == "");
     if (mode == MeshMode::Tolerance) {
       // The validator allows the filled void and nothing else.
       ValidationOptions vo;
@@ -335,8 +337,10 @@ TEST_CASE("a tiny void its corners' chords turn over is filled and counted", "[r
     REQUIRE(b.stats.filled_void_boxes.size() == 6);
     const double* box = b.stats.filled_void_boxes.data();
     CHECK(std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]) < 0.003);
-    const double tol = mode == MeshMode::Tolerance ? b.stats.tolerance_used : 0.0;
-    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, tol, mode == MeshMode::Tolerance) == "");
+    // The independent checks without their sampled distances, whose ball grid crawls over the
+    // packing's empty box (the six balls that set the frame are 350 units apart); the
+    // validator measures the distance below.
+    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, 0.0, mode == MeshMode::Tolerance) == "");
     if (mode == MeshMode::Tolerance) {
       ValidationOptions vo;
       vo.max_error = 0.2;
