@@ -274,14 +274,14 @@ TEST_CASE("a void among unit balls that a tiny ball cuts is filled and the mesh 
   }
 }
 
-TEST_CASE("a void pinched at two corners closer than the merge floor is filled and counted", "[runtime][build][degenerate]") {
-  // bench_tiles' 20M-ball packing: a tetrahedral void 0.025 across (1.7e-2 of its largest
-  // radius, above the 1e-2 other voids are filled under) whose corners come in a pair 1.28e-5
-  // apart. Merging them would flatten the void, and no triangle on them clears the sliver
-  // bound: the build failed its own check (a sliver on ball 23), at any tolerance and in
-  // paper mode. The file keeps the packing's working frame (see its header).
-  const std::vector<double> xyzr = read_test_balls("pinched-void.xyzr");
-  REQUIRE(xyzr.size() == 4 * 123);
+namespace {
+
+// A cut of bench_tiles' 20M-ball packing in its working frame, built at tolerance 0.2 and in
+// paper mode: it has `voids` voids, exactly one of them filled, between `min_across` and
+// `max_across` wide; the mesh passes the independent checks and, in tolerance mode, the
+// validator, which allows that one void and no other.
+void check_one_filled_void(const std::vector<double>& xyzr, std::uint32_t components, std::uint32_t voids,
+                           double min_across, double max_across) {
   for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
     Context context;
     BuildOptions o;
@@ -291,19 +291,19 @@ TEST_CASE("a void pinched at two corners closer than the merge floor is filled a
     b.status = build_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, b.mesh, &b.stats);
     INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
     REQUIRE(b.status.ok());
-    CHECK(b.stats.topology.voids == 2);
+    CHECK(b.stats.topology.components == components);
+    CHECK(b.stats.topology.voids == voids);
     CHECK(b.stats.filled_voids == 1);
     REQUIRE(b.stats.filled_void_boxes.size() == 6);
     const double* box = b.stats.filled_void_boxes.data();
     const double across = std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]);
-    CHECK(across > 0.02);
-    CHECK(across < 0.03);
+    CHECK(across > min_across);
+    CHECK(across < max_across);
     // The independent checks without their sampled distances, whose ball grid crawls over the
     // packing's empty box (the six balls that set the frame are 350 units apart); the
     // validator measures the distance below.
     CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, 0.0, mode == MeshMode::Tolerance) == "");
     if (mode == MeshMode::Tolerance) {
-      // The validator allows the filled void and nothing else.
       ValidationOptions vo;
       vo.max_error = 0.2;
       ValidationReport report;
@@ -315,41 +315,26 @@ TEST_CASE("a void pinched at two corners closer than the merge floor is filled a
   }
 }
 
+}  // namespace
+
+TEST_CASE("a void pinched at two corners closer than the merge floor is filled and counted", "[runtime][build][degenerate]") {
+  // A tetrahedral void 0.025 across (1.7e-2 of its largest radius, above the 1e-2 other
+  // voids are filled under) whose corners come in a pair 1.28e-5 apart. Merging them would
+  // flatten the void, and no triangle on them clears the sliver bound: the build failed its
+  // own check (a sliver on ball 23), at any tolerance and in paper mode.
+  const std::vector<double> xyzr = read_test_balls("pinched-void.xyzr");
+  REQUIRE(xyzr.size() == 4 * 123);
+  check_one_filled_void(xyzr, 7, 2, 0.02, 0.03);
+}
+
 TEST_CASE("a tiny void its corners' chords turn over is filled and counted", "[runtime][build][degenerate]") {
-  // bench_tiles' 20M-ball packing again: a void 0.0018 across (1.3e-3 of its radius) with four
-  // corners and no sliver, whose chord tetrahedron encloses +1.2e-15: the mesh had one outer
-  // shell more than the union has components, and the build failed its own check. A shell
-  // that small can only be a void; turned over, it is filled like one with a sliver.
+  // A void 0.0018 across (1.3e-3 of its radius) with four corners and no sliver, whose chord
+  // tetrahedron encloses +1.2e-15: the mesh had one outer shell more than the union has
+  // components, and the build failed its own check. A shell that small can only be a void;
+  // turned over, it is filled like one with a sliver.
   const std::vector<double> xyzr = read_test_balls("turned-void.xyzr");
   REQUIRE(xyzr.size() == 4 * 118);
-  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
-    Context context;
-    BuildOptions o;
-    o.mode = mode;
-    o.tolerance = 0.2;
-    Built b;
-    b.status = build_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), o, b.mesh, &b.stats);
-    INFO((mode == MeshMode::Paper ? "paper: " : "tolerance: ") << b.status.message);
-    REQUIRE(b.status.ok());
-    CHECK(b.stats.topology.components == 7);
-    CHECK(b.stats.topology.voids == 1);
-    CHECK(b.stats.filled_voids == 1);
-    REQUIRE(b.stats.filled_void_boxes.size() == 6);
-    const double* box = b.stats.filled_void_boxes.data();
-    CHECK(std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]) < 0.003);
-    // The independent checks without their sampled distances, whose ball grid crawls over the
-    // packing's empty box (the six balls that set the frame are 350 units apart); the
-    // validator measures the distance below.
-    CHECK(test::check_union_mesh(xyzr, b.mesh, b.stats, 0.0, mode == MeshMode::Tolerance) == "");
-    if (mode == MeshMode::Tolerance) {
-      ValidationOptions vo;
-      vo.max_error = 0.2;
-      ValidationReport report;
-      REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
-      INFO(report.failures);
-      CHECK(report.passed);
-    }
-  }
+  check_one_filled_void(xyzr, 7, 1, 0.0, 0.003);
 }
 
 TEST_CASE("a near-tangent pair is not meshed as mirror images across its contact circle", "[runtime][build][degenerate]") {
