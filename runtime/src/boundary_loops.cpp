@@ -9,8 +9,9 @@
 
 namespace ballmesh::detail {
 
-Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball) {
-  ball.loops.clear();
+Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball,
+                       LinkScratch& scratch) {
+  std::size_t loop_count = 0;  // ball.loops' vectors are reused: relinking allocates little
   // On ball j an arc runs end -> start.
   auto reversed = [&](std::uint32_t a) { return complex.arcs[a].j == ball.ball; };
   auto from_of = [&](std::uint32_t a) {
@@ -32,7 +33,8 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
   };
 
   const std::size_t m = ball.arcs.size();
-  std::vector<std::pair<std::int32_t, std::uint32_t>> outgoing;  // (from vertex, arc slot)
+  auto& outgoing = scratch.outgoing;  // (from vertex, arc slot)
+  outgoing.clear();
   for (std::uint32_t k = 0; k < m; ++k)
     if (from_of(ball.arcs[k]) >= 0) outgoing.emplace_back(from_of(ball.arcs[k]), k);
   std::sort(outgoing.begin(), outgoing.end());
@@ -40,10 +42,12 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
     if (outgoing[k].first == outgoing[k - 1].first)
       return {StatusCode::Internal,
               "two arcs of ball " + std::to_string(ball.ball) + " leave one boundary vertex"};
-  std::vector<std::uint8_t> used(m, 0);
+  std::vector<std::uint8_t>& used = scratch.used;
+  used.assign(m, 0);
+  std::vector<std::uint32_t>& loop = scratch.loop;
   for (std::size_t k = 0; k < m; ++k) {
     if (used[k]) continue;
-    std::vector<std::uint32_t> loop;
+    loop.clear();
     std::size_t cur = k;
     if (from_of(ball.arcs[k]) < 0) {
       used[k] = 1;
@@ -66,8 +70,13 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
         cur = it->second;
       }
     }
-    ball.loops.push_back(std::move(loop));
+    // Copied at its final size: one allocation per loop, none when relinking into a loop
+    // vector that is big enough already.
+    if (loop_count < ball.loops.size()) ball.loops[loop_count].assign(loop.begin(), loop.end());
+    else ball.loops.emplace_back(loop.begin(), loop.end());
+    ++loop_count;
   }
+  ball.loops.resize(loop_count);
   return Status::success();
 }
 
@@ -103,10 +112,12 @@ Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
   // again here for its message: failures are bugs, not a path worth a Status per ball).
   std::vector<std::uint8_t> failed(out.size(), 0);
   parallel_for(hooks, out.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) failed[k] = !link_ball_loops(complex, points, out[k]).ok();
+    LinkScratch scratch;
+    for (std::size_t k = begin; k < end; ++k) failed[k] = !link_ball_loops(complex, points, out[k], scratch).ok();
   });
+  LinkScratch scratch;
   for (std::size_t k = 0; k < out.size(); ++k)
-    if (failed[k]) return link_ball_loops(complex, points, out[k]);
+    if (failed[k]) return link_ball_loops(complex, points, out[k], scratch);
   return Status::success();
 }
 

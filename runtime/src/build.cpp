@@ -73,7 +73,7 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
   detail::TiledMesh tiled;
   bool equal = false;
   std::string why;
-  if (Status st = detail::build_tiled(s.balls, meshing, tiles, progress, tiled, equal, why); !st.ok()) return st;
+  if (Status st = detail::build_tiled(s.balls, meshing, tiles, s.tile_scratch, progress, tiled, equal, why); !st.ok()) return st;
   if (equal)
     if (Status st = detail::check_triangle_limit(tiled, meshing.options->max_triangles); !st.ok()) return st;
   if (equal && detail::finish_tiled_mesh(tiled, s.balls, meshing.diagonal, frame.origin, tiles, &s.check,

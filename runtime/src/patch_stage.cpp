@@ -78,6 +78,7 @@ void place_arc_points(const DualComplex& complex, const ArcGeometry& g, std::uin
                       std::size_t a, std::vector<Vec3>& positions, std::vector<std::uint32_t>& pts) {
   const CircleArc& arc = complex.arcs[a];
   pts.clear();
+  pts.reserve(segments + 1);
   if (arc.start >= 0) pts.push_back(std::uint32_t(arc.start));
   for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments; ++k) {
     pts.push_back(std::uint32_t(positions.size()));
@@ -144,14 +145,6 @@ void extend_boundary_balls(BoundaryBalls& table, std::size_t first, std::size_t 
   }
 }
 
-// One ball's tessellation, done apart from the shared output.
-struct PatchJob {
-  Status status;
-  PatchResult result;
-  std::vector<Vec3> points;
-  std::vector<std::uint32_t> triangles;
-};
-
 void run_patch_job(const Context::Scratch& s, const BallLoops& bl, MeshMode mode, double tolerance,
                    std::uint64_t max_points, std::vector<Ball>& neighbours, PatchJob& job) {
   const DualComplex& complex = s.complex;
@@ -172,7 +165,7 @@ void run_patch_job(const Context::Scratch& s, const BallLoops& bl, MeshMode mode
   request.mode = mode;
   request.tolerance = tolerance;
   request.max_points = max_points;
-  job.status = tessellate_patch(request, s.positions, job.points, job.triangles, job.result);
+  job.status = tessellate_patch(request, s.positions, job.scratch, job.points, job.triangles, job.result);
 }
 
 // The arcs to sample finer for a patch that failed: those holding a crossing chord, else
@@ -302,7 +295,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   // parallel_for, each into its own job; the jobs are then appended in order, so the output
   // is the same whatever the thread count.
   constexpr std::size_t kBlock = 1024, kGrain = 8;
-  std::vector<PatchJob> jobs(std::min(kBlock, pending.size()));
+  // Kept in the context: the next build (or tile) reuses the jobs' buffers.
+  std::vector<PatchJob>& jobs = s.patch_jobs;
+  if (jobs.size() < std::min(kBlock, pending.size())) jobs.resize(std::min(kBlock, pending.size()));
   std::size_t redone = 0;  // patches tessellated again, over all rounds
   bool resampled = false;
   for (int round = 0;; ++round) {
@@ -403,10 +398,11 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     s.triangles.resize(3 * w);
     s.triangle_ball.resize(w);
     pending.clear();
+    LinkScratch link_scratch;
     for (std::uint32_t k = 0; k < s.loops.size(); ++k)
       if ((redo[s.loops[k].ball] || has_imposed(std::uint32_t(round + 1), s.loops[k].ball)) && meshed(s.loops[k].ball)) {
         pending.push_back(k);
-        if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k]); !st.ok()) return st;
+        if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k], link_scratch); !st.ok()) return st;
       }
     redone += pending.size();
     if (redone > kResamplingBudget * s.loops.size() + kResamplingSlack)

@@ -25,6 +25,7 @@
 #include <ballmesh/validate.h>
 
 #include "configurations.h"
+#include "random_blob.h"
 #include "temp_dir.h"
 
 namespace {
@@ -128,6 +129,34 @@ TEST_CASE("build_mesh returns OutOfMemory, never throws, when any allocation fai
       Context context;
       return union_topology(context, balls, topology);
     }, [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
+  }
+}
+
+// The patch stage works in buffers its context keeps (issue 18: scratch reused from patch to
+// patch and from build to build): a build again on the same context allocates only what it
+// cannot keep. Most of that is CGAL's: each patch's constrained triangulation frees its
+// storage with itself (about 15 allocations for a patch of this union), and the mesh the
+// build returns. Before the reuse the same builds made 109 (tolerance) and 85 (paper)
+// allocations per patch (a deque, a stack and lists for every chord and every nesting pass,
+// every buffer made afresh); now about 24. The bound is 30 per patch. (A tiled build's tiles
+// share scratch the same way, from a pool the build empties before its join; their halos are
+// tessellated in two tiles, so their count per owned patch is higher and not bounded here.)
+TEST_CASE("a build again on its context allocates at most 30 times per patch", "[runtime][scratch]") {
+  const std::vector<double> xyzr = test::loose_blob(3000, 3);
+  const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    INFO("mode " << int(mode));
+    BuildOptions options;
+    options.mode = mode;
+    Context context;
+    Mesh mesh;
+    BuildStats stats;
+    long first = 0, again = 0;
+    REQUIRE(on_new_thread([&] { return build_mesh(context, balls, options, mesh, &stats); }, LONG_MAX / 2, &first).ok());
+    REQUIRE(on_new_thread([&] { return build_mesh(context, balls, options, mesh, &stats); }, LONG_MAX / 2, &again).ok());
+    REQUIRE(stats.patches > 1000);
+    INFO("allocations: first build " << first << ", again " << again << ", patches " << stats.patches);
+    CHECK(again <= 30L * long(stats.patches));
   }
 }
 

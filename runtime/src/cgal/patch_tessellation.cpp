@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -69,36 +68,83 @@ struct Projection {
   }
 };
 
-// Nesting levels: the infinite region is 0, crossing a constraint adds one.
-void mark_nesting(Cdt& cdt) {
+// A point the refinement asks for.
+struct Insert {
+  Point2 p;
+  double scale;  // size of the face or edge that asked for it
+  // The face's centroid, tried when p (its circumcentre) lies between a chord and its arc,
+  // inside a neighbour: else a big face by the boundary would never be split.
+  bool has_fallback = false;
+  Point2 fallback = Point2(0, 0);
+};
+
+}  // namespace
+
+struct PatchScratch::Buffers {
+  std::vector<Face_handle> border, next_border, stack, domain;
+  std::vector<Vertex_handle> handles, interior;  // handles: every loop's, one after another
+  std::vector<Insert> inserts;
+  std::vector<std::array<std::uint32_t, 3>> patch;
+};
+
+PatchScratch::PatchScratch() = default;
+PatchScratch::~PatchScratch() = default;
+PatchScratch::PatchScratch(PatchScratch&&) noexcept = default;
+PatchScratch& PatchScratch::operator=(PatchScratch&&) noexcept = default;
+
+namespace {
+
+// Nesting levels: the infinite region is 0, crossing a constraint adds one. Each region is
+// flooded whole at the level it is first reached at, so the order of the flood (a stack
+// here) does not change the levels.
+void mark_nesting(Cdt& cdt, PatchScratch::Buffers& b) {
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-  std::deque<Face_handle> border{cdt.infinite_face()};
+  b.border.assign(1, cdt.infinite_face());
   int level = 0;
-  while (!border.empty()) {
-    std::deque<Face_handle> next_border;
-    std::deque<Face_handle> queue;
-    for (Face_handle start : border) {
+  while (!b.border.empty()) {
+    b.next_border.clear();
+    for (Face_handle start : b.border) {
       if (start->info().nesting != -1) continue;
-      queue.push_back(start);
+      b.stack.assign(1, start);
       start->info().nesting = level;
-      while (!queue.empty()) {
-        const Face_handle f = queue.front();
-        queue.pop_front();
+      while (!b.stack.empty()) {
+        const Face_handle f = b.stack.back();
+        b.stack.pop_back();
         for (int k = 0; k < 3; ++k) {
           const Face_handle nb = f->neighbor(k);
           if (nb->info().nesting != -1) continue;
           if (cdt.is_constrained({f, k})) {
-            next_border.push_back(nb);
+            b.next_border.push_back(nb);
           } else {
             nb->info().nesting = level;
-            queue.push_back(nb);
+            b.stack.push_back(nb);
           }
         }
       }
     }
-    border.swap(next_border);
+    b.border.swap(b.next_border);
     ++level;
   }
+}
+
+// Makes the chord (u, v) a constraint; false when it meets a constraint already there. Most
+// chords are Delaunay edges already: those are marked here as CGAL's insert_constraint marks
+// them first (both sides of the edge), without the stack and lists it allocates per call.
+bool insert_chord(Cdt& cdt, Vertex_handle u, Vertex_handle v) {
+  Face_handle f;
+  int i;
+  if (cdt.dimension() == 2 && cdt.is_edge(u, v, f, i)) {
+    if (f->is_constrained(i)) return false;
+    f->set_constraint(i, true);
+    f->neighbor(i)->set_constraint(cdt.mirror_index(f, i), true);
+    return true;
+  }
+  try {
+    cdt.insert_constraint(u, v);
+  } catch (const Cdt::Intersection_of_constraints_exception&) {
+    return false;
+  }
+  return true;
 }
 
 // Largest distance between the flat triangle (a, b, c), corners on the unit sphere, and
@@ -240,11 +286,13 @@ void find_crossing_chords(const std::vector<std::vector<std::uint32_t>>& loops,
 }  // namespace
 
 Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& positions,
-                        std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
+                        PatchScratch& scratch, std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
                         PatchResult& result) {
   result = PatchResult{};
   const Ball& ball = request.ball;
   const Projection proj(request.pole);
+  if (!scratch.buffers) scratch.buffers = std::make_unique<PatchScratch::Buffers>();
+  PatchScratch::Buffers& b = *scratch.buffers;
   Cdt cdt;
 
   // Boundary points, each inserted once; a second id at the same planar point means two
@@ -255,10 +303,9 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       return Status::success();
     }
   }
-  std::vector<std::vector<Vertex_handle>> loop_handles;
+  b.handles.clear();
   for (const auto& loop : *request.loops) {
-    loop_handles.emplace_back();
-    Vertex_handle first, prev;
+    const std::size_t first = b.handles.size();
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const std::uint32_t id = loop[k];
       const Vec3 q = glm::normalize(positions[id] - ball.c);
@@ -267,21 +314,13 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       if (cdt.number_of_vertices() > before) v->info() = id;
       else if (v->info() != id)
         return {StatusCode::Internal, "two boundary points of a patch coincide"};
-      loop_handles.back().push_back(v);
-      if (k == 0) first = v;
-      else {
-        try {
-          cdt.insert_constraint(prev, v);
-        } catch (const Cdt::Intersection_of_constraints_exception&) {
-          find_crossing_chords(*request.loops, positions, ball, proj, result);
-          return Status::success();
-        }
+      b.handles.push_back(v);
+      if (k > 0 && !insert_chord(cdt, b.handles[b.handles.size() - 2], v)) {
+        find_crossing_chords(*request.loops, positions, ball, proj, result);
+        return Status::success();
       }
-      prev = v;
     }
-    try {
-      cdt.insert_constraint(prev, first);
-    } catch (const Cdt::Intersection_of_constraints_exception&) {
+    if (!insert_chord(cdt, b.handles.back(), b.handles[first])) {
       find_crossing_chords(*request.loops, positions, ball, proj, result);
       return Status::success();
     }
@@ -293,14 +332,17 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
     find_crossing_chords(*request.loops, positions, ball, proj, result);
     return Status::success();
   }
-  mark_nesting(cdt);
+  mark_nesting(cdt, b);
 
   // Each loop must have the domain on its right in the plane (the projection reverses the
   // sphere's orientation, on which the exposed side is on the left). A loop that does not
   // sits in the sliver between another loop's chord and its arc: sample the arcs finer.
-  for (const auto& handles : loop_handles) {
-    for (std::size_t k = 0; k < handles.size(); ++k) {
-      const Vertex_handle u = handles[k], v = handles[(k + 1) % handles.size()];
+  std::size_t loop_first = 0;
+  for (const auto& loop : *request.loops) {
+    const Vertex_handle* handles = b.handles.data() + loop_first;
+    loop_first += loop.size();
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const Vertex_handle u = handles[k], v = handles[(k + 1) % loop.size()];
       Face_handle f;
       int i;
       if (!cdt.is_edge(u, v, f, i))
@@ -348,15 +390,7 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       if (glm::dot(x - nb.c, x - nb.c) < nb.r * nb.r) return true;
     return false;
   };
-  struct Insert {
-    Point2 p;
-    double scale;  // size of the face or edge that asked for it
-    // The face's centroid, tried when p (its circumcentre) lies between a chord and its arc,
-    // inside a neighbour: else a big face by the boundary would never be split.
-    bool has_fallback = false;
-    Point2 fallback = Point2(0, 0);
-  };
-  std::vector<Insert> inserts;
+  std::vector<Insert>& inserts = b.inserts;
   auto is_settled = [](Face_handle f) {
     for (int k = 0; k < 3; ++k)
       if (f->info().settled[k] != &*f->vertex(k)) return false;
@@ -449,11 +483,12 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
     // Every point asked for was refused: the triangulation is as it was, so every later pass
     // would ask for the same points and refuse them again.
     if (inserted == 0) break;
-    mark_nesting(cdt);
+    mark_nesting(cdt, b);
   }
 
   // Interior points: lift and number them in a canonical order (by planar position).
-  std::vector<Vertex_handle> interior;
+  std::vector<Vertex_handle>& interior = b.interior;
+  interior.clear();
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if (v->info() == 0xFFFFFFFEu) interior.push_back(v);
   std::sort(interior.begin(), interior.end(), [](Vertex_handle x, Vertex_handle y) {
@@ -469,8 +504,10 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
   // plane's origin maps to -pole): emit each triangle reversed so it faces outwards. Each
   // starts at its smallest index and the patch's triangles are sorted, again for a
   // canonical order.
-  std::vector<Face_handle> domain;
-  std::vector<std::array<std::uint32_t, 3>> patch;
+  std::vector<Face_handle>& domain = b.domain;
+  std::vector<std::array<std::uint32_t, 3>>& patch = b.patch;
+  domain.clear();
+  patch.clear();
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (!f->info().in_domain()) continue;
     domain.push_back(f);
@@ -487,17 +524,17 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
   for (const Face_handle seed : domain) {
     if (seed->info().nesting % 2 != 0) continue;
     ++result.components;
-    std::deque<Face_handle> queue{seed};
+    b.stack.assign(1, seed);
     seed->info().nesting += 1;
-    while (!queue.empty()) {
-      const Face_handle f = queue.front();
-      queue.pop_front();
+    while (!b.stack.empty()) {
+      const Face_handle f = b.stack.back();
+      b.stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         if (cdt.is_constrained({f, k})) continue;
         const Face_handle nb = f->neighbor(k);
         if (cdt.is_infinite(nb) || nb->info().nesting % 2 != 0) continue;
         nb->info().nesting += 1;
-        queue.push_back(nb);
+        b.stack.push_back(nb);
       }
     }
   }

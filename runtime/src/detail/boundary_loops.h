@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <ballmesh/context.h>
@@ -29,8 +30,16 @@ struct BallLoops {
 Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
                             const ContextHooks& hooks, std::vector<BallLoops>& out);
 
+// Buffers link_ball_loops works in, reused from one ball to the next.
+struct LinkScratch {
+  std::vector<std::pair<std::int32_t, std::uint32_t>> outgoing;
+  std::vector<std::uint8_t> used;
+  std::vector<std::uint32_t> loop;
+};
+
 // Chains the loops of one ball again from its arcs (`ball.ball`, `ball.arcs`), after some of
 // those arcs were sampled anew.
-Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball);
+Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball,
+                       LinkScratch& scratch);
 
 }  // namespace ballmesh::detail

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -54,13 +55,35 @@ struct PatchResult {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> bad_chords;
 };
 
+// The buffers a patch works in, kept between patches so that a run of patches allocates
+// only when one is bigger than those before it (the triangulation's own storage aside: CGAL
+// frees it with the triangulation). One per thread at a time.
+struct PatchScratch {
+  struct Buffers;  // holds CGAL handles: defined where the triangulation is
+  std::unique_ptr<Buffers> buffers;  // made by the first patch
+
+  PatchScratch();
+  ~PatchScratch();
+  PatchScratch(PatchScratch&&) noexcept;
+  PatchScratch& operator=(PatchScratch&&) noexcept;
+};
+
+// One ball's tessellation, done apart from the shared output (patches run concurrently).
+struct PatchJob {
+  Status status;
+  PatchResult result;
+  std::vector<Vec3> points;
+  std::vector<std::uint32_t> triangles;
+  PatchScratch scratch;  // reused by the patch in this slot of every block
+};
+
 // Triangulates the region bounded by the loops (projected stereographically from the pole,
 // constrained Delaunay, refined in tolerance mode, lifted back onto the sphere). Appends
 // interior points to `new_points` (vertex id kNewPointBase + their index there) and
 // outward-oriented triangles to `triangles`. Reads `positions` only: safe to run for
 // several balls at once.
 Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& positions,
-                        std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
+                        PatchScratch& scratch, std::vector<Vec3>& new_points, std::vector<std::uint32_t>& triangles,
                         PatchResult& result);
 
 // Triangles of a whole sphere, for a ball that touches no other: an icosahedron, subdivided

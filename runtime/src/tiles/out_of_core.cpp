@@ -69,13 +69,14 @@ struct PlanMeshing {
   PlanMeshing(const PlanMeshing&) = delete;
 };
 
-Status run_and_write(const std::string& directory, const PlanHeader& header, const PlanTile& entry, std::uint32_t tile,
-                     const std::vector<detail::Request>* imposed, detail::Progress& progress, TileOutput& out) {
+Status run_and_write(Context::Scratch& scratch, const std::string& directory, const PlanHeader& header,
+                     const PlanTile& entry, std::uint32_t tile, const std::vector<detail::Request>* imposed,
+                     detail::Progress& progress, TileOutput& out) {
   std::vector<Ball> balls;
   out = TileOutput{};
   if (Status st = detail::read_plan_tile(directory, header, entry, out.ids, out.ring, balls); !st.ok()) return st;
   const PlanMeshing plan(header);
-  detail::run_tile(balls, plan.meshing, imposed, progress, out);
+  detail::run_tile(scratch, balls, plan.meshing, imposed, progress, out);
   if (!out.status.ok()) {
     Status st = out.status;
     st.message = "tile " + std::to_string(tile) + ": " + st.message;
@@ -169,7 +170,11 @@ Status build_tile(Context& context, const std::string& directory, std::uint32_t 
                                                std::to_string(header.tiles - 1)};
     detail::Progress progress(context.hooks());
     TileOutput out;
-    if (Status st = run_and_write(directory, header, index[tile], tile, nullptr, progress, out); !st.ok()) return st;
+    // In the context's scratch: tiles built one after another in one process reuse it.
+    if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
+    if (Status st = run_and_write(*context.scratch(), directory, header, index[tile], tile, nullptr, progress, out);
+        !st.ok())
+      return st;
     if (stats) {
       *stats = out.stats;
       stats->balls = index[tile].owned;
@@ -221,10 +226,12 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
                 "the tiles do not agree on how finely to sample their arcs (" + why +
                     "): a chain of resampling reaches past the halo; build these balls untiled (ballmesh convert)"};
       if (rerun.empty()) break;
+      // Reruns share one scratch, gone before the join's own peak.
+      Context::Scratch scratch;
       for (const std::uint32_t k : rerun) {
         std::string note = "tile " + std::to_string(k) + " runs again with its owners' requests for finer arcs";
         progress.log(LogLevel::Info, note.c_str());
-        if (Status st = run_and_write(directory, header, index[k], k, &imposed[k], progress, parts[k]); !st.ok())
+        if (Status st = run_and_write(scratch, directory, header, index[k], k, &imposed[k], progress, parts[k]); !st.ok())
           return st;
         ++report.reruns;
       }

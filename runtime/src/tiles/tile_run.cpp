@@ -47,12 +47,33 @@ bool reaches_owned(const TileOutput& t, const Request& q) {
 
 }  // namespace
 
-void run_tile(const std::vector<Ball>& tile_balls, const UnionMeshing& base, const std::vector<Request>* imposed,
-              Progress& progress, TileOutput& out) {
+std::unique_ptr<Context::Scratch> TileScratchPool::take() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!free_.empty()) {
+      std::unique_ptr<Context::Scratch> s = std::move(free_.back());
+      free_.pop_back();
+      return s;
+    }
+  }
+  return std::make_unique<Context::Scratch>();
+}
+
+void TileScratchPool::give(std::unique_ptr<Context::Scratch> scratch) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  free_.push_back(std::move(scratch));
+}
+
+void TileScratchPool::clear() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  free_.clear();
+}
+
+void run_tile(Context::Scratch& s, const std::vector<Ball>& tile_balls, const UnionMeshing& base,
+              const std::vector<Request>* imposed, Progress& progress, TileOutput& out) {
   const std::vector<std::uint32_t> ids = std::move(out.ids);
   const std::vector<std::uint8_t> ring = std::move(out.ring);
   out = TileOutput{};
-  Context::Scratch s;
   s.balls = tile_balls;
   std::vector<std::uint8_t> owned(ids.size());
   for (std::size_t k = 0; k < ids.size(); ++k) owned[k] = ring[k] == 0;

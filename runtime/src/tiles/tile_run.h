@@ -36,9 +36,10 @@ struct TileOutput {
 
 // Meshes one tile into `out`, whose ids and ring are already gathered: `tile_balls` are the
 // tile's balls in the order of `out.ids` (working frame, contact rule applied), `imposed`
-// the owners' requests for its halo when it runs again (else null).
-void run_tile(const std::vector<Ball>& tile_balls, const UnionMeshing& meshing, const std::vector<Request>* imposed,
-              Progress& progress, TileOutput& out);
+// the owners' requests for its halo when it runs again (else null). `s` is the scratch it
+// works in (what it held before does not matter; it keeps its buffers for the next tile).
+void run_tile(Context::Scratch& s, const std::vector<Ball>& tile_balls, const UnionMeshing& meshing,
+              const std::vector<Request>* imposed, Progress& progress, TileOutput& out);
 
 // Reruns of the tiles whose halo saw other requests than their owners before the tiles are
 // given up. Each pass carries the owners' requests one round further out.

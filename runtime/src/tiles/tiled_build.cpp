@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <new>
 #include <string>
 
@@ -15,9 +16,13 @@
 namespace ballmesh::detail {
 
 Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
-                   Progress& progress, TiledMesh& out, bool& equal, std::string& why) {
+                   TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why) {
   equal = false;
   out = TiledMesh{};
+  struct EmptyPool {
+    TileScratchPool& pool;
+    ~EmptyPool() { pool.clear(); }
+  } empty_pool{pool};
   const std::size_t n = balls.size();
   if (!progress.report("tiles", 0, tiles)) return {StatusCode::Cancelled, "cancelled"};
   MeetingBalls meets;
@@ -42,7 +47,9 @@ Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, 
         try {
           std::vector<Ball> tile_balls(parts[k].ids.size());
           for (std::size_t b = 0; b < tile_balls.size(); ++b) tile_balls[b] = balls[parts[k].ids[b]];
-          run_tile(tile_balls, meshing, pass == 0 ? nullptr : &imposed[k], tile_progress, parts[k]);
+          std::unique_ptr<Context::Scratch> scratch = pool.take();
+          run_tile(*scratch, tile_balls, meshing, pass == 0 ? nullptr : &imposed[k], tile_progress, parts[k]);
+          pool.give(std::move(scratch));
         } catch (const std::bad_alloc&) {
           parts[k].status = {StatusCode::OutOfMemory, "out of memory"};
         }

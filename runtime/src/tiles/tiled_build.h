@@ -19,9 +19,9 @@ namespace ballmesh::detail {
 // `equal` says whether the joined mesh is the untiled build's: false (with `why` saying
 // which tile saw what) when a tile's halo was too shallow for the resampling it met, or a
 // tile failed; the caller then builds untiled. A non-success status (cancelled, out of
-// memory) ends the build.
+// memory) ends the build. The tiles work in scratch from `pool` (emptied before returning).
 Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
-                   Progress& progress, TiledMesh& out, bool& equal, std::string& why);
+                   TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why);
 
 // The untiled build's limit on the joined mesh: its triangles above `max_triangles` give the
 // untiled build's error. (The untiled build counts as it goes, before the clean-up removes
