@@ -37,6 +37,7 @@
 #include "meshopt_views.h"
 #include "outward_rounding.h"
 #include "render_order.h"
+#include "mesh_parts.h"
 #include "rig_nodes.h"
 #include "stored_mesh_check.h"
 #include "turned_triangles.h"
@@ -543,10 +544,12 @@ void use_extension(tinygltf::Model& model, const std::string& name, bool require
 
 // The streams, order and encoding of one mesh, as mesh `model.meshes.size()`.
 Status add_level(tinygltf::Model& model, BufferBuilder& buf, const Mesh& mesh, const BallsView& balls,
-                 const GltfOptions& o, const Skinning* skinning, std::map<int, std::string>& view_filters,
-                 LevelOut& out) {
+                 const GltfOptions& o, const Skinning* skinning, const std::string& mesh_name,
+                 std::map<int, std::string>& view_filters, LevelOut& out) {
   detail::VertexStreams vs;
-  if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs); !st.ok()) return st;
+  if (Status st = detail::build_vertex_streams(mesh, balls, o.normals, vs, o.shared_origin ? o.origin : nullptr);
+      !st.ok())
+    return st;
   for (const std::uint32_t b : vs.balls)
     if (o.ball_attribute && b >= (1u << 24))
       return {StatusCode::Unsupported, "_BALL stores ball indices below 16,777,216 only"};
@@ -601,7 +604,7 @@ Status add_level(tinygltf::Model& model, BufferBuilder& buf, const Mesh& mesh, c
   }
   prim.indices = ids.indices;
   tinygltf::Mesh gmesh;
-  gmesh.name = model.meshes.empty() ? "union of balls" : "union of balls, LOD " + std::to_string(model.meshes.size());
+  gmesh.name = mesh_name;
   gmesh.primitives.push_back(prim);
   model.meshes.push_back(gmesh);
   // Stored positions are (world - origin) / scale: float relative to the box centre,
@@ -636,10 +639,11 @@ std::vector<double> lod_screen_coverage(const std::vector<double>& errors, doubl
 }
 
 // `level_list`: `level_count` levels, finest first (taken as a pointer so that the callers
-// allocate nothing outside the try below).
+// allocate nothing outside the try below). With `part_names`, the levels are instead parts of
+// one mesh, each drawn on a node of its own under one root node.
 Status write_impl(const std::string& path, const GltfLevel* level_list, std::size_t level_count, const GltfOptions& o,
                   const Skinning* skinning, GltfReport* report, std::vector<GltfReport>* level_reports,
-                  std::vector<double>* coverage_out) noexcept {
+                  std::vector<double>* coverage_out, const std::vector<std::string>* part_names = nullptr) noexcept {
   try {
     const std::vector<GltfLevel> levels(level_list, level_list + level_count);
     if (levels.empty() || !levels[0].mesh) return {StatusCode::InvalidArgument, path + ": no mesh to write"};
@@ -651,6 +655,11 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
               "draco options out of range (bits 1..30, speed 0..10)"};
     if (!(o.max_position_error >= 0) || !std::isfinite(o.max_position_error))
       return {StatusCode::InvalidArgument, "max_position_error must be a finite value >= 0"};
+    if (o.shared_origin && o.encoding != Encoding::Float)
+      return {StatusCode::Unsupported, path + ": a shared origin is for float positions (the other encodings place a "
+                                              "grid on each mesh's own box)"};
+    if (o.shared_origin && !(std::isfinite(o.origin[0]) && std::isfinite(o.origin[1]) && std::isfinite(o.origin[2])))
+      return {StatusCode::InvalidArgument, path + ": the shared origin must be finite"};
     if (o.colliders == Colliders::Balls && balls.count == 0)
       return {StatusCode::InvalidArgument, path + ": ball colliders need the balls"};
     if (o.colliders == Colliders::Balls)
@@ -667,16 +676,62 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
     for (std::size_t i = 0; i < levels.size(); ++i) {
       GltfOptions lo = o;
       if (levels[i].max_position_error > 0) lo.max_position_error = levels[i].max_position_error;
-      if (Status st = add_level(model, buf, *levels[i].mesh, levels[i].balls, lo, skinning, view_filters, outs[i]);
+      const std::string name = part_names ? "union of balls, " + (*part_names)[i]
+                               : i == 0  ? std::string("union of balls")
+                                         : "union of balls, LOD " + std::to_string(i);
+      if (Status st = add_level(model, buf, *levels[i].mesh, levels[i].balls, lo, skinning, name, view_filters, outs[i]);
           !st.ok())
-        return levels.size() > 1 ? Status{st.code, "LOD " + std::to_string(i) + ": " + st.message} : st;
+        return part_names         ? Status{st.code, (*part_names)[i] + ": " + st.message}
+               : levels.size() > 1 ? Status{st.code, "LOD " + std::to_string(i) + ": " + st.message}
+                                   : st;
     }
-    const LevelOut& top = outs[0];
+    // Parts: the figures of the whole are the sums, the bound the largest, the order figures
+    // the biggest part's.
+    LevelOut whole = outs[0];
+    if (part_names) {
+      for (std::size_t i = 1; i < outs.size(); ++i) {
+        whole.stored_vertices += outs[i].stored_vertices;
+        whole.triangles += outs[i].triangles;
+        whole.collapsed += outs[i].collapsed;
+        whole.bound = std::max(whole.bound, outs[i].bound);
+        whole.float_positions = whole.float_positions || outs[i].float_positions;
+        if (outs[i].triangles > outs[0].triangles) whole.order = outs[i].order;
+      }
+    }
+    const LevelOut& top = whole;
     const double bound = top.bound;
     std::vector<double> coverage;
+    auto mesh_collider = [&](tinygltf::Node& node, int index) {
+      tinygltf::Value::Object geometry, collider, body;
+      geometry["node"] = tinygltf::Value(index);
+      collider["geometry"] = tinygltf::Value(geometry);
+      body["collider"] = tinygltf::Value(collider);
+      node.extensions["KHR_physics_rigid_bodies"] = tinygltf::Value(body);
+      use_extension(model, "KHR_physics_rigid_bodies", false);
+    };
     if (skinning) {
       // A skinned mesh's node transform is ignored: the skin's inverse bind matrices place it.
       detail::add_rig(model, buf, *skinning->rig, top.origin, top.scale, skinning->keep_colliders);
+    } else if (part_names) {
+      tinygltf::Node root;
+      root.name = "ballmesh";
+      model.nodes.push_back(root);
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        tinygltf::Node node;
+        node.name = (*part_names)[i];
+        node.mesh = int(i);
+        node.translation = {outs[i].origin[0], outs[i].origin[1], outs[i].origin[2]};
+        const int index = int(model.nodes.size());
+        if (o.colliders == Colliders::Mesh) mesh_collider(node, index);
+        model.nodes.push_back(node);
+        model.nodes[0].children.push_back(index);
+      }
+      tinygltf::Scene scene;
+      scene.name = "ballmesh";
+      scene.nodes.push_back(0);
+      if (o.colliders == Colliders::Balls) scene.nodes.push_back(detail::add_ball_collider_nodes(model, balls, "colliders"));
+      model.scenes.push_back(scene);
+      model.defaultScene = 0;
     } else {
       for (std::size_t i = 0; i < levels.size(); ++i) {
         tinygltf::Node node;  // named: a default node would serialise as null
@@ -693,14 +748,7 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
         model.nodes.push_back(node);
       }
       tinygltf::Node& node = model.nodes[0];
-      if (o.colliders == Colliders::Mesh) {
-        tinygltf::Value::Object geometry, collider, body;
-        geometry["node"] = tinygltf::Value(0);
-        collider["geometry"] = tinygltf::Value(geometry);
-        body["collider"] = tinygltf::Value(collider);
-        node.extensions["KHR_physics_rigid_bodies"] = tinygltf::Value(body);
-        use_extension(model, "KHR_physics_rigid_bodies", false);
-      }
+      if (o.colliders == Colliders::Mesh) mesh_collider(node, 0);
       if (levels.size() > 1) {
         // MSFT_lod on the finest level's node; the coarser nodes are in no scene.
         tinygltf::Value::Array ids;
@@ -862,6 +910,41 @@ Status write_gltf(const std::string& path, const Mesh& mesh, const BallsView& ba
                   GltfReport* report) noexcept {
   const GltfLevel level{&mesh, balls, 0, 0};
   return write_impl(path, &level, 1, options, nullptr, report, nullptr, nullptr);
+}
+
+Status write_gltf_parts(const std::string& path, const Mesh& mesh, const BallsView& balls,
+                        const std::vector<std::uint32_t>& triangle_part, const std::vector<std::string>& part_names,
+                        const GltfOptions& options, GltfReport* report) noexcept {
+  try {
+    if (options.encoding != Encoding::Float)
+      return {StatusCode::Unsupported, path + ": parts are written with float positions: a quantization grid per part "
+                                              "would open the seams between them"};
+    if (triangle_part.size() != mesh.triangle_count())
+      return {StatusCode::InvalidArgument, path + ": triangle_part must give every triangle's part"};
+    for (const std::uint32_t p : triangle_part)
+      if (p >= part_names.size())
+        return {StatusCode::InvalidArgument, path + ": a triangle's part " + std::to_string(p) + " is not below the " +
+                                                 std::to_string(part_names.size()) + " parts named"};
+    GltfOptions o = options;
+    if (!o.shared_origin) {
+      detail::box_centre(mesh, o.origin);
+      o.shared_origin = true;
+    }
+    std::vector<Mesh> parts(part_names.size());
+    std::vector<GltfLevel> levels;
+    std::vector<std::string> names;
+    std::vector<std::uint32_t> index;
+    for (std::uint32_t k = 0; k < part_names.size(); ++k) {
+      detail::part_mesh(mesh, triangle_part, k, index, parts[k]);
+      if (parts[k].triangle_count() == 0) continue;
+      levels.push_back({&parts[k], balls, 0, 0});
+      names.push_back(part_names[k]);
+    }
+    if (levels.empty()) return {StatusCode::InvalidArgument, path + ": no mesh to write"};
+    return write_impl(path, levels.data(), levels.size(), o, nullptr, report, nullptr, nullptr, &names);
+  } catch (const std::bad_alloc&) {
+    return Status::failure(StatusCode::OutOfMemory, path, ": out of memory");
+  }
 }
 
 Status write_gltf_lods(const std::string& path, const std::vector<GltfLevel>& levels, const GltfOptions& options,

@@ -11,6 +11,8 @@
 
 #include <ballmesh/exporters/file.h>
 
+#include "mesh_parts.h"
+
 namespace ballmesh::exporters {
 namespace {
 
@@ -18,30 +20,6 @@ std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-// Tile k's triangles as a mesh of their own: vertices renumbered by first use, ball indices
-// left as they are (the balls view is the whole input's).
-void tile_mesh(const Mesh& mesh, const std::vector<std::uint32_t>& ball_tile, std::uint32_t k,
-               std::vector<std::uint32_t>& index, Mesh& out) {
-  out.clear();
-  index.assign(mesh.vertex_count(), 0xFFFFFFFFu);
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    if (ball_tile[mesh.triangle_ball[t]] != k) continue;
-    for (int c = 0; c < 3; ++c) {
-      const std::uint32_t v = mesh.triangles[3 * t + c];
-      if (index[v] == 0xFFFFFFFFu) {
-        index[v] = std::uint32_t(out.positions.size() / 3);
-        out.positions.insert(out.positions.end(), mesh.positions.begin() + std::ptrdiff_t(3 * v),
-                             mesh.positions.begin() + std::ptrdiff_t(3 * v + 3));
-        if (!mesh.vertex_balls.empty())
-          out.vertex_balls.insert(out.vertex_balls.end(), mesh.vertex_balls.begin() + std::ptrdiff_t(3 * v),
-                                  mesh.vertex_balls.begin() + std::ptrdiff_t(3 * v + 3));
-      }
-      out.triangles.push_back(index[v]);
-    }
-    out.triangle_ball.push_back(mesh.triangle_ball[t]);
-  }
 }
 
 // A glTF box (Y up) as a 3D Tiles bounding volume box (Z up): the client turns content by
@@ -78,10 +56,19 @@ Status write_tileset(const std::string& path, const Mesh& mesh, const BallsView&
     TilesetReport report;
     double all_lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, all_hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     std::string children;
-    std::vector<std::uint32_t> index;
+    std::vector<std::uint32_t> index, triangle_tile(mesh.triangle_count());
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) triangle_tile[t] = ball_tile[mesh.triangle_ball[t]];
+    // Every tile's float positions relative to one point, the whole mesh's box centre: a
+    // vertex on a seam then has the same bits in the two tiles' files.
+    GltfOptions g = options.gltf;
+    g.binary = true;
+    if (!g.shared_origin) {
+      g.shared_origin = true;
+      detail::box_centre(mesh, g.origin);
+    }
     Mesh part;
     for (std::uint32_t k = 0; k < tiles; ++k) {
-      tile_mesh(mesh, ball_tile, k, index, part);
+      detail::part_mesh(mesh, triangle_tile, k, index, part);
       if (part.triangle_count() == 0) continue;
       double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
       for (std::size_t v = 0; v < part.vertex_count(); ++v)
@@ -95,8 +82,6 @@ Status write_tileset(const std::string& path, const Mesh& mesh, const BallsView&
       }
       const std::string name = "tile-" + std::to_string(k) + ".glb";
       const std::string file = (folder / name).string();
-      GltfOptions g = options.gltf;
-      g.binary = true;
       GltfReport gr;
       if (Status st = write_gltf(file, part, balls, g, &gr); !st.ok()) return st;
       report.bytes += gr.bytes;

@@ -55,7 +55,7 @@ std::uint32_t corner_ball(const Mesh& mesh, const BallsView& balls, std::size_t 
 }  // namespace
 
 Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode normals,
-                            VertexStreams& out) {
+                            VertexStreams& out, const double* origin) {
   out = VertexStreams{};
   const std::size_t nv = mesh.vertex_count(), nt = mesh.triangle_count();
   if (nt == 0) return {StatusCode::InvalidArgument, "the mesh has no triangles"};
@@ -80,7 +80,7 @@ Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode
       hi[k] = std::max(hi[k], mesh.positions[3 * v + k]);
     }
   for (int k = 0; k < 3; ++k) {
-    out.origin[k] = 0.5 * (lo[k] + hi[k]);
+    out.origin[k] = origin ? origin[k] : 0.5 * (lo[k] + hi[k]);
     out.half_extent = std::max(out.half_extent, 0.5 * (hi[k] - lo[k]));
   }
   out.diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +

@@ -13,7 +13,7 @@
 namespace ballmesh::exporters::detail {
 
 struct VertexStreams {
-  double origin[3] = {0, 0, 0};  // bounding-box centre; positions are relative to it
+  double origin[3] = {0, 0, 0};  // bounding-box centre, or the origin given; positions are relative to it
   double half_extent = 0;        // largest half side of the bounding box
   double diagonal = 0;
   std::vector<float> positions;  // 3 per vertex
@@ -24,7 +24,9 @@ struct VertexStreams {
   std::size_t vertex_count() const { return positions.size() / 3; }
 };
 
+// `origin`, when given, replaces the box centre as the point positions are relative to (the
+// box's extent and diagonal stay the mesh's own).
 Status build_vertex_streams(const Mesh& mesh, const BallsView& balls, NormalMode normals,
-                            VertexStreams& out);
+                            VertexStreams& out, const double* origin = nullptr);
 
 }  // namespace ballmesh::exporters::detail

@@ -26,6 +26,7 @@
 
 #include <ballmesh/build.h>
 #include <ballmesh/exporters/gltf.h>
+#include <ballmesh/exporters/tileset.h>
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
@@ -1059,4 +1060,119 @@ TEST_CASE("a simplified mesh's stored vertices take their normals from spheres t
   CHECK(got["triangles"] == simplified.triangle_count());
   CHECK(got["closed"] == true);
   CHECK(got["normals"] == true);
+}
+
+namespace {
+
+// Each triangle's part by its ball's centre: x below -0.25 of the balls' half extent, above
+// 0.25 (part 3: part 2 is left empty), or between.
+std::vector<std::uint32_t> parts_by_x(const Built& b, std::vector<std::uint32_t>* ball_part = nullptr) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t i = 0; i < b.xyzr.size(); i += 4) {
+    lo = std::min(lo, b.xyzr[i]);
+    hi = std::max(hi, b.xyzr[i]);
+  }
+  const double mid = 0.5 * (lo + hi), cut = 0.25 * (hi - lo) * 0.5;
+  std::vector<std::uint32_t> of_ball;
+  for (std::size_t i = 0; i < b.xyzr.size(); i += 4)
+    of_ball.push_back(b.xyzr[i] < mid - cut ? 0u : b.xyzr[i] > mid + cut ? 3u : 1u);
+  std::vector<std::uint32_t> of_triangle;
+  for (const std::uint32_t ball : b.mesh.triangle_ball) of_triangle.push_back(of_ball[ball]);
+  if (ball_part) *ball_part = of_ball;
+  return of_triangle;
+}
+
+// The meshes of several files (or one file's nodes) put together, vertices at the same world
+// position merged: only parts whose seam vertices were stored with the same bits close.
+void append_welded(const Mesh& part, std::map<std::array<double, 3>, std::uint32_t>& index, Mesh& out) {
+  std::vector<std::uint32_t> remap(part.vertex_count());
+  for (std::size_t v = 0; v < part.vertex_count(); ++v) {
+    const std::array<double, 3> p{part.positions[3 * v], part.positions[3 * v + 1], part.positions[3 * v + 2]};
+    const auto [it, added] = index.emplace(p, std::uint32_t(out.vertex_count()));
+    if (added) out.positions.insert(out.positions.end(), p.begin(), p.end());
+    remap[v] = it->second;
+  }
+  for (const std::uint32_t v : part.triangles) out.triangles.push_back(remap[v]);
+}
+
+}  // namespace
+
+TEST_CASE("write_gltf_parts stores a node per part and its seams close bit for bit", "[exporters][gltf][parts]") {
+  const Built& b = meshes()[3];  // blob 2000
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  const std::vector<std::uint32_t> part = parts_by_x(b);
+  const std::vector<std::string> names{"tile 0", "tile 1", "tile 2", "tile 3"};
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (const std::uint32_t p : part) ++counts[p];
+  REQUIRE(counts[0] > 0);
+  REQUIRE(counts[1] > 0);
+  REQUIRE(counts[2] == 0);
+  REQUIRE(counts[3] > 0);
+  const std::string dir = temp_dir();
+  for (const NormalMode normals : {NormalMode::Exact, NormalMode::None}) {
+    INFO(int(normals));
+    exporters::GltfOptions o;
+    o.normals = normals;
+    exporters::GltfReport report;
+    const std::string file = dir + "/parts.glb";
+    REQUIRE(exporters::write_gltf_parts(file, b.mesh, balls, part, names, o, &report).ok());
+    CHECK(report.triangles == b.mesh.triangle_count());
+    const auto [code, text] = validate(file);
+    INFO(text);
+    CHECK(code == 0);
+    // One root node in the scene, a child per part with triangles, all on one translation.
+    const std::string bytes = slurp(file);
+    std::uint32_t json_length = 0;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    CHECK(doc["scenes"][0]["nodes"] == nlohmann::json::array({0}));
+    REQUIRE(doc["nodes"][0]["children"] == nlohmann::json::array({1, 2, 3}));
+    CHECK(doc["nodes"][1]["name"] == "tile 0");
+    CHECK(doc["nodes"][2]["name"] == "tile 1");
+    CHECK(doc["nodes"][3]["name"] == "tile 3");
+    CHECK(doc["meshes"].size() == 3);
+    CHECK(doc["nodes"][1]["translation"] == doc["nodes"][2]["translation"]);
+    CHECK(doc["nodes"][1]["translation"] == doc["nodes"][3]["translation"]);
+    // Read back and welded at equal positions: the mesh itself, every seam vertex one vertex.
+    Mesh read;
+    REQUIRE(importers::import_mesh_file(file, read).ok());
+    CHECK(read.triangle_count() == b.mesh.triangle_count());
+    CHECK(read.vertex_count() == b.mesh.vertex_count());
+    const MeshTopologyReport t = analyze_mesh_topology(read), want = analyze_mesh_topology(b.mesh);
+    CHECK(t.closed_manifold());
+    CHECK(t.shells == want.shells);
+    CHECK(t.total_genus == want.total_genus);
+  }
+  const std::string bad = dir + "/bad.glb";
+  exporters::GltfOptions q;
+  q.encoding = Encoding::Quantized;
+  CHECK(exporters::write_gltf_parts(bad, b.mesh, balls, part, names, q).code == StatusCode::Unsupported);
+  CHECK(exporters::write_gltf_parts(bad, b.mesh, balls, std::vector<std::uint32_t>(3, 0), names, {}).code ==
+        StatusCode::InvalidArgument);
+  CHECK(exporters::write_gltf_parts(bad, b.mesh, balls, part, {"a", "b"}, {}).code == StatusCode::InvalidArgument);
+  struct stat st {};
+  CHECK(::stat(bad.c_str(), &st) != 0);
+}
+
+TEST_CASE("a tileset's tiles store each seam vertex with the same bits in both tiles", "[exporters][gltf][tileset]") {
+  const Built& b = meshes()[3];  // blob 2000
+  const BallsView balls = BallsView::from_doubles(b.xyzr.data(), b.xyzr.size() / 4);
+  std::vector<std::uint32_t> ball_tile;
+  parts_by_x(b, &ball_tile);
+  const std::string dir = temp_dir();
+  exporters::TilesetOptions o;
+  o.error = b.stats.tolerance_used;
+  exporters::TilesetReport report;
+  REQUIRE(exporters::write_tileset(dir + "/set/tileset.json", b.mesh, balls, ball_tile, 4, o, &report).ok());
+  REQUIRE(report.tiles == 3);
+  Mesh joined;
+  std::map<std::array<double, 3>, std::uint32_t> index;
+  for (const std::uint32_t k : {0u, 1u, 3u}) {
+    Mesh tile;
+    REQUIRE(importers::import_mesh_file(dir + "/set/tiles/tile-" + std::to_string(k) + ".glb", tile).ok());
+    append_welded(tile, index, joined);
+  }
+  CHECK(joined.triangle_count() == b.mesh.triangle_count());
+  CHECK(joined.vertex_count() == b.mesh.vertex_count());
+  CHECK(analyze_mesh_topology(joined).closed_manifold());
 }

@@ -94,6 +94,12 @@ struct GltfOptions {
   int draco_position_bits = 0;  // [Limit: 0 = from max_position_error, else 1..30]
   int draco_normal_bits = 10;   // [Limit: 1..30]
   int draco_speed = 5;          // encoder speed [Limit: 0 = smallest .. 10 = fastest]
+  // Float positions are stored relative to the mesh's bounding-box centre, the node's
+  // translation. Files holding parts of one mesh can share one point instead: a vertex on a
+  // seam is then stored with the same bits in each, and the seam closes exactly. Float
+  // encoding only (the other encodings place a grid on each mesh's own box).
+  bool shared_origin = false;
+  double origin[3] = {0, 0, 0};
 
   // What asset.extras records about the build (left out when unset).
   std::size_t ball_count = 0;
@@ -122,6 +128,20 @@ struct GltfReport {
 [[nodiscard]] Status write_gltf(const std::string& path, const Mesh& mesh,
                                 const BallsView& balls, const GltfOptions& options,
                                 GltfReport* report = nullptr) noexcept;
+
+// Writes `mesh` in parts, each part a mesh on a node of its own named `part_names[k]`, the
+// nodes children of one root node in the scene: triangle t goes to part triangle_part[t]
+// (below part_names.size()), and a part without triangles is left out. Each part stores its
+// own vertices, float32 relative to one origin every part shares (the whole mesh's
+// bounding-box centre, or options.origin), so a vertex on a seam has the same bits in each
+// part it is in and the seams close exactly. Float encoding only: a quantization grid per
+// part would open them. Colliders::Mesh makes each part node a collider. The report sums the
+// parts (vertices, triangles, bytes), its bound is the largest part's and its order figures
+// are those of the part with the most triangles.
+[[nodiscard]] Status write_gltf_parts(const std::string& path, const Mesh& mesh, const BallsView& balls,
+                                      const std::vector<std::uint32_t>& triangle_part,
+                                      const std::vector<std::string>& part_names, const GltfOptions& options,
+                                      GltfReport* report = nullptr) noexcept;
 
 // One level of detail: its mesh, the balls it was built from (for normals, as write_gltf's),
 // and its error against the union before encoding (the tolerance it was built at, what

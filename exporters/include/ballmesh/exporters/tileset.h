@@ -16,7 +16,10 @@
 namespace ballmesh::exporters {
 
 struct TilesetOptions {
-  GltfOptions gltf;  // every tile's content (`binary` is forced on)
+  // Every tile's content (`binary` is forced on, the encoding must be Float). Every tile stores
+  // its positions relative to one origin (gltf.origin when shared_origin is set, else the
+  // whole mesh's box centre), so a vertex on a seam has the same bits in both tiles' files.
+  GltfOptions gltf;
   // The mesh's error against the union before encoding, in mesh units (the build's
   // tolerance; for paper mode the validator's measure or 1e-3 of the diagonal): each tile's
   // geometricError is this plus its encoding's bound.
