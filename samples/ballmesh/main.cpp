@@ -284,7 +284,8 @@ int main(int argc, char** argv) {
   tiles->require_subcommand(1);
   tiles->footer(std::string(
       "The tiles' joined mesh is the untiled build's, array for array (.ply and .obj are the bytes\n"
-      "`ballmesh convert` writes). Each tile process reads only its tile and halo.\n\n"
+      "`ballmesh convert` writes; .glb and .gltf hold a mesh and node per tile, or with --single-mesh\n"
+      "convert's bytes). Each tile process reads only its tile and halo.\n\n"
       "Example:\n"
       "  ballmesh tiles plan balls.xyzr -o plan --tile-balls 1000000\n"
       "  ballmesh tiles build plan 0        # ... for every tile K, anywhere, in any order\n"
@@ -334,8 +335,11 @@ int main(int argc, char** argv) {
   CLI::App* tjoin = tiles->add_subcommand("join", "Join the built tiles into one mesh file or a 3D Tiles tileset");
   tjoin->add_option("plan", tjs.plan, "the plan folder")->required();
   tjoin->add_option("output", tjs.output,
-                    ".ply, .obj, .glb or .gltf (the whole mesh), or a .json tileset (tile GLBs in tiles/ beside it)")
+                    ".ply or .obj (the whole mesh), .glb or .gltf (a mesh and node per tile), or a .json tileset "
+                    "(tile GLBs in tiles/ beside it)")
       ->required();
+  tjoin->add_flag("--single-mesh", tjs.single_mesh,
+                  ".glb, .gltf: one mesh and node for the whole, the bytes `ballmesh convert` writes");
   tjoin->add_flag("--ascii", tjs.ascii_ply, "write ASCII PLY instead of binary");
   tjoin->add_option("--normals", tnormals, "glTF normals: exact (default), smooth, none")
       ->check(CLI::IsMember({"exact", "smooth", "none"}));

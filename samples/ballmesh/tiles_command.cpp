@@ -161,7 +161,8 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
       return kExitBuild;
     }
   }
-  // The glTF records and encodes as `ballmesh convert` does, so the bytes are the same.
+  // The glTF records and encodes as `ballmesh convert` does, so with --single-mesh the bytes
+  // are the same.
   exporters::GltfOptions g = s.gltf;
   g.binary = ext != "gltf";
   g.ball_count = stats.balls;
@@ -179,8 +180,15 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
                : s.validate             ? validation.deviation_max
                                         : 1e-3 * stats.diagonal;
     saved = exporters::write_tileset(s.output, mesh, balls, report.ball_tile, stats.tiles, to, &tiles_report);
-  } else if (ext == "glb" || ext == "gltf") {
+  } else if ((ext == "glb" || ext == "gltf") && s.single_mesh) {
     saved = exporters::write_gltf(s.output, mesh, balls, g);
+  } else if (ext == "glb" || ext == "gltf") {
+    // A mesh and node per tile, named after it (a tile whose balls are all hidden has none).
+    std::vector<std::uint32_t> triangle_tile(mesh.triangle_count());
+    for (std::size_t t = 0; t < triangle_tile.size(); ++t) triangle_tile[t] = report.ball_tile[mesh.triangle_ball[t]];
+    std::vector<std::string> names;
+    for (std::uint32_t k = 0; k < stats.tiles; ++k) names.push_back("tile " + std::to_string(k));
+    saved = exporters::write_gltf_parts(s.output, mesh, balls, triangle_tile, names, g);
   } else if (ext == "obj") {
     saved = exporters::write_obj(s.output, mesh);
   } else {

@@ -34,8 +34,9 @@ int tiles_build(const TilesBuildSettings& settings, std::ostream& out, std::ostr
 
 struct TilesJoinSettings {
   std::string plan;
-  std::string output;  // .ply, .obj, .glb, .gltf: the whole mesh; .json: a 3D Tiles tileset
+  std::string output;  // .ply, .obj: the whole mesh; .glb, .gltf: a node per tile; .json: a 3D Tiles tileset
   exporters::GltfOptions gltf;
+  bool single_mesh = false;  // .glb, .gltf: one mesh and node, the bytes `convert` writes
   bool ascii_ply = false;
   bool validate = false;  // the Embree validator on the joined mesh; exit 5 when it fails
   double max_error = 0;   // 0: the plan's tolerance (paper: 1e-3 of the diagonal)

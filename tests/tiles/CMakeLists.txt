@@ -14,9 +14,10 @@ function(ballmesh_tiles_test name exit_code regex)
 endfunction()
 set(env "${bm} ${out}")
 
-# One process per tile, two at a time; the joined files are convert's bytes.
+# One process per tile, two at a time; the joined files are convert's bytes (.glb with
+# --single-mesh; without, a node per tile whose seams weld into the closed mesh).
 ballmesh_tiles_test("tiles in separate processes join to the bytes ballmesh convert writes" 0
-  "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
+  "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed.*node per tile: 7 tile nodes, validate exit 0, closed manifold, result: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
   same ${env} ${ubq} ${actin})
 
 # The tileset streams into 3d-tiles-renderer (TilesRenderer under Node), and every tile's

@@ -38,10 +38,16 @@ same)
   "$bm" tiles plan "$ubq" -o u7 --tiles 7 || exit 1
   build_tiles u7 7 || exit 1
   "$bm" tiles join u7 u7.ply --validate > u7.txt || exit 1
-  "$bm" tiles join u7 u7.obj -q && "$bm" tiles join u7 u7.glb -q || exit 1
+  "$bm" tiles join u7 u7.obj -q && "$bm" tiles join u7 u7.glb --single-mesh -q || exit 1
   "$bm" convert "$ubq" c.ply -q && "$bm" convert "$ubq" c.obj -q && "$bm" convert "$ubq" c.glb -q || exit 1
   echo "ubiquitin 7 tiles: ply $(same_or_differ u7.ply c.ply), obj $(same_or_differ u7.obj c.obj)," \
        "glb $(same_or_differ u7.glb c.glb), $(grep -o 'validation: passed' u7.txt)"
+  # Without --single-mesh: a node per tile, whose seams weld into the union's closed mesh.
+  "$bm" tiles join u7 u7n.glb -q || exit 1
+  nodes=$(grep -ao '"name":"tile [0-9]*"' u7n.glb | sort -u | wc -l)
+  "$bm" validate "$ubq" u7n.glb > u7n.txt
+  echo "node per tile: $nodes tile nodes, validate exit $?, $(grep -o 'closed manifold' u7n.txt)," \
+       "$(grep -o 'result: *passed' u7n.txt | tr -s ' ')"
   "$bm" tiles plan "$ubq" -o u64p --tiles 64 --paper -q || exit 1
   build_tiles u64p 64 || exit 1
   reruns=$("$bm" tiles join u64p u64p.ply --json | sed -n 's/.*"reruns": \([0-9]*\).*/\1/p')
