@@ -32,7 +32,8 @@ endfunction()
 # is a command of its own that Ninja or make -j runs on every core (and a distributed
 # executor across machines: each reads only its tile's balls from the plan), then
 # `ballmesh tiles join` writes <OUTPUT>. .ply and .obj outputs are the bytes
-# `ballmesh convert` writes. The tile count is fixed at configure time, since it sets the
+# `ballmesh convert` writes; a .glb holds a mesh and node per tile (JOIN_OPTIONS --single-mesh:
+# convert's bytes). The tile count is fixed at configure time, since it sets the
 # build actions; THREADS keeps each action from taking every core when they run side by side.
 function(ballmesh_add_tiled_asset target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "INPUT;OUTPUT;TILES;THREADS" "OPTIONS;JOIN_OPTIONS")
