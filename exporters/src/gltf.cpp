@@ -701,6 +701,15 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
     const LevelOut& top = whole;
     const double bound = top.bound;
     std::vector<double> coverage;
+    // The scene: node 0 (the mesh, or the parts' root) and the ball colliders.
+    auto add_scene = [&]() {
+      tinygltf::Scene scene;
+      scene.name = "ballmesh";
+      scene.nodes.push_back(0);
+      if (o.colliders == Colliders::Balls) scene.nodes.push_back(detail::add_ball_collider_nodes(model, balls, "colliders"));
+      model.scenes.push_back(scene);
+      model.defaultScene = 0;
+    };
     auto mesh_collider = [&](tinygltf::Node& node, int index) {
       tinygltf::Value::Object geometry, collider, body;
       geometry["node"] = tinygltf::Value(index);
@@ -726,12 +735,7 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
         model.nodes.push_back(node);
         model.nodes[0].children.push_back(index);
       }
-      tinygltf::Scene scene;
-      scene.name = "ballmesh";
-      scene.nodes.push_back(0);
-      if (o.colliders == Colliders::Balls) scene.nodes.push_back(detail::add_ball_collider_nodes(model, balls, "colliders"));
-      model.scenes.push_back(scene);
-      model.defaultScene = 0;
+      add_scene();
     } else {
       for (std::size_t i = 0; i < levels.size(); ++i) {
         tinygltf::Node node;  // named: a default node would serialise as null
@@ -773,12 +777,7 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
         extras["MSFT_screencoverage"] = tinygltf::Value(cov);
         node.extras = tinygltf::Value(extras);
       }
-      tinygltf::Scene scene;
-      scene.name = "ballmesh";
-      scene.nodes.push_back(0);
-      if (o.colliders == Colliders::Balls) scene.nodes.push_back(detail::add_ball_collider_nodes(model, balls, "colliders"));
-      model.scenes.push_back(scene);
-      model.defaultScene = 0;
+      add_scene();
     }
 
     tinygltf::Buffer buffer;

@@ -116,6 +116,15 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
+// The JSON chunk of a GLB.
+nlohmann::json glb_json(const std::string& file) {
+  const std::string bytes = slurp(file);
+  std::uint32_t json_length = 0;
+  REQUIRE(bytes.size() > 20);
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  return nlohmann::json::parse(bytes.substr(20, json_length));
+}
+
 // An EXT_meshopt_compression file read without tinygltf (which cannot load a fallback buffer
 // that holds no data): every view of the primitive decoded with meshoptimizer.
 Loaded load_meshopt(const std::string& file, bool binary) {
@@ -600,10 +609,7 @@ double meshopt_keeps_the_mesh(const Built& b, double budget) {
   REQUIRE(validate_mesh(context, balls, read, vo, v).ok());
   INFO(v.failures);
   CHECK(v.passed);
-  const std::string bytes = slurp(file);
-  std::uint32_t json_length = 0;
-  std::memcpy(&json_length, bytes.data() + 12, 4);
-  const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  const nlohmann::json doc = glb_json(file);
   return doc["nodes"][0]["scale"][0].get<double>();
 }
 
@@ -703,10 +709,7 @@ TEST_CASE("colliders in the file read back: the balls as the same balls, the mes
     const auto [code2, text2] = validate(dir + "/mesh.glb");
     INFO(text2);
     CHECK(code2 == 0);
-    const std::string bytes = slurp(dir + "/mesh.glb");
-    std::uint32_t json_length = 0;
-    std::memcpy(&json_length, bytes.data() + 12, 4);
-    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    const nlohmann::json doc = glb_json(dir + "/mesh.glb");
     REQUIRE(doc["nodes"].size() == 1);
     CHECK(doc["nodes"][0]["mesh"] == 0);
     CHECK(doc["nodes"][0]["extensions"]["KHR_physics_rigid_bodies"]["collider"]["geometry"]["node"] == 0);
@@ -763,10 +766,7 @@ TEST_CASE("levels of detail go to one file with MSFT_lod, each level its own mes
     CHECK(code == 0);
     // The JSON: MSFT_lod on the scene's one node, naming the coarser nodes, and the
     // coverage hint from the documented rule.
-    const std::string bytes = slurp(file);
-    std::uint32_t json_length = 0;
-    std::memcpy(&json_length, bytes.data() + 12, 4);
-    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    const nlohmann::json doc = glb_json(file);
     CHECK(doc["scenes"][0]["nodes"] == nlohmann::json::array({0}));
     CHECK(doc["nodes"][0]["extensions"]["MSFT_lod"]["ids"] == nlohmann::json::array({1, 2}));
     const nlohmann::json coverage = doc["nodes"][0]["extras"]["MSFT_screencoverage"];
@@ -1121,10 +1121,7 @@ TEST_CASE("write_gltf_parts stores a node per part and its seams close bit for b
     INFO(text);
     CHECK(code == 0);
     // One root node in the scene, a child per part with triangles, all on one translation.
-    const std::string bytes = slurp(file);
-    std::uint32_t json_length = 0;
-    std::memcpy(&json_length, bytes.data() + 12, 4);
-    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+    const nlohmann::json doc = glb_json(file);
     CHECK(doc["scenes"][0]["nodes"] == nlohmann::json::array({0}));
     REQUIRE(doc["nodes"][0]["children"] == nlohmann::json::array({1, 2, 3}));
     CHECK(doc["nodes"][1]["name"] == "tile 0");
