@@ -199,9 +199,10 @@ std::string fresh_folder(const std::string& name) {
   return p.string();
 }
 
-// Plans, builds every tile with a context of its own (as separate processes would) and joins.
+// Plans, builds every tile with a context of its own (as separate processes would), or all on
+// one context one after another (as `ballmesh tiles build --all` does), and joins.
 Built out_of_core(const std::vector<double>& xyzr, MeshMode mode, std::uint32_t tiles, const std::string& folder,
-                  TileJoinReport* report = nullptr, std::vector<double>* balls = nullptr) {
+                  TileJoinReport* report = nullptr, std::vector<double>* balls = nullptr, bool one_context = false) {
   BuildOptions o;
   o.mode = mode;
   o.tiles = tiles;
@@ -214,13 +215,14 @@ Built out_of_core(const std::vector<double>& xyzr, MeshMode mode, std::uint32_t 
     REQUIRE(info.tiles == tiles);
     REQUIRE(info.owned_balls.size() == tiles);
   }
+  Context shared;
   for (std::uint32_t k = 0; k < tiles; ++k) {
-    Context context;
-    b.status = build_tile(context, folder, k);
+    Context own;
+    b.status = build_tile(one_context ? shared : own, folder, k);
     if (!b.status.ok()) return b;
   }
   Context context;
-  b.status = join_tiles(context, folder, b.mesh, &b.stats, report, balls);
+  b.status = join_tiles(one_context ? shared : context, folder, b.mesh, &b.stats, report, balls);
   return b;
 }
 
@@ -242,6 +244,20 @@ TEST_CASE("tiles planned built and joined through files return the untiled mesh 
       REQUIRE(report.ball_tile.size() == xyzr.size() / 4);
       CHECK(*std::max_element(report.ball_tile.begin(), report.ball_tile.end()) == tiles - 1);
     }
+  }
+}
+
+TEST_CASE("tiles built one after another on one context reuse its scratch and join to the untiled mesh") {
+  // Each tile finds the buffers of the tile before it in the context: what they held must not
+  // matter.
+  const std::vector<double> xyzr = test::random_blob(10000, 42);
+  for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+    INFO((mode == MeshMode::Paper ? "paper" : "tolerance"));
+    const Built untiled = build(xyzr, mode, 1);
+    REQUIRE(untiled.status.ok());
+    const Built joined = out_of_core(xyzr, mode, 7, fresh_folder("shared"), nullptr, nullptr, true);
+    CHECK(joined.stats.tiles == 7);
+    require_same(joined, untiled);
   }
 }
 
