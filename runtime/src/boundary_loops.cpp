@@ -21,7 +21,7 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
     return reversed(a) ? complex.arcs[a].start : complex.arcs[a].end;
   };
   auto append = [&](std::uint32_t a, std::vector<std::uint32_t>& loop) {
-    const auto& pts = points[a];
+    const ArcPoints::Run pts = points[a];
     if (complex.arcs[a].start < 0) {  // full circle: every point
       if (!reversed(a)) loop.insert(loop.end(), pts.begin(), pts.end());
       else loop.insert(loop.end(), pts.rbegin(), pts.rend());

@@ -42,8 +42,8 @@ Status meshing_parameters(const BuildOptions& options, double diagonal, UnionMes
   return Status::success();
 }
 
-void write_output_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
-                       const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
+void write_output_mesh(const std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                       std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
                        const Vec3& origin, Mesh& out) {
   out.positions.resize(3 * positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v) {
@@ -52,9 +52,9 @@ void write_output_mesh(const std::vector<Vec3>& positions, const std::vector<std
     out.positions[3 * v + 1] = p.y;
     out.positions[3 * v + 2] = p.z;
   }
-  out.triangles = triangles;
-  out.triangle_ball = triangle_ball;
-  out.vertex_balls = std::move(vertex_balls);
+  out.triangles.swap(triangles);
+  out.triangle_ball.swap(triangle_ball);
+  out.vertex_balls.swap(vertex_balls);
 }
 
 Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progress, BuildStats& stats,

@@ -75,16 +75,15 @@ Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, con
 
 // (Re)places the interior points of arc a, appending them to `positions`.
 void place_arc_points(const DualComplex& complex, const ArcGeometry& g, std::uint32_t segments,
-                      std::size_t a, std::vector<Vec3>& positions, std::vector<std::uint32_t>& pts) {
+                      std::size_t a, std::vector<Vec3>& positions, ArcPoints& points) {
   const CircleArc& arc = complex.arcs[a];
-  pts.clear();
-  pts.reserve(segments + 1);
-  if (arc.start >= 0) pts.push_back(std::uint32_t(arc.start));
+  points.place_arc(a);
+  if (arc.start >= 0) points.add(std::uint32_t(arc.start));
   for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments; ++k) {
-    pts.push_back(std::uint32_t(positions.size()));
+    points.add(std::uint32_t(positions.size()));
     positions.push_back(arc_point(g, double(k) / double(segments)));
   }
-  if (arc.start >= 0) pts.push_back(std::uint32_t(arc.end));
+  if (arc.start >= 0) points.add(std::uint32_t(arc.end));
 }
 
 // Which balls' loops pass through each boundary point, as a compressed table.
@@ -175,7 +174,7 @@ void add_arcs_to_refine(const Context::Scratch& s, const BallLoops& bl, const Pa
   const std::size_t before = refine.size();
   for (const auto& chord : result.bad_chords)
     for (const std::uint32_t a : bl.arcs) {
-      const auto& pts = s.arc_points[a];
+      const ArcPoints::Run pts = s.arc_points[a];
       bool found = false;
       for (std::size_t p = 0; p + 1 < pts.size() && !found; ++p)
         found = (pts[p] == chord.first && pts[p + 1] == chord.second) ||
@@ -249,13 +248,13 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   s.triangles.clear();
   s.triangle_ball.clear();
   for (const BoundaryVertex& v : complex.vertices) s.positions.push_back(v.p);
-  s.arc_points.resize(arcs);
   std::uint64_t arc_point_count = 0;
   for (std::size_t a = 0; a < arcs; ++a) {
     arc_point_count += segments[a];
     if (arc_point_count > max_points) return too_many();
-    place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
   }
+  s.arc_points.reset(arcs, std::size_t(arc_point_count) + arcs);  // with each arc's end
+  for (std::size_t a = 0; a < arcs; ++a) place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points);
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.
   if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())
@@ -383,7 +382,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       arc_point_count += segments[a];
       if (arc_point_count > max_points) return too_many();
       const std::size_t before = s.positions.size();
-      place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points[a]);
+      place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points);
       // The new points lie on the loops of the arc's two balls only.
       extend_boundary_balls(s.boundary_balls, before, s.positions.size(), complex.arcs[a]);
       redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;

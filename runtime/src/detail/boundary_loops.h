@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -16,7 +17,53 @@ namespace ballmesh::detail {
 
 // The points of each arc, in the arc's own direction (patch i's). For an arc between two
 // boundary vertices: start, interior points..., end. For a full circle: its points only.
-using ArcPoints = std::vector<std::vector<std::uint32_t>>;
+// Every arc's points are in one array (a vector per arc cost about 40 bytes and an allocation
+// an arc, 5.6M of them for the loose 1M union): an arc placed again is appended at the end,
+// its old run left unused, so resampling a few arcs moves no other.
+class ArcPoints {
+ public:
+  // One arc's points; valid until the next place_arc.
+  struct Run {
+    const std::uint32_t *first, *last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+    std::reverse_iterator<const std::uint32_t*> rbegin() const { return std::reverse_iterator<const std::uint32_t*>(last); }
+    std::reverse_iterator<const std::uint32_t*> rend() const { return std::reverse_iterator<const std::uint32_t*>(first); }
+    std::size_t size() const { return std::size_t(last - first); }
+    std::uint32_t operator[](std::size_t k) const { return first[k]; }
+    std::uint32_t front() const { return *first; }
+    std::uint32_t back() const { return last[-1]; }
+  };
+
+  // `arcs` arcs without points; room for `points` points in all.
+  void reset(std::size_t arcs, std::size_t points) {
+    points_.clear();
+    points_.reserve(points);
+    first_.assign(arcs, 0);
+    count_.assign(arcs, 0);
+  }
+  std::size_t size() const { return first_.size(); }
+  Run operator[](std::size_t a) const {
+    const std::uint32_t* p = points_.data() + first_[a];
+    return {p, p + count_[a]};
+  }
+  // Arc a's points from now on are those added next (until another arc is placed).
+  void place_arc(std::size_t a) {
+    first_[a] = points_.size();
+    count_[a] = 0;
+    last_ = a;
+  }
+  void add(std::uint32_t point) {
+    points_.push_back(point);
+    ++count_[last_];
+  }
+
+ private:
+  std::vector<std::uint32_t> points_;
+  std::vector<std::size_t> first_;
+  std::vector<std::uint32_t> count_;
+  std::size_t last_ = 0;
+};
 
 struct BallLoops {
   std::uint32_t ball = kNone;

@@ -34,9 +34,12 @@ struct UnionMeshing {
 // diagonal, into `out` (options, tolerance, merge and diagonal; the tile fields untouched).
 Status meshing_parameters(const BuildOptions& options, double diagonal, UnionMeshing& out);
 
-// A mesh in the working frame moved back to the input's (by `origin`) into a Mesh.
-void write_output_mesh(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
-                       const std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
+// A mesh in the working frame moved back to the input's (by `origin`) into a Mesh. The index
+// arrays are swapped into `out`, not copied (at 14M triangles a copy was 230 MB on top of the
+// build's peak): `triangles`, `triangle_ball` and `vertex_balls` get out's old buffers, so a
+// reused Mesh and a reused context keep their capacity between builds.
+void write_output_mesh(const std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                       std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
                        const Vec3& origin, Mesh& out);
 
 // Meshes s.balls (working frame, contact rule applied) into s.positions, s.triangles,
