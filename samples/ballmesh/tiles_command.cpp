@@ -240,8 +240,8 @@ int tiles_slurm(const TilesSlurmSettings& s, std::ostream& out, std::ostream& er
     err << "ballmesh: error: " << folder << ": cannot create the folder: " << ec.message() << "\n";
     return kExitOutput;
   }
-  // Memory per task: the largest tile's balls at 3 KiB each, above the 2.3 KiB per ball a
-  // whole build of the loose random union peaks at (README "Tiled builds"), and at least 1 GiB.
+  // Memory per task: the largest tile's balls at 3 KiB each, above the 2.1 KiB per ball a
+  // whole build of the loose random union peaks at (README "Performance"), and at least 1 GiB.
   std::uint32_t largest = 0;
   for (const std::uint32_t b : info.tile_balls) largest = std::max(largest, b);
   const std::uint64_t mem_mib = std::max<std::uint64_t>(1024, (3ull * largest + 1023) / 1024);
