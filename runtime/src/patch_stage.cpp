@@ -230,13 +230,12 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   stats = PatchStageStats{};
   const DualComplex& complex = s.complex;
   const std::size_t arcs = complex.arcs.size();
-  std::vector<ArcGeometry> geometry(arcs);
+  // Each arc's geometry is computed again where its points are placed rather than kept: 112
+  // bytes an arc were 635 MB of the loose 1M union's peak (5.7M arcs).
+  auto geometry = [&](std::size_t a) { return arc_geometry(s.balls, complex, complex.arcs[a]); };
   std::vector<std::uint32_t> segments(arcs);
   parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t a = begin; a < end; ++a) {
-      geometry[a] = arc_geometry(s.balls, complex, complex.arcs[a]);
-      segments[a] = arc_segments(geometry[a], options.mode, tolerance);
-    }
+    for (std::size_t a = begin; a < end; ++a) segments[a] = arc_segments(geometry(a), options.mode, tolerance);
   });
   const std::uint64_t max_points = options.max_triangles / 2 + 16;
   auto too_many = []() {
@@ -254,7 +253,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     if (arc_point_count > max_points) return too_many();
   }
   s.arc_points.reset(arcs, std::size_t(arc_point_count) + arcs);  // with each arc's end
-  for (std::size_t a = 0; a < arcs; ++a) place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points);
+  for (std::size_t a = 0; a < arcs; ++a) place_arc_points(complex, geometry(a), segments[a], a, s.positions, s.arc_points);
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.
   if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())
@@ -382,7 +381,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       arc_point_count += segments[a];
       if (arc_point_count > max_points) return too_many();
       const std::size_t before = s.positions.size();
-      place_arc_points(complex, geometry[a], segments[a], a, s.positions, s.arc_points);
+      place_arc_points(complex, geometry(a), segments[a], a, s.positions, s.arc_points);
       // The new points lie on the loops of the arc's two balls only.
       extend_boundary_balls(s.boundary_balls, before, s.positions.size(), complex.arcs[a]);
       redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
@@ -419,6 +418,10 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     stats.loops += std::uint32_t(bl.loops.size());
     if (components[bl.ball] > 0) ++stats.exposed_balls;
   }
+  // Every build makes its loops afresh (build_boundary_loops), so keeping them would save
+  // nothing: freed before the clean-up, whose peak they were part of (a vector per ball and
+  // per loop).
+  std::vector<BallLoops>().swap(s.loops);
   return Status::success();
 }
 
