@@ -129,7 +129,7 @@ void mark_nesting(Cdt& cdt, PatchScratch::Buffers& b) {
 
 // Makes the chord (u, v) a constraint; false when it meets a constraint already there. Most
 // chords are Delaunay edges already: those are marked here as CGAL's insert_constraint marks
-// them first (both sides of the edge), without the stack and lists it allocates per call.
+// them first (both sides of the edge), without the stack (a deque) it builds on every call.
 bool insert_chord(Cdt& cdt, Vertex_handle u, Vertex_handle v) {
   Face_handle f;
   int i;
