@@ -134,13 +134,13 @@ TEST_CASE("build_mesh returns OutOfMemory, never throws, when any allocation fai
 
 // The patch stage works in buffers its context keeps (issue 18: scratch reused from patch to
 // patch and from build to build): a build again on the same context allocates only what it
-// cannot keep. Most of that is CGAL's: each patch's constrained triangulation frees its
-// storage with itself (about 15 allocations for a patch of this union), and the mesh the
-// build returns. Before the reuse the same builds made 109 (tolerance) and 85 (paper)
-// allocations per patch (a deque, a stack and lists for every chord and every nesting pass,
-// every buffer made afresh); now about 24. The bound is 30 per patch. (A tiled build's tiles
-// share scratch the same way, from a pool the build empties before its join; their halos are
-// tessellated in two tiles, so their count per owned patch is higher and not bounded here.)
+// cannot keep. Most of that is CGAL's: each patch's constrained triangulation allocates its
+// vertex and face blocks and frees them with itself (CGAL 5.5's TDS_2 takes no allocator).
+// Before the reuse the same builds made 109 (tolerance) and 85 (paper) allocations per patch
+// (a deque for every chord's constraint and every nesting pass, every buffer made afresh);
+// now about 24. The bound is 30 per patch. (A tiled build's tiles share scratch the same
+// way, from a pool the build empties before its join; their halos are tessellated in two
+// tiles, so their count per owned patch is higher and not bounded here.)
 TEST_CASE("a build again on its context allocates at most 30 times per patch", "[runtime][scratch]") {
   const std::vector<double> xyzr = test::loose_blob(3000, 3);
   const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
