@@ -689,14 +689,16 @@ Status write_impl(const std::string& path, const GltfLevel* level_list, std::siz
     // the biggest part's.
     LevelOut whole = outs[0];
     if (part_names) {
+      std::size_t biggest = 0;
       for (std::size_t i = 1; i < outs.size(); ++i) {
         whole.stored_vertices += outs[i].stored_vertices;
         whole.triangles += outs[i].triangles;
         whole.collapsed += outs[i].collapsed;
         whole.bound = std::max(whole.bound, outs[i].bound);
         whole.float_positions = whole.float_positions || outs[i].float_positions;
-        if (outs[i].triangles > outs[0].triangles) whole.order = outs[i].order;
+        if (outs[i].triangles > outs[biggest].triangles) biggest = i;
       }
+      whole.order = outs[biggest].order;
     }
     const LevelOut& top = whole;
     const double bound = top.bound;

@@ -42,7 +42,6 @@ class ArcPoints {
     first_.assign(arcs, 0);
     count_.assign(arcs, 0);
   }
-  std::size_t size() const { return first_.size(); }
   Run operator[](std::size_t a) const {
     const std::uint32_t* p = points_.data() + first_[a];
     return {p, p + count_[a]};
