@@ -13,14 +13,6 @@
 namespace ballmesh::detail {
 namespace {
 
-// Per-vertex verdicts of the fan check.
-enum VertexFault : std::uint8_t {
-  kFine = 0,
-  kDuplicateEdge,  // two triangles run the same way along an edge (or overlap)
-  kOpenEdge,       // an edge with no triangle running back along it
-  kPinched,        // the triangles around the vertex are not one disk
-};
-
 const char* fault_text(std::uint8_t f) {
   switch (f) {
     case kDuplicateEdge: return "two triangles run the same way along an edge";
@@ -39,6 +31,68 @@ std::string number(double x) {
 }
 
 }  // namespace
+
+std::string manifold_failure(VertexFault fault, std::uint32_t ball) {
+  return std::string("the mesh is not a closed oriented manifold: ") + fault_text(fault) + " on " + ball_name(ball);
+}
+
+std::string repeated_vertex_failure(std::uint32_t ball) {
+  return "a triangle of " + ball_name(ball) + " repeats a vertex";
+}
+
+std::string sliver_failure(std::uint32_t ball, const Vec3& p0, const Vec3& p1, const Vec3& p2, double bound) {
+  // Its edges say which kind: a needle (one edge far shorter) or a flat cap (three nearly
+  // collinear corners far apart).
+  return "a triangle of " + ball_name(ball) + " is a sliver (area " + number(triangle_area(p0, p1, p2)) + ", below " +
+         number(bound) + "; edges " + number(glm::length(p1 - p0)) + ", " + number(glm::length(p2 - p1)) + ", " +
+         number(glm::length(p0 - p2)) + ")";
+}
+
+bool check_shells(const std::vector<ShellSummary>& shells, const SelfCheckInput& in, SelfCheckResult& r,
+                  const DescribeShell& describe) {
+  auto fail = [&](std::string what) {
+    r.ok = false;
+    r.message = std::move(what);
+    return false;
+  };
+  std::int64_t genus = 0;
+  for (const ShellSummary& sh : shells) {
+    if (sh.twice_chi % 4 != 0 || sh.twice_chi > 4)
+      return fail("a shell through " + ball_name(sh.ball) + " has an impossible Euler characteristic");
+    genus += (4 - sh.twice_chi) / 4;
+    if (sh.volume > 0) ++r.outer_shells;
+    else if (sh.volume < 0) ++r.inner_shells;
+    else return fail("a shell through " + ball_name(sh.ball) + " encloses no volume");
+  }
+  r.genus = std::uint32_t(genus);
+  Topology b = in.topology;
+  if (in.voids_from_mesh) {
+    b.voids = r.inner_shells;
+    const std::int64_t b1 = std::int64_t(b.components) + std::int64_t(r.inner_shells) +
+                            std::int64_t(in.filled_voids) - in.euler;
+    if (b1 < 0) return fail("the tiles' complexes have a negative first Betti number");
+    b.tunnels = std::uint32_t(b1);
+  }
+  if (r.outer_shells != b.components || r.inner_shells != b.voids || r.genus != b.tunnels) {
+    // Name a ball of the smallest shell: the likeliest to be the wrong one.
+    std::uint32_t smallest = 0;
+    for (std::uint32_t sh = 1; sh < shells.size(); ++sh)
+      if (std::fabs(shells[sh].volume) < std::fabs(shells[smallest].volume)) smallest = sh;
+    // And what it is: its triangles, volume and width say whether it is a tiny void turned over.
+    std::uint64_t shell_triangles = 0;
+    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    if (!shells.empty()) describe(smallest, shell_triangles, lo, hi);
+    return fail("the mesh has " + std::to_string(r.outer_shells) + " outer shells, " +
+                std::to_string(r.inner_shells) + " inner shells and genus " + std::to_string(r.genus) +
+                " where the union has " + std::to_string(b.components) + " components, " +
+                std::to_string(b.voids) + " voids and " + std::to_string(b.tunnels) +
+                " tunnels (smallest shell through " + ball_name(shells.empty() ? kNone : shells[smallest].ball) +
+                ": " + std::to_string(shell_triangles) + " triangles, volume " +
+                number(shells.empty() ? 0.0 : shells[smallest].volume) + ", " +
+                number(shells.empty() ? 0.0 : glm::length(hi - lo)) + " across)");
+  }
+  return true;
+}
 
 SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& hooks) {
   SelfCheckResult r;
@@ -75,15 +129,8 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
   for (const std::size_t t : first_bad) {
     if (t == nt) continue;
     const std::uint32_t* f = &T[3 * t];
-    if (repeats_vertex(f)) return fail("a triangle of " + ball_name(TB[t]) + " repeats a vertex");
-    // Its edges say which kind: a needle (one edge far shorter) or a flat cap (three nearly
-    // collinear corners far apart).
-    const Vec3& p0 = P[f[0]];
-    const Vec3& p1 = P[f[1]];
-    const Vec3& p2 = P[f[2]];
-    return fail("a triangle of " + ball_name(TB[t]) + " is a sliver (area " + number(area(f)) + ", below " +
-                number(sliver_area_bound(balls[TB[t]].r, in.diagonal)) + "; edges " + number(glm::length(p1 - p0)) +
-                ", " + number(glm::length(p2 - p1)) + ", " + number(glm::length(p0 - p2)) + ")");
+    if (repeats_vertex(f)) return fail(repeated_vertex_failure(TB[t]));
+    return fail(sliver_failure(TB[t], P[f[0]], P[f[1]], P[f[2]], sliver_area_bound(balls[TB[t]].r, in.diagonal)));
   }
 
   // 2. Half-edges by their first vertex: for triangle (a, b, c), a -> b with c the link
@@ -163,8 +210,7 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
     if (fault[v] != kFine) {
       std::size_t t = 0;  // a triangle at v, to name its ball
       while (T[3 * t] != v && T[3 * t + 1] != v && T[3 * t + 2] != v) ++t;
-      return fail(std::string("the mesh is not a closed oriented manifold: ") + fault_text(fault[v]) +
-                  " on " + ball_name(TB[t]));
+      return fail(manifold_failure(VertexFault(fault[v]), TB[t]));
     }
 
   // 4. Shells: components over edges, each one's signed volume and Euler characteristic
@@ -186,62 +232,31 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       }
       shell_of[v] = shell_of[root];
     }
-  std::vector<double> volume(shells, 0);
-  std::vector<std::int64_t> twice_chi(shells, 0);  // 2V - F
-  std::vector<std::uint32_t> shell_ball(shells, kNone);
+  std::vector<ShellSummary> summary(shells);
   for (std::uint32_t v = 0; v < nv; ++v)
-    if (shell_of[v] != kNone) twice_chi[shell_of[v]] += 2;
+    if (shell_of[v] != kNone) summary[shell_of[v]].twice_chi += 2;
+  std::vector<std::uint8_t> named(shells, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* f = &T[3 * t];
     const std::uint32_t sh = shell_of[f[0]];
     const Vec3& o = shell_origin[sh];
-    volume[sh] += glm::dot(P[f[0]] - o, glm::cross(P[f[1]] - o, P[f[2]] - o)) / 6.0;
-    twice_chi[sh] -= 1;
-    if (shell_ball[sh] == kNone) shell_ball[sh] = TB[t];
+    summary[sh].volume += glm::dot(P[f[0]] - o, glm::cross(P[f[1]] - o, P[f[2]] - o)) / 6.0;
+    summary[sh].twice_chi -= 1;
+    if (!named[sh]) {
+      named[sh] = 1;
+      summary[sh].ball = TB[t];
+    }
   }
-  std::int64_t genus = 0;
-  for (std::uint32_t sh = 0; sh < shells; ++sh) {
-    if (twice_chi[sh] % 4 != 0 || twice_chi[sh] > 4)
-      return fail("a shell through " + ball_name(shell_ball[sh]) + " has an impossible Euler characteristic");
-    genus += (4 - twice_chi[sh]) / 4;
-    if (volume[sh] > 0) ++r.outer_shells;
-    else if (volume[sh] < 0) ++r.inner_shells;
-    else return fail("a shell through " + ball_name(shell_ball[sh]) + " encloses no volume");
-  }
-  r.genus = std::uint32_t(genus);
-  Topology b = in.topology;
-  if (in.voids_from_mesh) {
-    b.voids = r.inner_shells;
-    const std::int64_t b1 = std::int64_t(b.components) + std::int64_t(r.inner_shells) +
-                            std::int64_t(in.filled_voids) - in.euler;
-    if (b1 < 0) return fail("the tiles' complexes have a negative first Betti number");
-    b.tunnels = std::uint32_t(b1);
-  }
-  if (r.outer_shells != b.components || r.inner_shells != b.voids || r.genus != b.tunnels) {
-    // Name a ball of the smallest shell: the likeliest to be the wrong one.
-    std::uint32_t smallest = 0;
-    for (std::uint32_t sh = 1; sh < shells; ++sh)
-      if (std::fabs(volume[sh]) < std::fabs(volume[smallest])) smallest = sh;
-    // And what it is: its triangles, volume and width say whether it is a tiny void turned over.
-    std::size_t shell_triangles = 0;
-    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  check_shells(summary, in, r, [&](std::uint32_t shell, std::uint64_t& triangles, Vec3& lo, Vec3& hi) {
     for (std::size_t t = 0; t < nt; ++t)
-      if (shell_of[T[3 * t]] == smallest) {
-        ++shell_triangles;
+      if (shell_of[T[3 * t]] == shell) {
+        ++triangles;
         for (int k = 0; k < 3; ++k) {
           lo = glm::min(lo, P[T[3 * t + k]]);
           hi = glm::max(hi, P[T[3 * t + k]]);
         }
       }
-    return fail("the mesh has " + std::to_string(r.outer_shells) + " outer shells, " +
-                std::to_string(r.inner_shells) + " inner shells and genus " + std::to_string(r.genus) +
-                " where the union has " + std::to_string(b.components) + " components, " +
-                std::to_string(b.voids) + " voids and " + std::to_string(b.tunnels) +
-                " tunnels (smallest shell through " + ball_name(shells ? shell_ball[smallest] : kNone) + ": " +
-                std::to_string(shell_triangles) + " triangles, volume " + number(shells ? volume[smallest] : 0.0) +
-                ", " + number(shells ? glm::length(hi - lo) : 0.0) + " across)");
-  }
-
+  });
   return r;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,31 @@ struct SelfCheckResult {
   std::string message;  // the first failed property, naming balls; empty when ok
   std::uint32_t outer_shells = 0, inner_shells = 0, genus = 0;
 };
+
+// What the self-check knows of one shell of a closed mesh, and the verdict on them all: the
+// shells facing out and in and the genus against the complex's topology. Shared by
+// check_built_mesh and the streamed check of a join (tiles/seam_check.h).
+struct ShellSummary {
+  double volume = 0;           // signed: > 0 faces out, < 0 faces into a void
+  std::int64_t twice_chi = 0;  // 2V - F (closed: E = 3F/2, so chi = V - F/2)
+  std::uint32_t ball = 0;      // a ball of one of its triangles, to name it
+};
+// `describe(shell, triangles, lo, hi)` gives the shell's triangle count and box, asked only of
+// the smallest shell when the counts disagree.
+using DescribeShell = std::function<void(std::uint32_t shell, std::uint64_t& triangles, Vec3& lo, Vec3& hi)>;
+bool check_shells(const std::vector<ShellSummary>& shells, const SelfCheckInput& in, SelfCheckResult& r,
+                  const DescribeShell& describe);
+
+// The messages of a failed check, the same from either check.
+enum VertexFault : std::uint8_t {
+  kFine = 0,
+  kDuplicateEdge,  // two triangles run the same way along an edge (or overlap)
+  kOpenEdge,       // an edge with no triangle running back along it
+  kPinched,        // the triangles around the vertex are not one disk
+};
+std::string manifold_failure(VertexFault fault, std::uint32_t ball);
+std::string repeated_vertex_failure(std::uint32_t ball);
+std::string sliver_failure(std::uint32_t ball, const Vec3& p0, const Vec3& p1, const Vec3& p2, double bound);
 
 // The first ball flagged in `exposed` that no triangle lies on, or kNone. build_mesh asks
 // it after the patch stage: the clean-up may then collapse a patch smaller than the merge
