@@ -75,7 +75,9 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
   std::string why;
   if (Status st = detail::build_tiled(s.balls, meshing, tiles, s.tile_scratch, progress, tiled, equal, why); !st.ok()) return st;
   if (equal)
-    if (Status st = detail::check_triangle_limit(tiled, meshing.options->max_triangles); !st.ok()) return st;
+    if (Status st = detail::check_triangle_limit(tiled.triangles.size() / 3, meshing.options->max_triangles);
+        !st.ok())
+      return st;
   if (equal && detail::finish_tiled_mesh(tiled, s.balls, meshing.diagonal, frame.origin, tiles, &s.check,
                                          progress.hooks(), out, stats, why)) {
     progress.report("cleanup", 1, 1);

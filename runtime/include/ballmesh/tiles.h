@@ -6,6 +6,7 @@
 //   plan_tiles(context, balls, options, "plan")      once, on a machine that holds the balls
 //   build_tile(context, "plan", k)                   for every k < tiles, anywhere, in any order
 //   join_tiles(context, "plan", mesh, ...)           once every tile is built
+//   join_tiles_streaming(context, "plan", sink, ...) or that, without holding the mesh
 //
 // The folder holds tiles.bin (a header, the tile index, then each tile's balls and halo in
 // the build's working frame, so every process starts from the same bits), input.bin (the
@@ -21,6 +22,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/context.h>
 #include <ballmesh/mesh.h>
+#include <ballmesh/mesh_sink.h>
 #include <ballmesh/status.h>
 
 namespace ballmesh {
@@ -59,6 +61,7 @@ struct TileJoinReport {
   std::uint32_t reruns = 0;         // tiles the join ran again, their halo having met other
                                     // requests for finer arcs than their owners (rewritten)
   std::vector<std::uint32_t> ball_tile;  // per ball of the input: the tile owning it
+  std::uint64_t vertices = 0, triangles = 0;  // of the joined mesh
 };
 
 // Joins the built tiles into `out`, the untiled build's mesh, checked as build_mesh checks
@@ -70,5 +73,15 @@ struct TileJoinReport {
 [[nodiscard]] Status join_tiles(Context& context, const std::string& directory, Mesh& out,
                                 BuildStats* stats = nullptr, TileJoinReport* report = nullptr,
                                 std::vector<double>* balls_out = nullptr) noexcept;
+
+// The same join and check without holding the mesh or the balls: the mesh goes to `sink` in
+// build_mesh's order, the same arrays join_tiles returns, once the whole has passed the check.
+// The check is the same, done tile by tile and then across the seams (a fault is reported
+// with the same message, though with several faults it may name another first). The join
+// reads one tile at a time and then every tile side by side through small buffers. It holds
+// about 9 bytes per ball, 4 per vertex of the tiles, 60 per vertex on a seam and one tile's
+// output with its check (join_tiles holds the whole mesh, about 100 bytes per triangle).
+[[nodiscard]] Status join_tiles_streaming(Context& context, const std::string& directory, const MeshSink& sink,
+                                          BuildStats* stats = nullptr, TileJoinReport* report = nullptr) noexcept;
 
 }  // namespace ballmesh

@@ -10,12 +10,14 @@
 #include <new>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "detail/contact_rule.h"
 #include "detail/meeting_balls.h"
 #include "detail/progress.h"
 #include "detail/scratch.h"
 #include "detail/working_frame.h"
+#include "tiles/out_of_core.h"
 #include "tiles/tile_files.h"
 #include "tiles/tile_plan.h"
 #include "tiles/tiled_build.h"
@@ -30,15 +32,7 @@ using detail::TileOutput;
 
 template <class F>
 Status guarded(F&& f) noexcept {
-  try {
-    return f();
-  } catch (const std::bad_alloc&) {
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
+  return detail::guarded_call(std::forward<F>(f));
 }
 
 void fill_info(const PlanHeader& h, const std::vector<PlanTile>& index, TilePlanInfo& info) {
@@ -86,6 +80,55 @@ Status run_and_write(Context::Scratch& scratch, const std::string& directory, co
 }
 
 }  // namespace
+
+namespace detail {
+
+Status settle_tiles(const std::string& directory, const PlanHeader& header, const std::vector<PlanTile>& index,
+                    Progress& progress, bool skip_mesh, std::vector<TileOutput>& parts,
+                    std::vector<TileMeshArrays>& arrays, TileJoinReport& report) {
+  const std::uint32_t tiles = header.tiles;
+  parts.assign(tiles, TileOutput{});
+  arrays.assign(tiles, TileMeshArrays{});
+  std::string missing;
+  for (std::uint32_t k = 0; k < tiles; ++k) {
+    bool found = false;
+    if (!progress.report("join", k, tiles)) return {StatusCode::Cancelled, "cancelled"};
+    if (Status st = read_tile_output(directory, header, k, parts[k], found, &arrays[k], skip_mesh); !st.ok())
+      return st;
+    if (!found && ++report.missing_tiles <= 8) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+  }
+  if (report.missing_tiles)
+    return {StatusCode::InvalidArgument,
+            directory + ": " + std::to_string(report.missing_tiles) + " of " + std::to_string(tiles) +
+                " tiles are not built (tile " + missing + (report.missing_tiles > 8 ? ", ..." : "") +
+                "); run `ballmesh tiles build " + directory + " K` for each"};
+
+  // Tiles whose halo saw other requests than the owners' run again here, with theirs.
+  std::vector<std::uint32_t> rerun;
+  std::vector<std::vector<Request>> imposed;
+  std::string why;
+  for (int pass = 0;; ++pass) {
+    if (!tiles_to_rerun(parts, pass, rerun, imposed, why))
+      return {StatusCode::MeshCheckFailed,
+              "the tiles do not agree on how finely to sample their arcs (" + why +
+                  "): a chain of resampling reaches past the halo; build these balls untiled (ballmesh convert)"};
+    if (rerun.empty()) return Status::success();
+    // Reruns share one scratch, gone before the join's own peak.
+    Context::Scratch scratch;
+    for (const std::uint32_t k : rerun) {
+      std::string note = "tile " + std::to_string(k) + " runs again with its owners' requests for finer arcs";
+      progress.log(LogLevel::Info, note.c_str());
+      if (Status st = run_and_write(scratch, directory, header, index[k], k, &imposed[k], progress, parts[k]); !st.ok())
+        return st;
+      ++report.reruns;
+      bool found = false;
+      if (skip_mesh)  // where the rewritten file keeps its arrays, and the mesh let go
+        if (Status st = read_tile_output(directory, header, k, parts[k], found, &arrays[k], true); !st.ok()) return st;
+    }
+  }
+}
+
+}  // namespace detail
 
 Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& options, const std::string& directory,
                   TilePlanInfo* info) noexcept {
@@ -200,41 +243,11 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
     const std::size_t n = std::size_t(header.balls);
     detail::Progress progress(context.hooks());
 
-    std::vector<TileOutput> parts(tiles);
-    std::string missing;
-    for (std::uint32_t k = 0; k < tiles; ++k) {
-      bool found = false;
-      if (!progress.report("join", k, tiles)) return {StatusCode::Cancelled, "cancelled"};
-      if (Status st = detail::read_tile_output(directory, header, k, parts[k], found); !st.ok()) return st;
-      if (!found && ++report.missing_tiles <= 8) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    }
-    if (report.missing_tiles) {
+    std::vector<TileOutput> parts;
+    std::vector<detail::TileMeshArrays> arrays;
+    if (Status st = detail::settle_tiles(directory, header, index, progress, false, parts, arrays, report); !st.ok()) {
       if (report_out) report_out->missing_tiles = report.missing_tiles;
-      return {StatusCode::InvalidArgument,
-              directory + ": " + std::to_string(report.missing_tiles) + " of " + std::to_string(tiles) +
-                  " tiles are not built (tile " + missing + (report.missing_tiles > 8 ? ", ..." : "") +
-                  "); run `ballmesh tiles build " + directory + " K` for each"};
-    }
-
-    // Tiles whose halo saw other requests than the owners' run again here, with theirs.
-    std::vector<std::uint32_t> rerun;
-    std::vector<std::vector<detail::Request>> imposed;
-    std::string why;
-    for (int pass = 0;; ++pass) {
-      if (!detail::tiles_to_rerun(parts, pass, rerun, imposed, why))
-        return {StatusCode::MeshCheckFailed,
-                "the tiles do not agree on how finely to sample their arcs (" + why +
-                    "): a chain of resampling reaches past the halo; build these balls untiled (ballmesh convert)"};
-      if (rerun.empty()) break;
-      // Reruns share one scratch, gone before the join's own peak.
-      Context::Scratch scratch;
-      for (const std::uint32_t k : rerun) {
-        std::string note = "tile " + std::to_string(k) + " runs again with its owners' requests for finer arcs";
-        progress.log(LogLevel::Info, note.c_str());
-        if (Status st = run_and_write(scratch, directory, header, index[k], k, &imposed[k], progress, parts[k]); !st.ok())
-          return st;
-        ++report.reruns;
-      }
+      return st;
     }
 
     // The whole input's balls in the working frame, for the check.
@@ -258,15 +271,19 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
     tiled.stats.tile_reruns = report.reruns;
     detail::join_tile_outputs(parts, n, tiled);
     std::vector<TileOutput>().swap(parts);
-    if (Status st = detail::check_triangle_limit(tiled, header.max_triangles); !st.ok()) return st;
+    if (Status st = detail::check_triangle_limit(tiled.triangles.size() / 3, header.max_triangles); !st.ok())
+      return st;
     BuildStats stats;
     stats.balls = std::uint32_t(n);
     stats.diagonal = header.diagonal;
     stats.tolerance_used = header.tolerance;
     if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
+    std::string why;
     if (!detail::finish_tiled_mesh(tiled, balls, header.diagonal, header.origin, tiles, &context.scratch()->check,
                                    progress.hooks(), out, stats, why))
       return {StatusCode::MeshCheckFailed, "mesh check failed: " + why};
+    report.vertices = out.vertex_count();
+    report.triangles = out.triangle_count();
     stats.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (balls_out)
       if (Status st = detail::read_input(directory, header.balls, *balls_out); !st.ok()) return st;

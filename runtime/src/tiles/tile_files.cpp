@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tiles/tile_files.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <type_traits>
+#include <utility>
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the tile files are written as the machine stores them");
 
@@ -19,6 +22,8 @@ constexpr char kPlanMagic[8] = {'B', 'M', 'T', 'I', 'L', 'E', 'S', '1'};
 constexpr char kInputMagic[8] = {'B', 'M', 'I', 'N', 'P', 'U', 'T', '1'};
 constexpr char kOutputMagic[8] = {'B', 'M', 'T', 'I', 'L', 'E', 'O', '1'};
 constexpr std::uint32_t kVersion = 1;
+// tile-K.bin's own: 2 stores the owned triangles in canonical order (tile_run.cpp).
+constexpr std::uint32_t kOutputVersion = 2;
 
 // A ball of a tile as tiles.bin stores it.
 struct BallRecord {
@@ -129,6 +134,19 @@ class Reader {
     T v{};
     bytes(&v, sizeof v, what);
     return v;
+  }
+  std::uint64_t at() const { return at_; }
+  // Steps over an array, returning its count (0 on failure).
+  template <class T>
+  std::uint64_t skip_vector(const char* what) {
+    const std::uint64_t n = get<std::uint64_t>(what);
+    if (!ok()) return 0;
+    if (n > (size_ - at_) / sizeof(T) || std::fseek(file_, long(n * sizeof(T)), SEEK_CUR) != 0) {
+      fail(what);
+      return 0;
+    }
+    at_ += n * sizeof(T);
+    return n;
   }
   template <class T>
   void get_vector(std::vector<T>& v, const char* what) {
@@ -344,7 +362,7 @@ Status write_tile_output(const std::string& directory, const PlanHeader& header,
                          const TileOutput& out) {
   AtomicWriter w(tile_output_path(directory, tile));
   w.bytes(kOutputMagic, sizeof kOutputMagic);
-  w.put(kVersion);
+  w.put(kOutputVersion);
   w.put(tile);
   w.put(header.key);
   w.put_vector(out.ids);
@@ -376,7 +394,7 @@ Status write_tile_output(const std::string& directory, const PlanHeader& header,
 }
 
 Status read_tile_output(const std::string& directory, const PlanHeader& header, std::uint32_t tile, TileOutput& out,
-                        bool& found) {
+                        bool& found, TileMeshArrays* arrays, bool skip_mesh) {
   const std::string path = tile_output_path(directory, tile);
   out = TileOutput{};
   Reader r(path);
@@ -387,21 +405,46 @@ Status read_tile_output(const std::string& directory, const PlanHeader& header, 
   const auto k = r.get<std::uint32_t>("the tile number");
   const auto key = r.get<std::uint64_t>("the plan's key");
   if (!r.ok()) return r.status();
-  if (version != kVersion || k != tile || key != header.key)
+  if (version != kOutputVersion || k != tile || key != header.key)
     return {StatusCode::ParseError, path + ": built for " + (k != tile ? "tile " + std::to_string(k) : std::string("another plan")) +
                                         " (or by another version); run `ballmesh tiles build` for tile " +
                                         std::to_string(tile) + " again"};
   r.get_vector(out.ids, "the tile's ball indices");
   r.get_vector(out.ring, "the tile's rings");
-  r.get_vector(out.positions, "the vertex positions");
-  r.get_vector(out.vertex_balls, "the vertices' balls");
-  r.get_vector(out.shared, "the shared-vertex flags");
-  r.get_vector(out.triangles, "the triangles");
-  r.get_vector(out.triangle_ball, "the triangles' balls");
+  TileMeshArrays where;
+  if (skip_mesh) {
+    // Each offset is the array's count's, 8 bytes before its first element.
+    where.positions = r.at() + 8;
+    where.vertex_count = r.skip_vector<Vec3>("the vertex positions");
+    where.vertex_balls = r.at() + 8;
+    const std::uint64_t balls = r.skip_vector<std::uint32_t>("the vertices' balls");
+    const std::uint64_t shared = r.skip_vector<std::uint8_t>("the shared-vertex flags");
+    where.triangles = r.at() + 8;
+    const std::uint64_t corners = r.skip_vector<std::uint32_t>("the triangles");
+    where.triangle_ball = r.at() + 8;
+    where.triangle_count = r.skip_vector<std::uint32_t>("the triangles' balls");
+    if (r.ok() && (balls != 3 * where.vertex_count || shared != where.vertex_count ||
+                   corners != 3 * where.triangle_count))
+      return {StatusCode::ParseError, path + ": its arrays do not fit together (the file is damaged)"};
+  } else {
+    where.positions = r.at() + 8;
+    r.get_vector(out.positions, "the vertex positions");
+    where.vertex_balls = r.at() + 8;
+    r.get_vector(out.vertex_balls, "the vertices' balls");
+    r.get_vector(out.shared, "the shared-vertex flags");
+    where.triangles = r.at() + 8;
+    r.get_vector(out.triangles, "the triangles");
+    where.triangle_ball = r.at() + 8;
+    r.get_vector(out.triangle_ball, "the triangles' balls");
+    where.vertex_count = out.positions.size();
+    where.triangle_count = out.triangle_ball.size();
+  }
+  if (arrays) *arrays = where;
   r.get_vector(out.own_requests, "the owned balls' requests");
   r.get_vector(out.halo_requests, "the halo's requests");
   std::vector<std::uint32_t> edges;
-  r.get_vector(edges, "the complex's edges");
+  if (skip_mesh) r.skip_vector<std::uint32_t>("the complex's edges");  // (a join reads them tile by tile)
+  else r.get_vector(edges, "the complex's edges");
   r.get_vector(out.isolated, "the isolated balls");
   out.euler = r.get<std::int64_t>("the Euler characteristic");
   std::uint32_t counts[8] = {};
@@ -415,6 +458,8 @@ Status read_tile_output(const std::string& directory, const PlanHeader& header, 
   const std::size_t v = out.positions.size();
   bool sizes = out.ring.size() == out.ids.size() && out.vertex_balls.size() == 3 * v && out.shared.size() == v &&
                out.triangles.size() == 3 * out.triangle_ball.size() && edges.size() % 2 == 0 &&
+               // The owned triangles in canonical order (tile_run.cpp), which the join relies on.
+               std::is_sorted(out.triangle_ball.begin(), out.triangle_ball.end()) &&
                st.filled_void_boxes.size() == 6 * std::size_t(counts[7]);
   for (const std::uint32_t t : out.triangles) sizes = sizes && t < v;
   for (const std::uint32_t b : out.triangle_ball) sizes = sizes && b < header.balls;
@@ -437,6 +482,50 @@ Status read_tile_output(const std::string& directory, const PlanHeader& header, 
   st.seconds_total = seconds[3];
   out.status = Status::success();
   return Status::success();
+}
+
+ArrayCursor::ArrayCursor(std::string path, std::uint64_t offset, std::uint64_t count, std::size_t element_size,
+                         std::size_t buffer_elements)
+    : path_(std::move(path)),
+      offset_(offset),
+      count_(count),
+      size_(element_size),
+      capacity_(std::max<std::size_t>(1, buffer_elements)) {}
+
+bool ArrayCursor::refill() {
+  read_ += filled_;
+  at_ = filled_ = 0;
+  const std::size_t want = std::size_t(std::min<std::uint64_t>(capacity_, count_ - read_));
+  buffer_.resize(capacity_ * size_);
+  errno = 0;
+  const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    error_ = path_ + ": cannot be opened again: " + std::strerror(errno);
+    return false;
+  }
+  std::size_t done = 0;
+  const std::size_t bytes = want * size_;
+  while (done < bytes) {
+    const ssize_t got = ::pread(fd, buffer_.data() + done, bytes - done, off_t(offset_ + read_ * size_ + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    done += std::size_t(got);
+  }
+  ::close(fd);
+  if (done != bytes) {
+    error_ = path_ + ": at byte " + std::to_string(offset_ + read_ * size_ + done) +
+             ", expected the rest of an array it was read with (the file changed or is damaged)";
+    return false;
+  }
+  filled_ = want;
+  return true;
+}
+
+const unsigned char* ArrayCursor::next() {
+  if (at_ == filled_) {
+    if (!ok() || read_ + filled_ >= count_ || !refill()) return nullptr;
+  }
+  return buffer_.data() + size_ * at_++;
 }
 
 }  // namespace ballmesh::detail

@@ -56,8 +56,40 @@ Status read_input(const std::string& directory, std::uint64_t balls, std::vector
 
 Status write_tile_output(const std::string& directory, const PlanHeader& header, std::uint32_t tile,
                          const TileOutput& out);
-// `found` false (and success) when the file does not exist.
+
+// Where a tile-K.bin keeps its mesh arrays: the byte offsets of their first elements.
+struct TileMeshArrays {
+  std::uint64_t positions = 0, vertex_balls = 0, triangles = 0, triangle_ball = 0;
+  std::uint64_t vertex_count = 0, triangle_count = 0;
+};
+// `found` false (and success) when the file does not exist. With `arrays`, where the mesh
+// arrays are is noted there; with `skip_mesh` as well, they are not read (positions, vertex
+// balls, shared flags, triangles, their balls and the complex's edges stay empty, and are
+// not checked).
 Status read_tile_output(const std::string& directory, const PlanHeader& header, std::uint32_t tile, TileOutput& out,
-                        bool& found);
+                        bool& found, TileMeshArrays* arrays = nullptr, bool skip_mesh = false);
+
+// Reads one array of a file front to back through a small buffer, opening the file afresh for
+// each refill: a join reads every tile of a large plan side by side this way without holding
+// a file descriptor per tile.
+class ArrayCursor {
+ public:
+  ArrayCursor() = default;
+  ArrayCursor(std::string path, std::uint64_t offset, std::uint64_t count, std::size_t element_size,
+              std::size_t buffer_elements);
+  // The next element's bytes, or null at the end or on a read error (then !ok()).
+  const unsigned char* next();
+  std::uint64_t position() const { return read_ + at_; }  // elements consumed
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+
+ private:
+  bool refill();
+  std::string path_;
+  std::uint64_t offset_ = 0, count_ = 0, read_ = 0;  // read_: elements before the buffer
+  std::size_t size_ = 0, capacity_ = 0, at_ = 0, filled_ = 0;
+  std::vector<unsigned char> buffer_;
+  std::string error_;
+};
 
 }  // namespace ballmesh::detail

@@ -47,6 +47,14 @@ bool reaches_owned(const TileOutput& t, const Request& q) {
 
 }  // namespace
 
+WeldKey weld_key(const TileOutput& t, std::uint32_t v) {
+  WeldKey key{};
+  key[0] = (std::uint64_t(t.vertex_balls[3 * v]) << 32) | t.vertex_balls[3 * v + 1];
+  key[1] = t.vertex_balls[3 * v + 2];
+  for (int c = 0; c < 3; ++c) std::memcpy(&key[2 + c], &t.positions[v][c], sizeof(double));
+  return key;
+}
+
 std::unique_ptr<Context::Scratch> TileScratchPool::take() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -107,9 +115,22 @@ void run_tile(Context::Scratch& s, const std::vector<Ball>& tile_balls, const Un
   for (std::size_t v = 0; v < s.positions.size(); ++v)
     for (int k = 0; k < 3; ++k)
       if (vb[3 * v + k] != Mesh::no_ball && ring[vb[3 * v + k]] != 0) foreign[v] = 1;
+  // In canonical order (canonical_order.h) within the tile: its owned triangles grouped by
+  // ball, ascending (local and global indices sort alike), each ball's in the order its patch
+  // made them; vertices numbered by first use. The joined order is then each ball's run from
+  // its tile in turn, which a join can read tile by tile (join_tiles_streaming).
+  std::vector<std::uint32_t> order;
+  {
+    std::vector<std::uint32_t> start(ids.size() + 1, 0);
+    for (const std::uint32_t b : s.triangle_ball)
+      if (ring[b] == 0) ++start[b + 1];
+    for (std::size_t b = 0; b < ids.size(); ++b) start[b + 1] += start[b];
+    order.resize(start[ids.size()]);
+    for (std::uint32_t t = 0; t < s.triangle_ball.size(); ++t)
+      if (ring[s.triangle_ball[t]] == 0) order[start[s.triangle_ball[t]]++] = t;
+  }
   std::vector<std::uint32_t> index(s.positions.size(), kNone);
-  for (std::size_t t = 0; t < s.triangle_ball.size(); ++t) {
-    if (ring[s.triangle_ball[t]] != 0) continue;
+  for (const std::uint32_t t : order) {
     for (int c = 0; c < 3; ++c) {
       const std::uint32_t v = s.triangles[3 * t + c];
       if (index[v] == kNone) {
@@ -174,16 +195,6 @@ void run_tile(Context::Scratch& s, const std::vector<Ball>& tile_balls, const Un
 
 namespace {
 
-// The key a vertex shared by tiles is welded on: its balls and its position's bits.
-using WeldKey = std::array<std::uint64_t, 5>;
-WeldKey weld_key(const TileOutput& t, std::uint32_t v) {
-  WeldKey key{};
-  key[0] = (std::uint64_t(t.vertex_balls[3 * v]) << 32) | t.vertex_balls[3 * v + 1];
-  key[1] = t.vertex_balls[3 * v + 2];
-  for (int c = 0; c < 3; ++c) std::memcpy(&key[2 + c], &t.positions[v][c], sizeof(double));
-  return key;
-}
-
 std::string describe(const Request& q) {
   return "ball " + std::to_string(q[0]) + " in round " + std::to_string(q[1]) + " asked for finer arcs on balls " +
          std::to_string(q[2]) + " and " + std::to_string(q[3]);
@@ -222,21 +233,44 @@ bool tiles_to_rerun(const std::vector<TileOutput>& parts, int pass, std::vector<
   return true;
 }
 
+void ComplexTally::add(const TileOutput& t) {
+  for (const auto& [i, j] : t.complex_edges) {
+    components_.unite(i, j);
+    in_complex_[i] = in_complex_[j] = 1;
+  }
+  for (const std::uint32_t i : t.isolated) in_complex_[i] = 1;
+  euler_ += t.euler;
+}
+
+std::uint32_t ComplexTally::components() {
+  std::uint32_t count = 0;
+  for (std::uint32_t i = 0; i < in_complex_.size(); ++i) count += in_complex_[i] && components_.find(i) == i;
+  return count;
+}
+
+void add_tile_stats(const BuildStats& p, BuildStats& st) {
+  st.hidden_balls += p.hidden_balls;
+  st.exposed_balls += p.exposed_balls;
+  st.patches += p.patches;
+  st.loops += p.loops;
+  st.boundary_vertices += p.boundary_vertices;
+  st.arcs += p.arcs;
+  st.resampled_balls += p.resampled_balls;
+  st.filled_voids += p.filled_voids;
+  st.filled_void_boxes.insert(st.filled_void_boxes.end(), p.filled_void_boxes.begin(), p.filled_void_boxes.end());
+  st.seconds_complex += p.seconds_complex;
+  st.seconds_triangulation += p.seconds_triangulation;
+  st.seconds_patches += p.seconds_patches;
+}
+
 void join_tile_outputs(std::vector<TileOutput>& parts, std::size_t balls, TiledMesh& out) {
   const std::size_t n = balls;
   const std::uint32_t tiles = std::uint32_t(parts.size());
   // The whole complex's components and Euler characteristic.
-  UnionFind components(n);
-  std::vector<std::uint8_t> in_complex(n, 0);
-  for (const TileOutput& t : parts) {
-    for (const auto& [i, j] : t.complex_edges) {
-      components.unite(i, j);
-      in_complex[i] = in_complex[j] = 1;
-    }
-    for (const std::uint32_t i : t.isolated) in_complex[i] = 1;
-    out.euler += t.euler;
-  }
-  for (std::uint32_t i = 0; i < n; ++i) out.components += in_complex[i] && components.find(i) == i;
+  ComplexTally complex(n);
+  for (const TileOutput& t : parts) complex.add(t);
+  out.components = complex.components();
+  out.euler = complex.euler();
 
   // The join: vertices of one tile keep their own; those several tiles may hold are welded.
   std::vector<std::uint32_t> first(tiles + 1, 0);
@@ -270,22 +304,7 @@ void join_tile_outputs(std::vector<TileOutput>& parts, std::size_t balls, TiledM
   // Welded-away copies are left unused; the canonical order drops them.
   put_in_canonical_order(out.positions, out.triangles, out.triangle_ball, out.vertex_balls, n);
 
-  BuildStats& st = out.stats;
-  for (const TileOutput& t : parts) {
-    const BuildStats& p = t.stats;
-    st.hidden_balls += p.hidden_balls;
-    st.exposed_balls += p.exposed_balls;
-    st.patches += p.patches;
-    st.loops += p.loops;
-    st.boundary_vertices += p.boundary_vertices;
-    st.arcs += p.arcs;
-    st.resampled_balls += p.resampled_balls;
-    st.filled_voids += p.filled_voids;
-    st.filled_void_boxes.insert(st.filled_void_boxes.end(), p.filled_void_boxes.begin(), p.filled_void_boxes.end());
-    st.seconds_complex += p.seconds_complex;
-    st.seconds_triangulation += p.seconds_triangulation;
-    st.seconds_patches += p.seconds_patches;
-  }
+  for (const TileOutput& t : parts) add_tile_stats(t.stats, out.stats);
 }
 
 }  // namespace ballmesh::detail

@@ -4,6 +4,7 @@
 // in a process of its own (out_of_core.cpp, which keeps it on disk between the two).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -12,6 +13,7 @@
 #include <ballmesh/build.h>
 
 #include "detail/mesh_union.h"
+#include "detail/union_find.h"
 
 namespace ballmesh::detail {
 
@@ -34,6 +36,10 @@ struct TileOutput {
   BuildStats stats;
 };
 
+// The key a vertex shared by tiles is welded on: its balls and its position's bits.
+using WeldKey = std::array<std::uint64_t, 5>;
+WeldKey weld_key(const TileOutput& t, std::uint32_t v);
+
 // Meshes one tile into `out`, whose ids and ring are already gathered: `tile_balls` are the
 // tile's balls in the order of `out.ids` (working frame, contact rule applied), `imposed`
 // the owners' requests for its halo when it runs again (else null). `s` is the scratch it
@@ -51,6 +57,23 @@ inline constexpr int kMaxTilePasses = 8;
 // still disagrees.
 bool tiles_to_rerun(const std::vector<TileOutput>& parts, int pass, std::vector<std::uint32_t>& rerun,
                     std::vector<std::vector<Request>>& imposed, std::string& why);
+
+// The whole complex's components and Euler characteristic, from each tile's share of it.
+class ComplexTally {
+ public:
+  explicit ComplexTally(std::size_t balls) : components_(balls), in_complex_(balls, 0) {}
+  void add(const TileOutput& t);
+  std::uint32_t components();  // b0, once every tile is in
+  std::int64_t euler() const { return euler_; }
+
+ private:
+  UnionFind components_;
+  std::vector<std::uint8_t> in_complex_;
+  std::int64_t euler_ = 0;
+};
+
+// Adds a tile's counts of owned parts and its seconds to `sum`.
+void add_tile_stats(const BuildStats& tile, BuildStats& sum);
 
 // The joined mesh of the tiles (which it empties) in canonical order, with the whole
 // complex's components and Euler characteristic; `balls` is the whole input's count.

@@ -75,8 +75,7 @@ Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, 
   return Status::success();
 }
 
-Status check_triangle_limit(const TiledMesh& tiled, std::uint64_t max_triangles) {
-  const std::uint64_t triangles = tiled.triangles.size() / 3;
+Status check_triangle_limit(std::uint64_t triangles, std::uint64_t max_triangles) {
   if (triangles <= max_triangles) return Status::success();
   return {StatusCode::InvalidArgument, "the tolerance asks for more triangles than max_triangles allows (the tiles hold " +
                                            std::to_string(triangles) + ", max_triangles is " +

@@ -26,7 +26,7 @@ Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, 
 // The untiled build's limit on the joined mesh: its triangles above `max_triangles` give the
 // untiled build's error. (The untiled build counts as it goes, before the clean-up removes
 // a few, so within that margin of the limit it may refuse a mesh the tiles return.)
-Status check_triangle_limit(const TiledMesh& tiled, std::uint64_t max_triangles);
+Status check_triangle_limit(std::uint64_t triangles, std::uint64_t max_triangles);
 
 // Checks the joined mesh of `balls` (working frame) as build_mesh checks its own and, when it
 // passes, moves it into `out` (back in the input's frame, by `origin`) and its figures into
