@@ -255,7 +255,6 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
   // A slot per piece on an arc (a handful per shell), not a box per vertex.
   struct Piece {
     double rmax = 0;
-    bool pinched = false;
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
   };
   std::vector<std::uint32_t> slot(nv, kNone);  // by root vertex
@@ -269,11 +268,6 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
     }
     Piece& p = piece[slot[root]];
     p.rmax = std::max({p.rmax, balls[a.i].r, balls[a.j].r});
-    // The larger radius: the build measures a pinch against its triangle's ball, one of the
-    // two, so no void the build fills goes uncounted here.
-    const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
-    const double pinch = kPinchRelative * std::max(balls[a.i].r, balls[a.j].r);
-    p.pinched = p.pinched || (!a.wraps && glm::dot(d, d) < pinch * pinch);
   }
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t k = slot[pieces.find(v)];
@@ -284,8 +278,9 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
   std::vector<std::uint8_t> tiny(piece.size(), 0);
   std::uint32_t count = 0;
   for (std::size_t k = 0; k < piece.size(); ++k) {
-    const double width = piece[k].pinched ? pinched_void_fill_width(fill, piece[k].rmax)
-                                          : void_fill_width(fill, piece[k].rmax);
+    // Any piece may turn over (which its chords decide): every one is measured against the
+    // width a turned-over void is filled under.
+    const double width = pinched_void_fill_width(fill, piece[k].rmax);
     tiny[k] = glm::length(piece[k].hi - piece[k].lo) < 2 * width;
     count += tiny[k];
   }
@@ -359,9 +354,10 @@ std::uint32_t fill_tiny_voids(std::vector<Vec3>& positions, std::vector<std::uin
     }
   }
   auto tiny = [&](const Shell& s) {
-    if (!s.sliver && !(s.volume >= 0)) return false;
+    const bool turned = !(s.volume < 0);
+    if (!s.sliver && !turned) return false;
     return glm::length(s.hi - s.lo) <
-           (s.pinched ? pinched_void_fill_width(fill, s.rmax) : void_fill_width(fill, s.rmax));
+           (s.pinched || turned ? pinched_void_fill_width(fill, s.rmax) : void_fill_width(fill, s.rmax));
   };
   // A tile's shell cut open at the halo's edge: every directed edge of a closed shell has its
   // reverse in the same shell (asked of the tiny shells only).

@@ -279,9 +279,10 @@ namespace {
 // A cut of bench_tiles' 20M-ball packing in its working frame, built at tolerance 0.2 and in
 // paper mode: it has `voids` voids, exactly one of them filled, between `min_across` and
 // `max_across` wide; the mesh passes the independent checks and, in tolerance mode, the
-// validator, which allows that one void and no other.
+// validator, which allows `fillable` voids: the pieces of the boundary small enough to be
+// filled (count_tiny_pieces), the filled one among them.
 void check_one_filled_void(const std::vector<double>& xyzr, std::uint32_t components, std::uint32_t voids,
-                           double min_across, double max_across) {
+                           double min_across, double max_across, std::uint32_t fillable = 1) {
   for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
     Context context;
     BuildOptions o;
@@ -310,7 +311,7 @@ void check_one_filled_void(const std::vector<double>& xyzr, std::uint32_t compon
       REQUIRE(validate_mesh(context, BallsView::from_doubles(xyzr.data(), xyzr.size() / 4), b.mesh, vo, report).ok());
       INFO(report.failures);
       CHECK(report.passed);
-      CHECK(report.fillable_voids == 1);
+      CHECK(report.fillable_voids == fillable);
     }
   }
 }
@@ -335,6 +336,20 @@ TEST_CASE("a tiny void its corners' chords turn over is filled and counted", "[r
   const std::vector<double> xyzr = read_test_balls("turned-void.xyzr");
   REQUIRE(xyzr.size() == 4 * 118);
   check_one_filled_void(xyzr, 7, 1, 0.0, 0.003);
+}
+
+TEST_CASE("a void its chords turn over is filled up to a tenth of its radius", "[runtime][build][degenerate]") {
+  // A void 0.025 across (1.8e-2 of its largest radius, above the 1e-2 other voids are filled
+  // under) with four corners and no sliver, two of them 1.27e-5 apart (1.4e-5 of their
+  // ball's radius, just above the pinch the pinched rule looks for): its chord tetrahedron
+  // encloses +1.5e-12. bench_tiles' 4M-ball packing found it; the build failed its own check
+  // (8 outer shells for 7 components), tiled and untiled, in either mode. A turned-over void
+  // is not resolved by its chords at any width, so it is filled under the pinched void's width.
+  const std::vector<double> xyzr = read_test_balls("turned-void-wide.xyzr");
+  REQUIRE(xyzr.size() == 4 * 73);
+  // The validator allows one more: the file's other small void, which its chords do not turn
+  // over, is narrow enough that they might.
+  check_one_filled_void(xyzr, 7, 3, 0.02, 0.03, 2);
 }
 
 TEST_CASE("a near-tangent pair is not meshed as mirror images across its contact circle", "[runtime][build][degenerate]") {

@@ -76,8 +76,8 @@ struct ValidationReport {
   std::uint32_t mesh_shells = 0, mesh_genus = 0;
   Topology union_topology;
   // Voids so small that build_mesh may fill them (pieces of the union's boundary less than
-  // twice 1e-2 of their largest radius, and than the threshold, across): the mesh may have up
-  // to this many fewer shells.
+  // twice 1e-1 of their largest radius, and than the threshold, across: the width under which
+  // it fills a void its chords turn over): the mesh may have up to this many fewer shells.
   std::uint32_t fillable_voids = 0;
 
   bool passed = false;

@@ -64,23 +64,26 @@ inline double pinched_void_fill_width(const MergeScale& fill, double largest_rad
   return std::min(kPinchedFillRelative * largest_radius, fill.cap);
 }
 
-// The pieces of the boundary (boundary vertices joined by arcs) that fit in a box twice the
-// fill width (void_fill_width, for the largest ball of their arcs) across: with
-// void_fill_scale, an upper bound on the voids fill_tiny_voids fills (the factor two covers
-// the vertices the merges move, by far less than the width, along a shell). A piece with an
-// arc shorter than kPinchRelative of its larger ball's radius is measured against twice
-// pinched_void_fill_width.
+// The pieces of the boundary (boundary vertices joined by arcs) that fit in a box twice
+// pinched_void_fill_width (for the largest ball of their arcs) across: with void_fill_scale,
+// an upper bound on the voids fill_tiny_voids fills (the factor two covers the vertices the
+// merges move, by far less than the width, along a shell). Every piece is measured against
+// that width, the widest fill_tiny_voids uses: whether a void's chords turn it over is not
+// known from the complex.
 // `tiny_vertex`, when given, flags the boundary vertices of those pieces.
 std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ball>& balls,
                                 const MergeScale& fill, std::vector<std::uint8_t>* tiny_vertex = nullptr);
 
 // After the clean-up: removes every shell that has a sliver (for a bounding box of this
-// `diagonal`), or encloses no negative volume (a void its corners' chords turned over), and
-// fits in a box whose diagonal is below `fill`'s distance for its largest
+// `diagonal`) and fits in a box whose diagonal is below `fill`'s distance for its largest
 // ball and its cap (void_fill_scale), or below pinched_void_fill_width when one of its
-// slivers has an edge under kPinchRelative of its ball's radius: a shell that small can only be a void, whichever way
-// its nearly flat triangles make its volume's sign (the self-check's shell counts would catch
-// it otherwise). Such a void is below what the
+// slivers has an edge under kPinchRelative of its ball's radius; and every shell that
+// encloses no negative volume (a void its corners' chords turned over) below
+// pinched_void_fill_width. A shell that small can only be a void (a component's outer shell
+// holds its largest ball whole), whichever way its nearly flat triangles make its volume's
+// sign; one its chords turned over is not resolved by them at any width (the 4M-ball packing
+// of bench_tiles: 1.8e-2 of its radius across, two corners 1.4e-5 of a radius apart, +1.5e-12),
+// so it is filled like a pinched one (the self-check's shell counts would catch it otherwise). Such a void is below what the
 // mesh resolves (its every triangle would be a sliver), and filling it moves the surface by
 // less than that distance (at most half the tolerance). Returns the number of voids filled;
 // `boxes`, when given, receives each filled shell's box (lo x, y, z, hi x, y, z), in the

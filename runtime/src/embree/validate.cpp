@@ -143,8 +143,9 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     detail::apply_contact_rule(shrunk);  // snapped already: only the shrink acts
     topology_status = detail::compute_dual_complex(shrunk, progress, complex);
     r.union_topology = complex.topology;
-    // build_mesh fills voids below 1e-2 of a radius across (at most half its tolerance): as
-    // many as there are pieces of the boundary that small may be missing from the mesh.
+    // build_mesh fills voids below 1e-2 of a radius across, and pinched or turned-over ones
+    // below 1e-1 (at most half its tolerance): as many as there are pieces of the boundary
+    // that small may be missing from the mesh.
     if (topology_status.ok()) {
       r.fillable_voids = detail::count_tiny_pieces(complex, shrunk, detail::void_fill_scale(0.5 * thr), &tiny_vertex);
     }
