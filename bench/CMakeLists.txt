@@ -73,6 +73,7 @@ ballmesh_set_warnings(bench_sphere_trees)
 # one's peak memory (bench_tiles.cpp says what and how).
 add_executable(bench_tiles bench_tiles.cpp)
 target_include_directories(bench_tiles PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_tiles PRIVATE ballmesh::runtime ballmesh::exporters)
 target_compile_definitions(bench_tiles PRIVATE BALLMESH_TOOL="$<TARGET_FILE:ballmesh>")
 add_dependencies(bench_tiles ballmesh)
 ballmesh_set_warnings(bench_tiles)

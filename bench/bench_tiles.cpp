@@ -11,7 +11,13 @@
 // globule, each with its own tunnels and voids. Seeded: the same arguments, the same balls.
 //
 //   build/bench/bench_tiles --balls 20000000 --tile-balls 1000000 --tolerance 0.2 --jobs 2 --work /tmp/tiles20m
+//       [--compare-in-memory 1]
 // (--max-triangles, default 200M, is the plan's: the join's limit on the whole mesh)
+//
+// `tiles join` to .ply streams (join_tiles_streaming). --compare-in-memory also joins in a
+// child process of its own with join_tiles and write_ply, as `tiles join` did before it
+// streamed (and as it still does for glTF, tilesets and --validate), prints both peaks and
+// compares the two files byte for byte.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,6 +33,11 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <ballmesh/context.h>
+#include <ballmesh/exporters/ply.h>
+#include <ballmesh/parallel.h>
+#include <ballmesh/tiles.h>
 
 #include "random_blob.h"
 
@@ -121,6 +132,7 @@ void write_packing(const std::string& path, std::size_t balls, std::size_t globu
 int main(int argc, char** argv) {
   std::size_t balls = 20'000'000, globule = 5000, tile_balls = 1'000'000;
   int jobs = 2, threads = 1;
+  bool compare_in_memory = false;
   std::string work = "/tmp/ballmesh-bench-tiles", ballmesh = BALLMESH_TOOL, tolerance = "0.1", output = "mesh.ply",
               max_triangles = "200000000";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -135,6 +147,7 @@ int main(int argc, char** argv) {
     else if (a == "--tolerance") tolerance = v;
     else if (a == "--output") output = v;
     else if (a == "--max-triangles") max_triangles = v;
+    else if (a == "--compare-in-memory") compare_in_memory = v != "0";
     else {
       std::fprintf(stderr, "bench_tiles: unknown option %s\n", a.c_str());
       return 1;
@@ -204,6 +217,31 @@ int main(int argc, char** argv) {
   }
   std::printf("join: %.0f triangles, %.1f s, peak %.0f MiB, reruns %.0f\n  %s", json_number(join_log, "triangles"),
               j.seconds, j.peak_mib, json_number(join_log, "reruns"), join_log.c_str());
+  if (compare_in_memory) {
+    const std::string whole = work + "/in-memory-" + output;
+    std::fflush(stdout);  // (the child leaves by _exit: it would not print the parent's lines anyway)
+    const auto t0 = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+      ballmesh::TbbParallel parallel;
+      ballmesh::ContextHooks hooks;
+      ballmesh::use_tbb(hooks, parallel);
+      ballmesh::Context context(hooks);
+      ballmesh::Mesh mesh;
+      const ballmesh::Status st = ballmesh::join_tiles(context, plan, mesh);
+      _exit(st.ok() && ballmesh::exporters::write_ply(whole, mesh).ok() ? 0 : 1);
+    }
+    const Run m = wait_for(pid, t0);
+    if (m.status != 0) {
+      std::printf("in-memory join failed (%d)\n", m.status);
+      return 1;
+    }
+    const bool same = read_file(whole) == read_file(work + "/" + output);
+    std::printf("in-memory join (join_tiles, write_ply): %.1f s, peak %.0f MiB; streamed/in-memory peak %.3f; "
+                "files %s\n",
+                m.seconds, m.peak_mib, j.peak_mib / m.peak_mib, same ? "the same bytes" : "DIFFER");
+    if (!same) return 1;
+  }
 
   // A tile process's peak against the balls it reads: least squares of peak = a + b * read.
   double sx = 0, sy = 0, sxx = 0, sxy = 0, peak = 0, cpu = 0, largest = 0;

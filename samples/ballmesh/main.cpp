@@ -285,7 +285,8 @@ int main(int argc, char** argv) {
   tiles->footer(std::string(
       "The tiles' joined mesh is the untiled build's, array for array (.ply and .obj are the bytes\n"
       "`ballmesh convert` writes; .glb and .gltf hold a mesh and node per tile, or with --single-mesh\n"
-      "convert's bytes). Each tile process reads only its tile and halo.\n\n"
+      "convert's bytes). Each tile process reads only its tile and halo. The join streams .ply and .obj\n"
+      "from the tiles to the file without holding the mesh (glTF, tilesets and --validate hold it).\n\n"
       "Example:\n"
       "  ballmesh tiles plan balls.xyzr -o plan --tile-balls 1000000\n"
       "  ballmesh tiles build plan 0        # ... for every tile K, anywhere, in any order\n"
@@ -343,7 +344,8 @@ int main(int argc, char** argv) {
   tjoin->add_flag("--ascii", tjs.ascii_ply, "write ASCII PLY instead of binary");
   tjoin->add_option("--normals", tnormals, "glTF normals: exact (default), smooth, none")
       ->check(CLI::IsMember({"exact", "smooth", "none"}));
-  tjoin->add_flag("--validate", tjs.validate, "check the joined mesh with the Embree validator; exit 5 if it fails");
+  tjoin->add_flag("--validate", tjs.validate,
+                  "check the joined mesh with the Embree validator (in memory); exit 5 if it fails");
   tjoin->add_option("--max-error", tjs.max_error, "validation threshold in input units (default: the plan's tolerance)")
       ->check(CLI::PositiveNumber);
   tjoin->add_option("--threads", tjs.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));

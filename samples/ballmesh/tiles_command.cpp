@@ -16,6 +16,7 @@
 
 #include <ballmesh/context.h>
 #include <ballmesh/exporters/file.h>
+#include <ballmesh/exporters/mesh_stream.h>
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/tileset.h>
@@ -139,17 +140,47 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
     err << "ballmesh: error: " << s.output << ": the join writes .ply, .obj, .glb, .gltf or a tileset (.json)\n";
     return kExitUsage;
   }
+  if (s.single_mesh && ext != "glb" && ext != "gltf") {
+    err << "ballmesh: error: " << s.output
+        << ": --single-mesh writes .glb or .gltf (a .ply or .obj is one mesh anyway)\n";
+    return kExitUsage;
+  }
   Threads threads(s.threads);
   Context context(threads.hooks);
   Mesh mesh;
   BuildStats stats;
   TileJoinReport report;
   std::vector<double> xyzr;
-  if (Status st = join_tiles(context, s.plan, mesh, &stats, &report, &xyzr); !st.ok()) {
+  auto join_failed = [&](const Status& st) {
     err << "ballmesh: error: " << s.plan << ": tiles join: " << st.message << "\n";
     // Missing tiles and unreadable files are the input's fault; anything else the build's.
     return report.missing_tiles > 0 || st.code == StatusCode::ParseError || st.code == StatusCode::IoError ? kExitInput
                                                                                                          : kExitBuild;
+  };
+  // PLY and OBJ stream to the file: the join then holds neither the mesh nor the balls. The
+  // validator needs both, so --validate joins in memory.
+  const bool streamed = (ext == "ply" || ext == "obj") && !s.validate;
+  if (streamed) {
+    exporters::MeshFileStream file(s.output, ext == "obj"  ? exporters::MeshFileFormat::Obj
+                                             : s.ascii_ply ? exporters::MeshFileFormat::AsciiPly
+                                                           : exporters::MeshFileFormat::Ply);
+    if (Status st = file.status(); !st.ok()) {  // said before the join, not after it
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitOutput;
+    }
+    if (Status st = join_tiles_streaming(context, s.plan, file.sink(), &stats, &report); !st.ok()) {
+      if (Status why = file.status(); !why.ok()) {
+        err << "ballmesh: error: " << why.message << "\n";
+        return kExitOutput;
+      }
+      return join_failed(st);
+    }
+    if (Status st = file.finish(); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitOutput;
+    }
+  } else if (Status st = join_tiles(context, s.plan, mesh, &stats, &report, &xyzr); !st.ok()) {
+    return join_failed(st);
   }
   const BallsView balls = BallsView::from_doubles(xyzr.data(), xyzr.size() / 4);
   ValidationReport validation;
@@ -173,7 +204,9 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
     g.max_position_error = stats.tolerance_used > 0 ? 0.1 * stats.tolerance_used : 1e-4 * stats.diagonal;
   Status saved;
   exporters::TilesetReport tiles_report;
-  if (tileset) {
+  if (streamed) {
+    saved = Status::success();  // written above
+  } else if (tileset) {
     exporters::TilesetOptions to;
     to.gltf = g;
     to.error = stats.tolerance_used > 0 ? stats.tolerance_used
@@ -201,8 +234,8 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
   const Topology& t = stats.topology;
   if (s.json) {
     out << "{\"output\": " << json_string(s.output) << ", \"balls\": " << stats.balls << ", \"tiles\": " << stats.tiles
-        << ", \"reruns\": " << report.reruns << ", \"vertices\": " << mesh.vertex_count()
-        << ", \"triangles\": " << mesh.triangle_count() << ", \"topology\": {\"components\": " << t.components
+        << ", \"reruns\": " << report.reruns << ", \"vertices\": " << report.vertices
+        << ", \"triangles\": " << report.triangles << ", \"topology\": {\"components\": " << t.components
         << ", \"tunnels\": " << t.tunnels << ", \"voids\": " << t.voids << "}, \"tolerance\": "
         << num(stats.tolerance_used) << ", \"seconds\": " << num(stats.seconds_total)
         << ", \"peak_mib\": " << num(peak_mib());
@@ -212,7 +245,7 @@ int tiles_join(const TilesJoinSettings& s, std::ostream& out, std::ostream& err)
           << ", \"deviation_max\": " << num(validation.deviation_max) << "}";
     out << "}\n";
   } else if (!s.quiet) {
-    out << s.output << ": " << mesh.triangle_count() << " triangles from " << stats.tiles << " tiles ("
+    out << s.output << ": " << report.triangles << " triangles from " << stats.tiles << " tiles ("
         << report.reruns << " run again); " << t.components << " components, " << t.tunnels << " tunnels, " << t.voids
         << " voids\n";
     if (tileset) out << "tileset: " << tiles_report.tiles << " tiles with content, " << tiles_report.bytes << " bytes\n";

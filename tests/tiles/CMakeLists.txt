@@ -17,7 +17,7 @@ set(env "${bm} ${out}")
 # One process per tile, two at a time; the joined files are convert's bytes (.glb with
 # --single-mesh; without, a node per tile whose seams weld into the closed mesh).
 ballmesh_tiles_test("tiles in separate processes join to the bytes ballmesh convert writes" 0
-  "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed.*node per tile: 7 tile nodes, validate exit 0, closed manifold, result: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
+  "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed, streamed ply same, ascii same.*node per tile: 7 tile nodes, validate exit 0, closed manifold, result: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
   same ${env} ${ubq} ${actin})
 
 # The tileset streams into 3d-tiles-renderer (TilesRenderer under Node), and every tile's
@@ -40,5 +40,5 @@ set_tests_properties("tiles slurm scripts run on a single-node Slurm cluster" PR
   TIMEOUT 600)
 
 ballmesh_tiles_test("tiles commands refuse bad plans and missing tiles with clear errors" 0
-  "missing: .*2 of 7 tiles are not built \\(tile 2, 5\\).*exit 2.*no output.*range: .*tile 9 is not in the plan.*exit 1.*truncated: .*tiles.bin: at byte [0-9]+, expected.*exit 2.*other plan: .*tile-0.bin: built for another plan.*exit 2.*no plan: .*tiles.bin: cannot be opened.*exit 2.*too many: .*at most one tile per ball.*exit 1.*bad cases done"
+  "missing: .*2 of 7 tiles are not built \\(tile 2, 5\\).*exit 2.*no output.*range: .*tile 9 is not in the plan.*exit 1.*truncated: .*tiles.bin: at byte [0-9]+, expected.*exit 2.*other plan: .*tile-0.bin: built for another plan.*exit 2.*no plan: .*tiles.bin: cannot be opened.*exit 2.*too many: .*at most one tile per ball.*exit 1.*single mesh: .*--single-mesh writes .glb or .gltf.*exit 1.*unwritable: .*notdir/b3.ply: cannot create a file there.*exit 4.*bad cases done"
   bad ${env} ${ubq})

@@ -39,9 +39,13 @@ same)
   build_tiles u7 7 || exit 1
   "$bm" tiles join u7 u7.ply --validate > u7.txt || exit 1
   "$bm" tiles join u7 u7.obj -q && "$bm" tiles join u7 u7.glb --single-mesh -q || exit 1
+  # Without --validate, .ply and .obj stream from the tiles to the file (join_tiles_streaming).
+  "$bm" tiles join u7 u7s.ply -q && "$bm" tiles join u7 u7a.ply --ascii -q || exit 1
   "$bm" convert "$ubq" c.ply -q && "$bm" convert "$ubq" c.obj -q && "$bm" convert "$ubq" c.glb -q || exit 1
+  "$bm" convert "$ubq" ca7.ply --ascii -q || exit 1
   echo "ubiquitin 7 tiles: ply $(same_or_differ u7.ply c.ply), obj $(same_or_differ u7.obj c.obj)," \
-       "glb $(same_or_differ u7.glb c.glb), $(grep -o 'validation: passed' u7.txt)"
+       "glb $(same_or_differ u7.glb c.glb), $(grep -o 'validation: passed' u7.txt)," \
+       "streamed ply $(same_or_differ u7s.ply c.ply), ascii $(same_or_differ u7a.ply ca7.ply)"
   # Without --single-mesh: a node per tile, whose seams weld into the union's closed mesh.
   "$bm" tiles join u7 u7n.glb -q || exit 1
   nodes=$(grep -ao '"name":"tile [0-9]*"' u7n.glb | sort -u | wc -l)
@@ -124,6 +128,12 @@ bad)
   try "other plan" "$bm" tiles join b7 b7.ply
   try "no plan" "$bm" tiles build nothing 0
   try "too many" "$bm" tiles plan "$ubq" -o b9 --tiles 5000
+  try "single mesh" "$bm" tiles join b3 b3.ply --single-mesh
+  # A streamed join whose file cannot be created says so before it joins (the folder is a file).
+  "$bm" tiles build b3 1 -q && "$bm" tiles build b3 2 -q || exit 1
+  : > notdir
+  try "unwritable" "$bm" tiles join b3 notdir/b3.ply
+  rm -f notdir
   echo "bad cases done"
   ;;
 *)

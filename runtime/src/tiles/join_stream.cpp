@@ -145,7 +145,8 @@ Status join_tiles_streaming(Context& context, const std::string& directory, cons
           if (ring[x] == 0) report.ball_tile[ids[x]] = k;
         bool found = false;
         if (Status st = detail::read_tile_output(directory, header, k, t, found, &arrays[k]); !st.ok()) return st;
-        if (!found) return {StatusCode::IoError, detail::tile_output_path(directory, k) + ": went away during the join"};
+        if (!found)
+          return {StatusCode::IoError, detail::tile_output_path(directory, k) + ": went away during the join"};
         complex.add(t);
         detail::add_tile_stats(t.stats, stats);
         std::string why;
@@ -171,7 +172,8 @@ Status join_tiles_streaming(Context& context, const std::string& directory, cons
     stats.topology = {in.topology.components, verdict.genus, verdict.inner_shells + stats.filled_voids};
     stats.tiles = tiles;
     stats.seconds_check = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
-    for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k) stats.filled_void_boxes[k] += header.origin[int(k % 3)];
+    for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k)
+      stats.filled_void_boxes[k] += header.origin[int(k % 3)];
 
     const std::uint64_t vertex_count = check.vertex_count();
     if (!sink.begin(sink.user, vertex_count, triangle_count))
@@ -212,7 +214,8 @@ Status join_tiles_streaming(Context& context, const std::string& directory, cons
             if (number[k][local] != kNone) continue;
             const unsigned char* p = positions[k].next();
             const unsigned char* q = vertex_balls[k].next();
-            if (!p || !q) return {StatusCode::IoError, positions[k].ok() ? vertex_balls[k].error() : positions[k].error()};
+            if (!p || !q)
+              return {StatusCode::IoError, positions[k].ok() ? vertex_balls[k].error() : positions[k].error()};
             if (positions[k].position() != std::uint64_t(local) + 1)
               return damaged(detail::tile_output_path(directory, k), "its vertices are not numbered by first use");
             const std::uint32_t w = check.welded_vertex(k, local);

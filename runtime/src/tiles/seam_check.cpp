@@ -14,6 +14,25 @@ struct HalfEdge {
   std::uint32_t to, link, ball;
 };
 
+// The fan of one vertex, its half-edges [s, e) of `edges` sorted by far end: no edge twice
+// the same way, every edge back where `back(h)` finds it, and the link one cycle (`next(h)`:
+// the vertex's half-edge to h's link vertex, or null), as check_built_mesh asks.
+template <class Edge, class Back, class Next>
+VertexFault fan_fault(const Edge* edges, std::size_t s, std::size_t e, Back&& back, Next&& next) {
+  for (std::size_t h = s; h < e; ++h) {
+    if (h + 1 < e && edges[h].to == edges[h + 1].to) return kDuplicateEdge;
+    if (!back(edges[h])) return kOpenEdge;
+  }
+  std::size_t steps = 0, h = s;
+  do {
+    const Edge* n = next(edges[h]);
+    if (!n) return kOpenEdge;
+    h = std::size_t(n - edges);
+    ++steps;
+  } while (h != s && steps <= e - s);
+  return steps == e - s ? kFine : kPinched;
+}
+
 }  // namespace
 
 bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector<std::uint32_t>& ids,
@@ -86,24 +105,9 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
         seam_edges_.push_back({first + v, first + out[h].to, first + out[h].link, out[h].ball});
       continue;
     }
-    VertexFault fault = kFine;
-    for (std::uint32_t h = s; h < e && fault == kFine; ++h) {
-      if (h + 1 < e && out[h].to == out[h + 1].to) fault = kDuplicateEdge;
-      else if (!find_out(out[h].to, v)) fault = kOpenEdge;
-    }
-    if (fault == kFine) {
-      std::uint32_t steps = 0, h = s;
-      do {
-        const HalfEdge* next = find_out(v, out[h].link);
-        if (!next) {
-          fault = kOpenEdge;
-          break;
-        }
-        h = std::uint32_t(next - out.data());
-        ++steps;
-      } while (h != s && steps <= e - s);
-      if (fault == kFine && steps != e - s) fault = kPinched;
-    }
+    const VertexFault fault = fan_fault(
+        out.data(), s, e, [&](const HalfEdge& h) { return find_out(h.to, v) != nullptr; },
+        [&](const HalfEdge& h) { return find_out(v, h.link); });
     if (fault != kFine) {
       why = manifold_failure(fault, out[s].ball);
       return false;
@@ -118,7 +122,6 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
     components.unite(T[3 * f], T[3 * f + 2]);
   }
   std::vector<std::uint32_t> part_of(nv, kNone);
-  const std::uint32_t first_part = std::uint32_t(parts_.size());
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (start[v + 1] == start[v]) continue;
     const std::uint32_t root = components.find(v);
@@ -149,7 +152,6 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
       p.hi = glm::max(p.hi, P[c[q]]);
     }
   }
-  (void)first_part;
   return true;
 }
 
@@ -230,25 +232,11 @@ SelfCheckResult SeamCheck::finish(const SelfCheckInput& in) {
     std::size_t e = s;
     while (e < seam_edges_.size() && seam_edges_[e].from == seam_edges_[s].from) ++e;
     const std::uint32_t v = seam_edges_[s].from;
-    VertexFault fault = kFine;
-    for (std::size_t h = s; h < e && fault == kFine; ++h) {
-      if (h + 1 < e && seam_edges_[h].to == seam_edges_[h + 1].to) fault = kDuplicateEdge;
-      // The way back from a vertex off the seams was found by that vertex's own check.
-      else if (is_seam(seam_edges_[h].to) && !find_out(seam_edges_[h].to, v)) fault = kOpenEdge;
-    }
-    if (fault == kFine) {
-      std::size_t steps = 0, h = s;
-      do {
-        const SeamHalfEdge* next = find_out(v, seam_edges_[h].link);
-        if (!next) {
-          fault = kOpenEdge;
-          break;
-        }
-        h = std::size_t(next - seam_edges_.data());
-        ++steps;
-      } while (h != s && steps <= e - s);
-      if (fault == kFine && steps != e - s) fault = kPinched;
-    }
+    // The way back from a vertex off the seams was found by that vertex's own check.
+    const VertexFault fault = fan_fault(
+        seam_edges_.data(), s, e,
+        [&](const SeamHalfEdge& h) { return !is_seam(h.to) || find_out(h.to, v) != nullptr; },
+        [&](const SeamHalfEdge& h) { return find_out(v, h.link); });
     if (fault != kFine) return fail(manifold_failure(fault, seam_edges_[s].ball));
     s = e;
   }
