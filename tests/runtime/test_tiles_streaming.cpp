@@ -239,6 +239,21 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
     tile = intact;
   }
 
+  // A vertex no triangle uses is in no tile's output: the file is damaged.
+  {
+    tile.positions.push_back(tile.positions[0]);
+    tile.vertex_balls.insert(tile.vertex_balls.end(), {tile.vertex_balls[0], Mesh::no_ball, Mesh::no_ball});
+    tile.shared.push_back(0);
+    REQUIRE(detail::write_tile_output(folder, header, 1, tile).ok());
+    Context context;
+    Collected got;
+    const Status streamed = join_tiles_streaming(context, folder, got.sink());
+    CHECK(streamed.code == StatusCode::ParseError);
+    CHECK(streamed.message.find("tile-1.bin: tile 1 holds vertex") != std::string::npos);
+    CHECK(got.begins == 0);
+    tile = intact;
+  }
+
   // Triangles out of canonical order are refused where the file is read.
   {
     std::size_t t = 1;

@@ -150,8 +150,11 @@ Status join_tiles_streaming(Context& context, const std::string& directory, cons
         complex.add(t);
         detail::add_tile_stats(t.stats, stats);
         std::string why;
-        if (!check.add_tile(k, t, ids, ring, balls, why))
-          return {StatusCode::MeshCheckFailed, "mesh check failed: the joined mesh failed the check: " + why};
+        bool damaged = false;
+        if (!check.add_tile(k, t, ids, ring, balls, why, damaged))
+          return damaged ? Status{StatusCode::ParseError, detail::tile_output_path(directory, k) + ": " + why}
+                         : Status{StatusCode::MeshCheckFailed,
+                                  "mesh check failed: the joined mesh failed the check: " + why};
       }
     }
     for (std::size_t b = 0; b < n; ++b)

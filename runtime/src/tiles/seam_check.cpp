@@ -36,7 +36,9 @@ VertexFault fan_fault(const Edge* edges, std::size_t s, std::size_t e, Back&& ba
 }  // namespace
 
 bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector<std::uint32_t>& ids,
-                         const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls, std::string& why) {
+                         const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls, std::string& why,
+                         bool& damaged) {
+  damaged = false;
   const std::vector<Vec3>& P = t.positions;
   const std::vector<std::uint32_t>& T = t.triangles;
   const std::vector<std::uint32_t>& TB = t.triangle_ball;
@@ -61,6 +63,7 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
     if (at == ids.size() || ids[at] != TB[f] || ring[at] != 0) {
       why = "tile " + std::to_string(k) + " holds a triangle of ball " + std::to_string(TB[f]) +
             ", which it does not own (its file is damaged)";
+      damaged = true;
       return false;
     }
     const std::uint32_t* c = &T[3 * f];
@@ -99,7 +102,12 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
   // are kept for finish().
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t s = start[v], e = start[v + 1];
-    if (s == e) continue;  // (a tile stores only vertices its triangles use)
+    if (s == e) {  // a tile stores only vertices its triangles use
+      why = "tile " + std::to_string(k) + " holds vertex " + std::to_string(v) +
+            ", which none of its triangles uses (its file is damaged)";
+      damaged = true;
+      return false;
+    }
     if (t.shared[v]) {
       for (std::uint32_t h = s; h < e; ++h)
         seam_edges_.push_back({first + v, first + out[h].to, first + out[h].link, out[h].ball});
@@ -123,7 +131,6 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
   }
   std::vector<std::uint32_t> part_of(nv, kNone);
   for (std::uint32_t v = 0; v < nv; ++v) {
-    if (start[v + 1] == start[v]) continue;
     const std::uint32_t root = components.find(v);
     if (part_of[root] == kNone) {
       part_of[root] = std::uint32_t(parts_.size());

@@ -37,9 +37,11 @@ class SeamCheck {
 
   // Tile k's owned triangles in `t` (canonical order; k one more than the tile before), with
   // the tile's balls (ids ascending, their rings and working-frame balls). False, with the
-  // check's message in `why`, on a fault within the tile.
+  // check's message in `why`, on a fault within the tile; `damaged` says when the fault is
+  // one no tile writes (a triangle on a ball the tile does not own, a vertex no triangle uses).
   bool add_tile(std::uint32_t k, const TileOutput& t, const std::vector<std::uint32_t>& ids,
-                const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls, std::string& why);
+                const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls, std::string& why,
+                bool& damaged);
 
   // Every tile in: the seams, the shells and their topology against `in`'s (its topology,
   // euler and filled voids as for a tiled build; its mesh pointers unused).
