@@ -86,7 +86,14 @@ struct Generated {
 Generated generate(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
-  auto ball = [](std::vector<double>& v, double x, double y, double z, double r) { v.insert(v.end(), {x, y, z, r}); };
+  // push_back, not insert of a list: GCC 12 warns falsely (-Wstringop-overflow) on the insert
+  // once inlined here.
+  auto ball = [](std::vector<double>& v, double x, double y, double z, double r) {
+    v.push_back(x);
+    v.push_back(y);
+    v.push_back(z);
+    v.push_back(r);
+  };
   Generated g{"", {}};
   switch (seed % 7) {
     case 0: {  // a lattice of equal balls, spacing around the contact distance

@@ -13,6 +13,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "tiles/tile_plan.h"
+
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the tile files are written as the machine stores them");
 
 namespace ballmesh::detail {
@@ -335,10 +337,10 @@ Status read_plan_tile(const std::string& directory, const PlanHeader& header, co
     ring[x] = b.ring;
     balls[x] = Ball{Vec3(b.x, b.y, b.z), b.r};
     owned += b.ring == 0;
-    if (b.id >= header.balls || (x > 0 && b.id <= ids[x - 1]) || b.ring > 3 || !(b.r > 0))
+    if (b.id >= header.balls || (x > 0 && b.id <= ids[x - 1]) || b.ring > kHaloRings || !(b.r > 0))
       return {StatusCode::ParseError, path + ": at byte " + std::to_string(tile.offset + x * sizeof(BallRecord)) +
                                           ", expected a ball of ascending index below " + std::to_string(header.balls) +
-                                          ", ring 0 to 3 and a positive radius"};
+                                          ", ring 0 to " + std::to_string(kHaloRings) + " and a positive radius"};
   }
   if (owned != tile.owned)
     return {StatusCode::ParseError, path + ": a tile holds " + std::to_string(owned) + " owned balls, its index says " +
