@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <ballmesh/exporters/xyzr.h>
 
-#include <charconv>
-
 #include "atomic_file.h"
+#include "mesh_records.h"
 
 namespace ballmesh::exporters {
 
@@ -12,13 +11,11 @@ Status write_xyzr(const std::string& path, const BallsView& balls) noexcept {
     if (Status st = validate_balls(balls); !st.ok()) return st;
     std::string out = "# x y z r, written by ballmesh\n";
     out.reserve(balls.count * 80 + out.size());
-    char buf[32];
     for (std::size_t i = 0; i < balls.count; ++i) {
       double b[4];
       read_ball(balls, i, b);
       for (int k = 0; k < 4; ++k) {
-        const auto r = std::to_chars(buf, buf + sizeof(buf), b[k]);
-        out.append(buf, std::size_t(r.ptr - buf));
+        detail::append_number(out, b[k]);
         out += k == 3 ? '\n' : ' ';
       }
     }

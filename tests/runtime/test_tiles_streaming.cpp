@@ -194,6 +194,20 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
   REQUIRE(detail::read_tile_output(folder, header, 1, tile, found).ok());
   REQUIRE(found);
   const detail::TileOutput intact = tile;
+  // Writes `damaged` as tile 1 and joins streaming: the status and whether the sink began.
+  struct Joined {
+    Status status;
+    int begins = 0;
+  };
+  auto join_damaged = [&](const detail::TileOutput& damaged) {
+    REQUIRE(detail::write_tile_output(folder, header, 1, damaged).ok());
+    Context context;
+    Collected got;
+    Joined j;
+    j.status = join_tiles_streaming(context, folder, got.sink());
+    j.begins = got.begins;
+    return j;
+  };
 
   // A triangle turned over, with its corners inside the tile (checked there) or all on a seam
   // (checked across the seams).
@@ -209,13 +223,11 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
     REQUIRE(t < tile.triangle_ball.size());
     tile = intact;
     std::swap(tile.triangles[3 * t + 1], tile.triangles[3 * t + 2]);
-    REQUIRE(detail::write_tile_output(folder, header, 1, tile).ok());
+    const Joined streamed = join_damaged(tile);
+    CHECK(streamed.status.code == StatusCode::MeshCheckFailed);
+    CHECK(streamed.status.message.find("not a closed oriented manifold") != std::string::npos);
+    CHECK(streamed.begins == 0);
     Context context;
-    Collected got;
-    const Status streamed = join_tiles_streaming(context, folder, got.sink());
-    CHECK(streamed.code == StatusCode::MeshCheckFailed);
-    CHECK(streamed.message.find("not a closed oriented manifold") != std::string::npos);
-    CHECK(got.begins == 0);
     Mesh mesh;
     const Status whole = join_tiles(context, folder, mesh);
     CHECK(whole.code == StatusCode::MeshCheckFailed);
@@ -229,13 +241,10 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
     while (v < tile.shared.size() && !tile.shared[v]) ++v;
     REQUIRE(v < tile.shared.size());
     tile.positions[v].x = std::nextafter(tile.positions[v].x, HUGE_VAL);
-    REQUIRE(detail::write_tile_output(folder, header, 1, tile).ok());
-    Context context;
-    Collected got;
-    const Status streamed = join_tiles_streaming(context, folder, got.sink());
-    CHECK(streamed.code == StatusCode::MeshCheckFailed);
-    CHECK(streamed.message.find("a triangle on one side only") != std::string::npos);
-    CHECK(got.begins == 0);
+    const Joined streamed = join_damaged(tile);
+    CHECK(streamed.status.code == StatusCode::MeshCheckFailed);
+    CHECK(streamed.status.message.find("a triangle on one side only") != std::string::npos);
+    CHECK(streamed.begins == 0);
     tile = intact;
   }
 
@@ -244,13 +253,10 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
     tile.positions.push_back(tile.positions[0]);
     tile.vertex_balls.insert(tile.vertex_balls.end(), {tile.vertex_balls[0], Mesh::no_ball, Mesh::no_ball});
     tile.shared.push_back(0);
-    REQUIRE(detail::write_tile_output(folder, header, 1, tile).ok());
-    Context context;
-    Collected got;
-    const Status streamed = join_tiles_streaming(context, folder, got.sink());
-    CHECK(streamed.code == StatusCode::ParseError);
-    CHECK(streamed.message.find("tile-1.bin: tile 1 holds vertex") != std::string::npos);
-    CHECK(got.begins == 0);
+    const Joined streamed = join_damaged(tile);
+    CHECK(streamed.status.code == StatusCode::ParseError);
+    CHECK(streamed.status.message.find("tile-1.bin: tile 1 holds vertex") != std::string::npos);
+    CHECK(streamed.begins == 0);
     tile = intact;
   }
 
@@ -261,13 +267,10 @@ TEST_CASE("a streaming join refuses a damaged tile as the whole-mesh check does 
     REQUIRE(t < tile.triangle_ball.size());
     std::swap(tile.triangle_ball[0], tile.triangle_ball[t]);
     for (int c = 0; c < 3; ++c) std::swap(tile.triangles[c], tile.triangles[3 * t + c]);
-    REQUIRE(detail::write_tile_output(folder, header, 1, tile).ok());
-    Context context;
-    Collected got;
-    const Status streamed = join_tiles_streaming(context, folder, got.sink());
-    CHECK(streamed.code == StatusCode::ParseError);
-    CHECK(streamed.message.find("tile-1.bin") != std::string::npos);
-    CHECK(got.begins == 0);
+    const Joined streamed = join_damaged(tile);
+    CHECK(streamed.status.code == StatusCode::ParseError);
+    CHECK(streamed.status.message.find("tile-1.bin") != std::string::npos);
+    CHECK(streamed.begins == 0);
   }
 
   // Intact again, it joins; a sink that stops the join stops it.

@@ -79,9 +79,10 @@ struct TileJoinReport {
 // The check is the same, done tile by tile and then across the seams (a fault is reported
 // with the same message, though with several faults it may name another first). The join
 // reads one tile at a time and then every tile side by side through small buffers (64 MiB
-// in all). It holds 9 bytes per ball, 4 per vertex of the tiles, about 170 per vertex on a
-// seam and one tile's output with its check, where join_tiles holds the whole mesh and the
-// balls (the 4M-ball packing of bench_tiles in 8 tiles: 286 MiB against 1,639 MiB).
+// in all). By the sizes of what it keeps: 9 bytes per ball, 4 per vertex of the tiles, about
+// 170 per vertex on a seam and one tile's output with its check, where join_tiles holds the
+// whole mesh and the balls (measured with bench_tiles: the 4M-ball packing in 8 tiles, 286 MiB
+// against 1,639 MiB; the 20M one in 20 tiles, 784 MiB against 8,258 MiB).
 [[nodiscard]] Status join_tiles_streaming(Context& context, const std::string& directory, const MeshSink& sink,
                                           BuildStats* stats = nullptr, TileJoinReport* report = nullptr) noexcept;
 

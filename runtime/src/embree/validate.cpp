@@ -13,6 +13,7 @@
 
 #include <ballmesh/mesh_topology.h>
 
+#include "detail/api_guard.h"
 #include "detail/ball_grid.h"
 #include "detail/contact_rule.h"
 #include "detail/dual_complex.h"
@@ -422,16 +423,10 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
 
 Status validate_mesh(Context& context, const BallsView& balls, const Mesh& mesh,
                      const ValidationOptions& options, ValidationReport& report) noexcept {
-  try {
+  return detail::guarded_call([&] {
     detail::Progress progress(context.hooks());
     return validate(balls, mesh, options, report, progress);
-  } catch (const std::bad_alloc&) {
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
+  });
 }
 
 }  // namespace ballmesh

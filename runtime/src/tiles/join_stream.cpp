@@ -12,10 +12,12 @@
 #include <chrono>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ballmesh/tiles.h>
 
+#include "detail/api_guard.h"
 #include "detail/progress.h"
 #include "tiles/out_of_core.h"
 #include "tiles/seam_check.h"

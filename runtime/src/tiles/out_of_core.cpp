@@ -12,6 +12,7 @@
 #include <system_error>
 #include <utility>
 
+#include "detail/api_guard.h"
 #include "detail/contact_rule.h"
 #include "detail/meeting_balls.h"
 #include "detail/progress.h"
@@ -29,11 +30,6 @@ using detail::Ball;
 using detail::PlanHeader;
 using detail::PlanTile;
 using detail::TileOutput;
-
-template <class F>
-Status guarded(F&& f) noexcept {
-  return detail::guarded_call(std::forward<F>(f));
-}
 
 void fill_info(const PlanHeader& h, const std::vector<PlanTile>& index, TilePlanInfo& info) {
   info = TilePlanInfo{};
@@ -132,7 +128,7 @@ Status settle_tiles(const std::string& directory, const PlanHeader& header, cons
 
 Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& options, const std::string& directory,
                   TilePlanInfo* info) noexcept {
-  return guarded([&]() -> Status {
+  return detail::guarded_call([&]() -> Status {
     if (Status v = validate_balls(view); !v.ok()) return v;
     if (options.tiles == 0 || options.tiles > view.count)
       return {StatusCode::InvalidArgument, "a plan needs 1 to " + std::to_string(view.count) + " tiles (one per ball at most), not " +
@@ -193,7 +189,7 @@ Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& o
 }
 
 Status read_tile_plan(const std::string& directory, TilePlanInfo& out) noexcept {
-  return guarded([&]() -> Status {
+  return detail::guarded_call([&]() -> Status {
     PlanHeader header;
     std::vector<PlanTile> index;
     if (Status st = detail::read_plan(directory, header, index); !st.ok()) return st;
@@ -203,7 +199,7 @@ Status read_tile_plan(const std::string& directory, TilePlanInfo& out) noexcept 
 }
 
 Status build_tile(Context& context, const std::string& directory, std::uint32_t tile, BuildStats* stats) noexcept {
-  return guarded([&]() -> Status {
+  return detail::guarded_call([&]() -> Status {
     const auto t0 = std::chrono::steady_clock::now();
     PlanHeader header;
     std::vector<PlanTile> index;
@@ -233,7 +229,7 @@ Status join_tiles(Context& context, const std::string& directory, Mesh& out, Bui
                   TileJoinReport* report_out, std::vector<double>* balls_out) noexcept {
   out.clear();
   if (report_out) *report_out = TileJoinReport{};
-  Status result = guarded([&]() -> Status {
+  Status result = detail::guarded_call([&]() -> Status {
     const auto t0 = std::chrono::steady_clock::now();
     TileJoinReport report;
     PlanHeader header;

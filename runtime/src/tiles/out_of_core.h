@@ -2,8 +2,6 @@
 // What the two joins of an out-of-core tiled build share (out_of_core.cpp, join_stream.cpp).
 #pragma once
 
-#include <new>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,20 +11,6 @@
 #include "tiles/tile_files.h"
 
 namespace ballmesh::detail {
-
-// Runs a public entry point's body: no exception leaves it.
-template <class F>
-Status guarded_call(F&& f) noexcept {
-  try {
-    return f();
-  } catch (const std::bad_alloc&) {
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
-}
 
 // Reads every tile's output into `parts` (with `skip_mesh`, without its mesh arrays, whose
 // places go to `arrays`), fails naming the tiles not built, and runs again, writing back, each

@@ -52,7 +52,6 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
     return false;
   }
   first_.push_back(first_.back() + nv);
-  raw_vertices_ += nv;
   const std::uint32_t first = std::uint32_t(first_[k]);
 
   // 1. Every triangle: distinct corners, not a sliver, on a ball the tile owns. The triangles
@@ -162,15 +161,19 @@ bool SeamCheck::add_tile(std::uint32_t k, const TileOutput& t, const std::vector
   return true;
 }
 
-std::uint32_t SeamCheck::weld(std::uint32_t raw) const {
+std::size_t SeamCheck::seam_slot(std::uint32_t raw) const {
   const auto it = std::lower_bound(seam_raw_.begin(), seam_raw_.end(), raw);
-  return it != seam_raw_.end() && *it == raw ? seam_weld_[std::size_t(it - seam_raw_.begin())] : raw;
+  return it != seam_raw_.end() && *it == raw ? std::size_t(it - seam_raw_.begin()) : seam_raw_.size();
+}
+
+std::uint32_t SeamCheck::weld(std::uint32_t raw) const {
+  const std::size_t x = seam_slot(raw);
+  return x < seam_raw_.size() ? seam_weld_[x] : raw;
 }
 
 std::uint32_t SeamCheck::welded_vertex(std::uint32_t k, std::uint32_t local) const {
-  const std::uint32_t raw = std::uint32_t(first_[k] + local);
-  const auto it = std::lower_bound(seam_raw_.begin(), seam_raw_.end(), raw);
-  return it != seam_raw_.end() && *it == raw ? seam_number_[std::size_t(it - seam_raw_.begin())] : kNone;
+  const std::size_t x = seam_slot(std::uint32_t(first_[k] + local));
+  return x < seam_raw_.size() ? seam_number_[x] : kNone;
 }
 
 SelfCheckResult SeamCheck::finish(const SelfCheckInput& in) {
@@ -226,7 +229,7 @@ SelfCheckResult SeamCheck::finish(const SelfCheckInput& in) {
   std::sort(seam_edges_.begin(), seam_edges_.end(), [](const SeamHalfEdge& a, const SeamHalfEdge& b) {
     return a.from < b.from || (a.from == b.from && a.to < b.to);
   });
-  auto is_seam = [&](std::uint32_t raw) { return std::binary_search(seam_raw_.begin(), seam_raw_.end(), raw); };
+  auto is_seam = [&](std::uint32_t raw) { return seam_slot(raw) < seam_raw_.size(); };
   auto find_out = [&](std::uint32_t from, std::uint32_t to) -> const SeamHalfEdge* {
     const SeamHalfEdge key{from, to, 0, 0};
     const auto it = std::lower_bound(seam_edges_.begin(), seam_edges_.end(), key,

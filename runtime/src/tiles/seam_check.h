@@ -52,7 +52,7 @@ class SeamCheck {
   std::uint32_t welded_vertex(std::uint32_t k, std::uint32_t local) const;
   std::uint64_t welded_vertices() const { return welded_count_; }
   // The tiles' vertices, welded copies counted once each: the joined mesh's vertex count.
-  std::uint64_t vertex_count() const { return raw_vertices_ - shared_copies_ + welded_count_; }
+  std::uint64_t vertex_count() const { return first_.back() - shared_copies_ + welded_count_; }
 
  private:
   struct SeamVertex {
@@ -72,7 +72,8 @@ class SeamCheck {
     Vec3 lo{HUGE_VAL}, hi{-HUGE_VAL};
     std::uint32_t ball = 0;  // of its first triangle
   };
-  std::uint32_t weld(std::uint32_t raw) const;  // a seam vertex's raw to its weld's first raw
+  std::size_t seam_slot(std::uint32_t raw) const;  // its place in seam_raw_, or seam_raw_.size()
+  std::uint32_t weld(std::uint32_t raw) const;       // a seam vertex's raw to its weld's first raw
 
   double diagonal_;
   std::vector<std::uint64_t> first_{0};  // per tile: its first raw vertex
@@ -81,7 +82,7 @@ class SeamCheck {
   std::vector<Part> parts_;
   // After finish(): per seam vertex (by raw, ascending) its weld's first raw and number.
   std::vector<std::uint32_t> seam_raw_, seam_weld_, seam_number_;
-  std::uint64_t raw_vertices_ = 0, shared_copies_ = 0, welded_count_ = 0;
+  std::uint64_t shared_copies_ = 0, welded_count_ = 0;
 };
 
 }  // namespace ballmesh::detail
