@@ -4,6 +4,7 @@
 // vertex runs through the cells out of K to the first K facet, where it ends on the side it
 // came from: the seed paper's "finding the correct neighbour", done combinatorially.
 #include <algorithm>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -106,21 +107,59 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
   return Status::success();
 }
 
-// The cells around vertex v, by a walk across the facets that contain it (CGAL's
-// incident_cells marks cells as visited in the triangulation: not safe on two threads).
-void cells_around(Vertex_handle v, std::vector<Cell_handle>& cells) {
-  cells.clear();
-  cells.push_back(v->cell());
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const Cell_handle c = cells[k];
-    const int iv = c->index(v);
-    for (int f = 0; f < 4; ++f) {
-      if (f == iv) continue;
-      const Cell_handle nb = c->neighbor(f);
-      if (std::find(cells.begin(), cells.end(), nb) == cells.end()) cells.push_back(nb);
+// An index of addresses (cells, vertices) for one vertex's star at a time: open addressing
+// on the address, so that a look-up never touches the object itself (a cache miss), and a
+// generation count instead of clearing between stars. find_or_add numbers the addresses
+// 0, 1, 2, ... in the order they are first added.
+class AddressIndex {
+ public:
+  void reset() {
+    if (slots_.empty()) slots_.resize(256);
+    if (++generation_ == 0) {  // wrapped: stale slots could look current
+      std::fill(slots_.begin(), slots_.end(), Slot{});
+      generation_ = 1;
+    }
+    size_ = 0;
+  }
+  // The number of `key`, and whether this call added it.
+  std::pair<std::uint32_t, bool> find_or_add(const void* key) {
+    if (4 * (size_ + 1) > slots_.size()) grow();
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t at = hash(key) & mask;
+    while (slots_[at].generation == generation_) {
+      if (slots_[at].key == key) return {slots_[at].number, false};
+      at = (at + 1) & mask;
+    }
+    slots_[at] = {key, generation_, size_};
+    return {size_++, true};
+  }
+
+ private:
+  struct Slot {
+    const void* key = nullptr;
+    std::uint32_t generation = 0;
+    std::uint32_t number = 0;
+  };
+  static std::size_t hash(const void* key) {
+    return std::size_t((std::uintptr_t(key) >> 4) * 0x9E3779B97F4A7C15ull >> 24);
+  }
+  void grow() {
+    std::vector<Slot> old(2 * slots_.size());
+    old.swap(slots_);
+    const std::uint32_t current = generation_;
+    generation_ = 1;
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (s.generation != current) continue;
+      std::size_t at = hash(s.key) & mask;
+      while (slots_[at].generation == generation_) at = (at + 1) & mask;
+      slots_[at] = {s.key, generation_, s.number};
     }
   }
-}
+  std::vector<Slot> slots_;
+  std::uint32_t size_ = 0;
+  std::uint32_t generation_ = 0;
+};
 
 // What one block of vertices found.
 struct EdgeBlock {
@@ -129,49 +168,68 @@ struct EdgeBlock {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> complex_edges;  // (i, j), i < j
 };
 
-struct EdgeCandidate {
-  std::uint32_t other;
+// An edge (v, w) of v's star: one cell around it, and whether every cell around it is in K.
+struct StarEdge {
   Cell_handle cell;
-  int i, j;
+  int i, j;  // v and w in `cell`
+  bool interior;
 };
 
+// Walks the star of each vertex across the facets that contain it (CGAL's incident_cells
+// marks cells as visited in the triangulation: not safe on two threads), and meets every
+// edge (v, w) on the way: the cells around it are the star's cells that have w. Each cell
+// and vertex is prefetched when first found, so the walk's cache misses overlap.
 void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::size_t first,
                  std::size_t last, EdgeBlock& block) {
   block = EdgeBlock{};
+  AddressIndex seen_cells, seen_vertices;
   std::vector<Cell_handle> cells;
-  std::vector<EdgeCandidate> candidates;
+  std::vector<StarEdge> edges;
   std::vector<Step> ring;
   for (std::size_t x = first; x < last; ++x) {
     const Vertex_handle v = vertices[x];
     const std::uint32_t bi = v->info();
-    cells_around(v, cells);
-    // Each edge once, from its lower-numbered ball.
-    candidates.clear();
-    for (const Cell_handle c : cells) {
-      const int i = c->index(v);
-      for (int j = 0; j < 4; ++j) {
-        if (j == i) continue;
-        const Vertex_handle w = c->vertex(j);
-        if (is_real(rt, w) && w->info() > bi) candidates.push_back({w->info(), c, i, j});
+    cells.clear();
+    edges.clear();
+    seen_cells.reset();
+    seen_vertices.reset();
+    cells.push_back(v->cell());
+    seen_cells.find_or_add(&*v->cell());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const Cell_handle c = cells[k];
+      const int iv = c->index(v);
+      const bool in = c->info().in_complex;
+      for (int f = 0; f < 4; ++f) {
+        if (f == iv) continue;
+        const Vertex_handle w = c->vertex(f);
+        const auto [number, added] = seen_vertices.find_or_add(&*w);
+        if (added) {
+          __builtin_prefetch(&*w);
+          edges.push_back({c, iv, f, in});
+        } else {
+          edges[number].interior = edges[number].interior && in;
+        }
+        const Cell_handle nb = c->neighbor(f);
+        if (seen_cells.find_or_add(&*nb).second) {
+          __builtin_prefetch(&*nb);
+          cells.push_back(nb);
+        }
       }
     }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const EdgeCandidate& a, const EdgeCandidate& b) { return a.other < b.other; });
-    for (std::size_t k = 0, next = 0; k < candidates.size(); k = next) {
-      // candidates[k, next): every cell around the edge (v, other), all of them in v's star.
-      bool interior = true;
-      for (next = k; next < candidates.size() && candidates[next].other == candidates[k].other; ++next)
-        interior = interior && candidates[next].cell->info().in_complex;
+    // The order of the edges does not matter: canonicalize() sorts the arcs.
+    for (const StarEdge& e : edges) {
+      // Each edge once, from its lower-numbered ball.
+      const Vertex_handle w = e.cell->vertex(e.j);
+      if (!is_real(rt, w) || w->info() <= bi) continue;
       // An edge whose cells are all in K is in K and bounds no arc: no walk needed.
-      if (interior) {
-        block.complex_edges.emplace_back(bi, candidates[k].other);
+      if (e.interior) {
+        block.complex_edges.emplace_back(bi, w->info());
         continue;
       }
       bool in_complex = false;
-      block.status = trace_edge(rt, candidates[k].cell, candidates[k].i, candidates[k].j, ring,
-                                block.arcs, in_complex);
+      block.status = trace_edge(rt, e.cell, e.i, e.j, ring, block.arcs, in_complex);
       if (!block.status.ok()) return;
-      if (in_complex) block.complex_edges.emplace_back(bi, candidates[k].other);
+      if (in_complex) block.complex_edges.emplace_back(bi, w->info());
     }
   }
 }
