@@ -49,6 +49,12 @@ set_target_properties(ballmesh_runtime PROPERTIES OUTPUT_NAME ballmesh_runtime P
 target_include_directories(ballmesh_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree TBB::tbb)
+target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree TBB::tbb TBB::tbbmalloc)
+# CGAL's parallel insertion (ParallelRt) needs CGAL_LINKED_WITH_TBB, but only in the files of
+# the regular triangulation: the macro also changes the layout of other CGAL classes (its
+# Kd_tree, under the AABB tree's distance queries), which must stay the same in every file
+# that instantiates them, the tests' and the importers' included.
+set_source_files_properties(src/cgal/dual_complex.cpp src/cgal/boundary_arcs.cpp src/cgal/boundary_vertices.cpp
+  PROPERTIES COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB)
 target_compile_definitions(ballmesh_runtime PRIVATE BALLMESH_VERSION_STRING="${PROJECT_VERSION}")
 ballmesh_set_warnings(ballmesh_runtime)

@@ -7,6 +7,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "detail/tbb_arena.h"
+
 namespace ballmesh {
 namespace {
 // Set while this thread runs one of our ranges: a call from there is nested and must stay
@@ -40,4 +42,27 @@ void tbb_parallel_for(void* user, std::size_t count, std::size_t grain, Parallel
   }
 }
 
+namespace detail {
+
+namespace {
+int tbb_threads(const ContextHooks& hooks) {
+  return hooks.parallel_user ? static_cast<const TbbParallel*>(hooks.parallel_user)->threads : 0;
+}
+}  // namespace
+
+bool tbb_arena_available(const ContextHooks& hooks) {
+  return hooks.parallel_for == tbb_parallel_for && tbb_threads(hooks) != 1;
+}
+
+void run_in_tbb_arena(const ContextHooks& hooks, void (*fn)(void*), void* data) {
+  const int threads = tbb_threads(hooks);
+  if (threads <= 0 || nesting > 0) {
+    fn(data);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { fn(data); });
+  }
+}
+
+}  // namespace detail
 }  // namespace ballmesh

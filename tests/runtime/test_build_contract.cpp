@@ -13,6 +13,7 @@
 #include <ballmesh/validate.h>
 
 #include "configurations.h"
+#include "detail/dual_complex.h"
 
 using namespace ballmesh;
 
@@ -87,6 +88,61 @@ TEST_CASE("the mesh does not depend on the thread count", "[runtime][build][dete
       Mesh mesh;
       REQUIRE(build_mesh(context, view, o, mesh).ok());
       CHECK(same(mesh, reference));
+    }
+  }
+}
+
+namespace {
+// Equal balls on a cubic lattice: every cube's eight centres are cospherical, so the regular
+// triangulation is decided by CGAL's symbolic perturbation throughout.
+std::vector<double> lattice(int side, double radius) {
+  std::vector<double> xyzr;
+  for (int x = 0; x < side; ++x)
+    for (int y = 0; y < side; ++y)
+      for (int z = 0; z < side; ++z) xyzr.insert(xyzr.end(), {double(x), double(y), double(z), radius});
+  return xyzr;
+}
+
+struct ParallelInsertionLog {
+  int lines = 0;
+};
+void count_parallel_insertion(void* user, LogLevel level, const char* message) {
+  if (level == LogLevel::Debug && std::string(message).find("parallel insertion") != std::string::npos)
+    ++static_cast<ParallelInsertionLog*>(user)->lines;
+}
+}  // namespace
+
+TEST_CASE("CGAL's parallel insertion gives the sequential insertion's mesh", "[runtime][build][determinism][threads]") {
+  // Lowered for the test from its default (only large inputs gain from it).
+  struct Restore {
+    std::size_t previous = detail::set_parallel_insertion_min(0);
+    ~Restore() { detail::set_parallel_insertion_min(previous); }
+  } restore;
+  const auto blob = test::random_blob(20000, 19);
+  const auto loose = test::loose_blob(20000, 23);
+  const auto cubic = lattice(14, 0.75);
+  const auto grid = test::polar_balls_of_grid(48, 24);
+  for (const auto* xyzr : {&blob, &loose, &cubic, &grid}) {
+    const BallsView view = BallsView::from_doubles(xyzr->data(), xyzr->size() / 4);
+    for (const MeshMode mode : {MeshMode::Tolerance, MeshMode::Paper}) {
+      BuildOptions o;
+      o.mode = mode;
+      Context serial;
+      Mesh reference;
+      REQUIRE(build_mesh(serial, view, o, reference).ok());
+      for (const int threads : {2, 0}) {
+        TbbParallel tbb{threads};
+        ParallelInsertionLog log;
+        ContextHooks hooks;
+        use_tbb(hooks, tbb);
+        hooks.log = count_parallel_insertion;
+        hooks.log_user = &log;
+        Context context(hooks);
+        Mesh mesh;
+        REQUIRE(build_mesh(context, view, o, mesh).ok());
+        CHECK(log.lines == 1);
+        CHECK(same(mesh, reference));
+      }
     }
   }
 }

@@ -14,20 +14,25 @@
 namespace ballmesh::detail::cgal {
 namespace {
 
+template <class Rt>
 struct Step {
-  Cell_handle cell;
+  typename Rt::Cell_handle cell;
   int to_next;  // index in `cell` of the facet shared with the next cell
 };
 
-bool facet_marked(const Step& s) { return (s.cell->info().facet_in_complex >> s.to_next) & 1u; }
+template <class Rt>
+bool facet_marked(const Step<Rt>& s) { return (s.cell->info().facet_in_complex >> s.to_next) & 1u; }
 
 // The edge of R between the real balls c->vertex(i) and c->vertex(j): its arcs, or its full
 // circle, when it is in K. Arcs run through the maximal runs of cells that are out of K,
 // from the vertex one K facet has on the run's side to the next one's. An edge with no K
 // facet around it is in K as a whole circle iff it is unattached and the two spheres meet.
 // Sets `in_complex` when the edge is in K, appending its arcs to `arcs`.
-Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& ring,
+template <class Rt>
+Status trace_edge(const Rt& rt, typename Rt::Cell_handle c, int i, int j, std::vector<Step<Rt>>& ring,
                   std::vector<CircleArc>& arcs, bool& in_complex) {
+  using Cell_handle = typename Rt::Cell_handle;
+  using Vertex_handle = typename Rt::Vertex_handle;
   in_complex = false;
   const Vertex_handle vi = c->vertex(i), vj = c->vertex(j);
   // Spheres that do not meet span no simplex of K (a coface's orthogonal sphere is
@@ -46,13 +51,13 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
   } while (circ != first);
 
   bool any_facet = false;
-  for (const Step& s : ring) any_facet |= facet_marked(s);
+  for (const Step<Rt>& s : ring) any_facet |= facet_marked(s);
 
   const std::uint32_t bi = vi->info(), bj = vj->info();
   if (!any_facet) {
     // A circle with no boundary vertex: in K iff no neighbour of the edge covers the
     // circle's centre (the edge is unattached).
-    for (const Step& s : ring) {
+    for (const Step<Rt>& s : ring) {
       const Vertex_handle apex = s.cell->vertex(s.to_next);
       if (!rt.is_infinite(apex) &&
           CGAL::power_side_of_bounded_power_sphere(pi, pj, apex->point()) == CGAL::ON_BOUNDED_SIDE)
@@ -76,9 +81,9 @@ Status trace_edge(const Rt& rt, Cell_handle c, int i, int j, std::vector<Step>& 
                                             a->point().point(), b->point().point()) == CGAL::POSITIVE;
     const std::size_t m = ring.size();
     for (std::size_t t = 0; t < m; ++t) {
-      const Step& s = ring[t];
+      const Step<Rt>& s = ring[t];
       if (!facet_marked(s)) continue;
-      const Step& after = ring[(t + 1) % m];
+      const Step<Rt>& after = ring[(t + 1) % m];
       if (after.cell->info().in_complex) continue;
       // Arc starts on facet t, on the side of cell t+1, and runs to the next K facet.
       const int start = after.cell->info().bv[after.cell->index(s.cell)];
@@ -169,8 +174,9 @@ struct EdgeBlock {
 };
 
 // An edge (v, w) of v's star: one cell around it, and whether every cell around it is in K.
+template <class Rt>
 struct StarEdge {
-  Cell_handle cell;
+  typename Rt::Cell_handle cell;
   int i, j;  // v and w in `cell`
   bool interior;
 };
@@ -179,13 +185,16 @@ struct StarEdge {
 // marks cells as visited in the triangulation: not safe on two threads), and meets every
 // edge (v, w) on the way: the cells around it are the star's cells that have w. Each cell
 // and vertex is prefetched when first found, so the walk's cache misses overlap.
-void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::size_t first,
+template <class Rt>
+void trace_block(const Rt& rt, const std::vector<typename Rt::Vertex_handle>& vertices, std::size_t first,
                  std::size_t last, EdgeBlock& block) {
+  using Cell_handle = typename Rt::Cell_handle;
+  using Vertex_handle = typename Rt::Vertex_handle;
   block = EdgeBlock{};
   AddressIndex seen_cells, seen_vertices;
   std::vector<Cell_handle> cells;
-  std::vector<StarEdge> edges;
-  std::vector<Step> ring;
+  std::vector<StarEdge<Rt>> edges;
+  std::vector<Step<Rt>> ring;
   for (std::size_t x = first; x < last; ++x) {
     const Vertex_handle v = vertices[x];
     const std::uint32_t bi = v->info();
@@ -217,7 +226,7 @@ void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::
       }
     }
     // The order of the edges does not matter: canonicalize() sorts the arcs.
-    for (const StarEdge& e : edges) {
+    for (const StarEdge<Rt>& e : edges) {
       // Each edge once, from its lower-numbered ball.
       const Vertex_handle w = e.cell->vertex(e.j);
       if (!is_real(rt, w) || w->info() <= bi) continue;
@@ -236,6 +245,7 @@ void trace_block(const Rt& rt, const std::vector<Vertex_handle>& vertices, std::
 
 }  // namespace
 
+template <class Rt>
 Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base,
                            std::size_t progress_total, DualComplex& out,
                            std::vector<std::uint8_t>& ball_in_complex, UnionFind& components,
@@ -244,7 +254,7 @@ Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base
   // iterator walks around every edge of every cell to find its canonical cell, which costs
   // more than the classification). Blocks of balls run through the context's parallel_for
   // and are merged in order; canonicalize() fixes the final order anyway.
-  std::vector<Vertex_handle> vertices;
+  std::vector<typename Rt::Vertex_handle> vertices;
   vertices.reserve(ball_in_complex.size());
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
     if (is_real(rt, v)) vertices.push_back(v);
@@ -277,5 +287,10 @@ Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base
   }
   return Status::success();
 }
+
+template Status trace_boundary_arcs(SequentialRt&, Progress&, std::size_t, std::size_t, DualComplex&,
+                                    std::vector<std::uint8_t>&, UnionFind&, const std::vector<std::uint8_t>*);
+template Status trace_boundary_arcs(ParallelRt&, Progress&, std::size_t, std::size_t, DualComplex&,
+                                    std::vector<std::uint8_t>&, UnionFind&, const std::vector<std::uint8_t>*);
 
 }  // namespace ballmesh::detail::cgal

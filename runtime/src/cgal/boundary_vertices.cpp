@@ -16,9 +16,11 @@ struct FacetPoints {
   std::uint8_t side_of_c;  // BoundaryVertex::side of toward_c
 };
 
-FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
+template <class CellHandle>
+FacetPoints facet_points(const std::vector<Ball>& balls, CellHandle c, int k) {
   // Computed from the balls in ascending order, so that the same facet reached from either
   // side, in any vertex order, gives bit-identical points.
+  using Vertex_handle = decltype(c->vertex(0));
   Vertex_handle v[3] = {c->vertex((k + 1) & 3), c->vertex((k + 2) & 3), c->vertex((k + 3) & 3)};
   std::sort(v, v + 3, [](Vertex_handle x, Vertex_handle y) { return x->info() < y->info(); });
   const Ball& b0 = balls[v[0]->info()];
@@ -46,12 +48,10 @@ FacetPoints facet_points(const std::vector<Ball>& balls, Cell_handle c, int k) {
 
 }  // namespace
 
-int boundary_vertex_count(Cell_handle c, int k) {
-  return int(!c->info().in_complex) + int(!c->neighbor(k)->info().in_complex);
-}
-
-void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_handle c, int k,
+template <class Rt>
+void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, typename Rt::Cell_handle c, int k,
                            std::int32_t first, DualComplex& out) {
+  using Cell_handle = typename Rt::Cell_handle;
   const auto mirror = rt.mirror_facet({c, k});
   const Cell_handle c2 = mirror.first;
   const int k2 = mirror.second;
@@ -73,5 +73,10 @@ void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, Cell_ha
   if (c_out) add(c, k, pts.toward_c, pts.side_of_c);
   if (c2_out) add(c2, k2, pts.away_from_c, std::uint8_t(1 - pts.side_of_c));
 }
+
+template void add_boundary_vertices(const std::vector<Ball>&, const SequentialRt&, SequentialRt::Cell_handle, int,
+                                    std::int32_t, DualComplex&);
+template void add_boundary_vertices(const std::vector<Ball>&, const ParallelRt&, ParallelRt::Cell_handle, int,
+                                    std::int32_t, DualComplex&);
 
 }  // namespace ballmesh::detail::cgal

@@ -12,6 +12,7 @@
 #include "detail/dual_complex.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -22,6 +23,9 @@
 
 #include "cgal/regular_triangulation.h"
 #include "detail/parallel.h"
+#include "detail/tbb_arena.h"
+
+#include <tbb/scalable_allocator.h>
 
 namespace ballmesh::detail {
 namespace {
@@ -33,6 +37,18 @@ namespace {
 // then fail CGAL assertions or could link cells wrongly. Such a thread's later builds are
 // refused, loudly, instead of trusting the table.
 thread_local bool t_insertion_interrupted = false;
+// The same for CGAL's parallel insertion, where the interrupted thread may be any of TBB's:
+// every later build in the process is refused.
+std::atomic<bool> g_parallel_insertion_interrupted{false};
+
+// CGAL's parallel insertion inserts the first 100 points alone, then locks cells of a grid
+// of kLockGridCells³ over the box. On the two cores of the build machine (bench_build, random
+// blobs, the triangulation alone) it is slower below 100k balls (10k: 0.038 s against
+// 0.028 s), gains 5-14% from 100k to 400k for 12-22% more peak memory (tbbmalloc's), and
+// 25% at 1M (3.2 s against 4.3 s) for 1%: it is used from kParallelInsertionMin balls.
+constexpr std::size_t kParallelInsertionMin = 500000;
+std::atomic<std::size_t> g_parallel_insertion_min{kParallelInsertionMin};
+constexpr int kLockGridCells = 50;
 
 using namespace cgal;
 
@@ -70,70 +86,50 @@ void canonicalize(DualComplex& out) {
   });
 }
 
-}  // namespace
-
-Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
-                            DualComplex& out, const std::vector<std::uint8_t>* owned) {
-  out = DualComplex{};
-  const std::size_t n = balls.size();
-
-  // Bounding box of the balls, for the phantoms.
-  Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-  double rmax = 0;
-  for (const Ball& b : balls) {
-    lo = glm::min(lo, b.c - b.r);
-    hi = glm::max(hi, b.c + b.r);
-    rmax = std::max(rmax, b.r);
-  }
-  const Vec3 mid = 0.5 * (lo + hi);
-  const double extent = std::max(glm::length(hi - lo), rmax) + 1.0e-30;
-  // A regular tetrahedron around the union, its corners 10 extents away: a phantom's power
-  // on the union is then at least (9 extents)², far above any ball's.
-  const double s = 10.0 * extent;
-  const Vec3 phantom[4] = {mid + s * Vec3(1, 1, 1), mid + s * Vec3(1, -1, -1),
-                           mid + s * Vec3(-1, 1, -1), mid + s * Vec3(-1, -1, 1)};
-
-  // Of identical balls the triangulation keeps whichever it meets first, which depends on
-  // the other balls (a tile's differ from the whole input's): keep the lowest-numbered one,
-  // and leave the others out (they are hidden).
-  std::vector<std::uint8_t> duplicate(n, 0);
-  {
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    auto key = [&](std::uint32_t i) { return std::make_tuple(balls[i].c.x, balls[i].c.y, balls[i].c.z, balls[i].r); };
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const auto ka = key(a), kb = key(b);
-      return ka < kb || (ka == kb && a < b);
-    });
-    for (std::size_t k = 1; k < n; ++k) duplicate[order[k]] = key(order[k]) == key(order[k - 1]);
-  }
-  std::vector<std::pair<WPoint, std::uint32_t>> points;
-  points.reserve(n + 4);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (!duplicate[i])
-      points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z),
-                               balls[i].r * balls[i].r),
-                        i);
-  for (std::uint32_t k = 0; k < 4; ++k)
-    points.emplace_back(WPoint(Point(phantom[k].x, phantom[k].y, phantom[k].z), 0.0),
-                        kPhantom + k);
-
-  if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
-  if (t_insertion_interrupted)
-    return {StatusCode::Internal,
-            "an earlier out-of-memory inside CGAL's triangulation on this thread left CGAL 5.5's per-thread "
-            "insertion table inconsistent; build from another thread"};
-  const auto t_insert = std::chrono::steady_clock::now();
-  Rt rt;
+// Inserts the points, and returns the seconds it took. The parallel triangulation inserts
+// with CGAL's TBB insertion in the context's arena (run only when tbb_arena_available).
+double insert_points(SequentialRt& rt, const std::vector<std::pair<WPoint, std::uint32_t>>& points,
+                     const ContextHooks&) {
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     rt.insert(points.begin(), points.end());
   } catch (...) {
     t_insertion_interrupted = true;
     throw;
   }
-  out.seconds_triangulation =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_insert).count();
-  std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double insert_points(ParallelRt& rt, const std::vector<std::pair<WPoint, std::uint32_t>>& points,
+                     const ContextHooks& hooks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Job {
+    ParallelRt* rt;
+    const std::vector<std::pair<WPoint, std::uint32_t>>* points;
+  } job{&rt, &points};
+  try {
+    run_in_tbb_arena(
+        hooks, [](void* data) {
+          auto* j = static_cast<Job*>(data);
+          j->rt->insert(j->points->begin(), j->points->end());
+        },
+        &job);
+  } catch (...) {
+    // Whichever of TBB's threads was interrupted is not known.
+    t_insertion_interrupted = true;
+    g_parallel_insertion_interrupted = true;
+    throw;
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The dual complex of the balls from their regular triangulation (every point inserted).
+template <class Rt>
+Status classify(Rt& rt, const std::vector<Ball>& balls, Progress& progress, DualComplex& out,
+                const std::vector<std::uint8_t>* owned) {
+  using Cell_handle = typename Rt::Cell_handle;
+  using Vertex_handle = typename Rt::Vertex_handle;
+  const std::size_t n = balls.size();
   if (!progress.report("triangulation", 1, 1)) return {StatusCode::Cancelled, "cancelled"};
   if (rt.dimension() != 3)
     return {StatusCode::Internal, "regular triangulation is not three-dimensional"};
@@ -324,6 +320,92 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   canonicalize(out);
   progress.report("classification", 1, 1);
   return Status::success();
+}
+
+}  // namespace
+
+std::size_t parallel_insertion_min() { return g_parallel_insertion_min.load(); }
+
+std::size_t set_parallel_insertion_min(std::size_t balls) { return g_parallel_insertion_min.exchange(balls); }
+
+Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
+                            DualComplex& out, const std::vector<std::uint8_t>* owned) {
+  out = DualComplex{};
+  const std::size_t n = balls.size();
+
+  // Bounding box of the balls, for the phantoms.
+  Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  double rmax = 0;
+  for (const Ball& b : balls) {
+    lo = glm::min(lo, b.c - b.r);
+    hi = glm::max(hi, b.c + b.r);
+    rmax = std::max(rmax, b.r);
+  }
+  const Vec3 mid = 0.5 * (lo + hi);
+  const double extent = std::max(glm::length(hi - lo), rmax) + 1.0e-30;
+  // A regular tetrahedron around the union, its corners 10 extents away: a phantom's power
+  // on the union is then at least (9 extents)², far above any ball's.
+  const double s = 10.0 * extent;
+  const Vec3 phantom[4] = {mid + s * Vec3(1, 1, 1), mid + s * Vec3(1, -1, -1),
+                           mid + s * Vec3(-1, 1, -1), mid + s * Vec3(-1, -1, 1)};
+
+  // Of identical balls the triangulation keeps whichever it meets first, which depends on
+  // the other balls (a tile's differ from the whole input's): keep the lowest-numbered one,
+  // and leave the others out (they are hidden).
+  std::vector<std::uint8_t> duplicate(n, 0);
+  {
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    auto key = [&](std::uint32_t i) { return std::make_tuple(balls[i].c.x, balls[i].c.y, balls[i].c.z, balls[i].r); };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const auto ka = key(a), kb = key(b);
+      return ka < kb || (ka == kb && a < b);
+    });
+    for (std::size_t k = 1; k < n; ++k) duplicate[order[k]] = key(order[k]) == key(order[k - 1]);
+  }
+  std::vector<std::pair<WPoint, std::uint32_t>> points;
+  points.reserve(n + 4);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (!duplicate[i])
+      points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z),
+                               balls[i].r * balls[i].r),
+                        i);
+  for (std::uint32_t k = 0; k < 4; ++k)
+    points.emplace_back(WPoint(Point(phantom[k].x, phantom[k].y, phantom[k].z), 0.0),
+                        kPhantom + k);
+
+  if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+  if (t_insertion_interrupted)
+    return {StatusCode::Internal,
+            "an earlier out-of-memory inside CGAL's triangulation on this thread left CGAL 5.5's per-thread "
+            "insertion table inconsistent; build from another thread"};
+  if (g_parallel_insertion_interrupted.load())
+    return {StatusCode::Internal,
+            "an earlier out-of-memory inside CGAL's parallel triangulation may have left CGAL 5.5's per-thread "
+            "insertion tables inconsistent on any of TBB's threads; restart the process to build again"};
+
+  if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
+    progress.log(LogLevel::Debug, "triangulation: CGAL's parallel insertion (TBB)");
+    Status st;
+    {
+      ParallelRt rt;
+      const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+      ParallelRt::Lock_data_structure lock(box, kLockGridCells);
+      rt.set_lock_data_structure(&lock);
+      out.seconds_triangulation = insert_points(rt, points, progress.hooks());
+      rt.set_lock_data_structure(nullptr);  // the classification only reads
+      std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
+      st = classify(rt, balls, progress, out, owned);
+    }
+    // The parallel triangulation's cells came from tbbmalloc, which would keep them for
+    // itself: give them back, for the patches to use.
+    scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr);
+    return st;
+  }
+  SequentialRt rt;
+  out.seconds_triangulation = insert_points(rt, points, progress.hooks());
+  std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
+  return classify(rt, balls, progress, out, owned);
 }
 
 }  // namespace ballmesh::detail

@@ -60,7 +60,15 @@ struct DualComplex {
 // triangulation happens to store its cells.
 // Returns Cancelled when `progress` asks to stop.
 // With `owned` (a flag per ball), also counts the owned simplices above.
+// The triangulation is built with CGAL's parallel insertion when the context's parallel_for
+// is TBB's (tbb_arena_available) and there are at least parallel_insertion_min() balls;
+// otherwise sequentially. Both give the same complex; a Debug log line says which ran.
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
                             DualComplex& out, const std::vector<std::uint8_t>* owned = nullptr);
+
+// The smallest input CGAL's parallel insertion is used for, and a way for tests to lower it
+// (process-wide; returns the previous value).
+std::size_t parallel_insertion_min();
+std::size_t set_parallel_insertion_min(std::size_t balls);
 
 }  // namespace ballmesh::detail
