@@ -16,13 +16,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <string>
 #include <tuple>
 #include <utility>
 
 #include "cgal/regular_triangulation.h"
 #include "detail/parallel.h"
+#include "detail/parallel_sort.h"
 #include "detail/tbb_arena.h"
 
 #include <tbb/scalable_allocator.h>
@@ -54,34 +54,48 @@ using namespace cgal;
 
 // Sorts vertices by (balls, side) and arcs by (i, j, start), with i < j on every arc, so the
 // output does not depend on the triangulation's internal storage order (its point location
-// walks are randomised).
-void canonicalize(DualComplex& out) {
+// walks are randomised). Both keys are unique, so the order is the same on any threads.
+void canonicalize(const ContextHooks& hooks, DualComplex& out) {
   const std::size_t nv = out.vertices.size();
-  std::vector<std::uint32_t> order(nv);
-  std::iota(order.begin(), order.end(), 0u);
-  auto key = [&](std::uint32_t v) {
-    const BoundaryVertex& b = out.vertices[v];
-    return std::make_tuple(b.ball[0], b.ball[1], b.ball[2], b.side);
+  struct Keyed {
+    std::uint64_t high, low;  // (ball 0, ball 1), (ball 2, side)
+    std::uint32_t vertex;
   };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<Keyed> keyed(nv);
+  parallel_for(hooks, nv, 65536, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) {
+      const BoundaryVertex& x = out.vertices[v];
+      keyed[v] = {std::uint64_t(x.ball[0]) << 32 | x.ball[1], std::uint64_t(x.ball[2]) << 8 | x.side,
+                  std::uint32_t(v)};
+    }
+  });
+  parallel_sort(hooks, keyed, [](const Keyed& x, const Keyed& y) {
+    return x.high < y.high || (x.high == y.high && x.low < y.low);
+  });
   std::vector<std::int32_t> rank(nv);
   std::vector<BoundaryVertex> sorted(nv);
-  for (std::size_t k = 0; k < nv; ++k) {
-    rank[order[k]] = std::int32_t(k);
-    sorted[k] = out.vertices[order[k]];
-  }
+  parallel_for(hooks, nv, 65536, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      rank[keyed[k].vertex] = std::int32_t(k);
+      sorted[k] = out.vertices[keyed[k].vertex];
+    }
+  });
+  std::vector<Keyed>().swap(keyed);
   out.vertices.swap(sorted);
-  for (CircleArc& a : out.arcs) {
-    if (a.start >= 0) {
-      a.start = rank[std::size_t(a.start)];
-      a.end = rank[std::size_t(a.end)];
+  parallel_for(hooks, out.arcs.size(), 65536, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      CircleArc& a = out.arcs[k];
+      if (a.start >= 0) {
+        a.start = rank[std::size_t(a.start)];
+        a.end = rank[std::size_t(a.end)];
+      }
+      if (a.i > a.j) {
+        std::swap(a.i, a.j);
+        std::swap(a.start, a.end);
+      }
     }
-    if (a.i > a.j) {
-      std::swap(a.i, a.j);
-      std::swap(a.start, a.end);
-    }
-  }
-  std::sort(out.arcs.begin(), out.arcs.end(), [](const CircleArc& x, const CircleArc& y) {
+  });
+  parallel_sort(hooks, out.arcs, [](const CircleArc& x, const CircleArc& y) {
     return std::tie(x.i, x.j, x.start, x.end) < std::tie(y.i, y.j, y.start, y.end);
   });
 }
@@ -317,7 +331,7 @@ Status classify(Rt& rt, const std::vector<Ball>& balls, Progress& progress, Dual
   out.topology.tunnels = std::uint32_t(b1);
   out.owned_edges = out.owned_edge_list.size();
   std::sort(out.owned_edge_list.begin(), out.owned_edge_list.end());
-  canonicalize(out);
+  canonicalize(progress.hooks(), out);
   progress.report("classification", 1, 1);
   return Status::success();
 }
@@ -354,14 +368,17 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   // and leave the others out (they are hidden).
   std::vector<std::uint8_t> duplicate(n, 0);
   {
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    auto key = [&](std::uint32_t i) { return std::make_tuple(balls[i].c.x, balls[i].c.y, balls[i].c.z, balls[i].r); };
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const auto ka = key(a), kb = key(b);
-      return ka < kb || (ka == kb && a < b);
+    struct Keyed {
+      double x, y, z, r;
+      std::uint32_t ball;
+    };
+    std::vector<Keyed> keyed(n);
+    for (std::uint32_t i = 0; i < n; ++i) keyed[i] = {balls[i].c.x, balls[i].c.y, balls[i].c.z, balls[i].r, i};
+    auto same_ball = [](const Keyed& a, const Keyed& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.r == b.r; };
+    parallel_sort(progress.hooks(), keyed, [](const Keyed& a, const Keyed& b) {
+      return std::tie(a.x, a.y, a.z, a.r, a.ball) < std::tie(b.x, b.y, b.z, b.r, b.ball);
     });
-    for (std::size_t k = 1; k < n; ++k) duplicate[order[k]] = key(order[k]) == key(order[k - 1]);
+    for (std::size_t k = 1; k < n; ++k) duplicate[keyed[k].ball] = same_ball(keyed[k], keyed[k - 1]);
   }
   std::vector<std::pair<WPoint, std::uint32_t>> points;
   points.reserve(n + 4);
