@@ -16,6 +16,7 @@ add_executable(test_runtime
   runtime/test_build_configurations.cpp
   runtime/test_build_blobs.cpp
   runtime/test_build_contract.cpp
+  runtime/test_parallel_sort.cpp
   runtime/test_build_self_check.cpp
   runtime/test_mesh_cleanup.cpp
   runtime/test_union_oracle.cpp
