@@ -331,8 +331,6 @@ Status classify(Rt& rt, const std::vector<Ball>& balls, Progress& progress, Dual
   out.topology.tunnels = std::uint32_t(b1);
   out.owned_edges = out.owned_edge_list.size();
   std::sort(out.owned_edge_list.begin(), out.owned_edge_list.end());
-  canonicalize(progress.hooks(), out);
-  progress.report("classification", 1, 1);
   return Status::success();
 }
 
@@ -401,9 +399,9 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
             "an earlier out-of-memory inside CGAL's parallel triangulation may have left CGAL 5.5's per-thread "
             "insertion tables inconsistent on any of TBB's threads; restart the process to build again"};
 
+  Status st;
   if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
     progress.log(LogLevel::Debug, "triangulation: CGAL's parallel insertion (TBB)");
-    Status st;
     {
       ParallelRt rt;
       const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
@@ -417,12 +415,17 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     // The parallel triangulation's cells came from tbbmalloc, which would keep them for
     // itself: give them back, for the patches to use.
     scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr);
-    return st;
+  } else {
+    SequentialRt rt;
+    out.seconds_triangulation = insert_points(rt, points, progress.hooks());
+    std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
+    st = classify(rt, balls, progress, out, owned);
   }
-  SequentialRt rt;
-  out.seconds_triangulation = insert_points(rt, points, progress.hooks());
-  std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
-  return classify(rt, balls, progress, out, owned);
+  if (!st.ok()) return st;
+  // Once the triangulation is freed: the sort's keys and buffer would add to its peak.
+  canonicalize(progress.hooks(), out);
+  progress.report("classification", 1, 1);
+  return Status::success();
 }
 
 }  // namespace ballmesh::detail
