@@ -246,14 +246,39 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   s.positions.clear();
   s.triangles.clear();
   s.triangle_ball.clear();
-  for (const BoundaryVertex& v : complex.vertices) s.positions.push_back(v.p);
+  // The arcs' points, placed side by side where placing them one arc after another in order
+  // would put them: arc a's new positions from new_first[a], its run of points (with its end
+  // vertices) laid out by ArcPoints::lay_out.
   std::uint64_t arc_point_count = 0;
+  std::vector<std::uint32_t> run_length(arcs), new_first(arcs);
+  std::size_t new_total = complex.vertices.size();
   for (std::size_t a = 0; a < arcs; ++a) {
     arc_point_count += segments[a];
     if (arc_point_count > max_points) return too_many();
+    const bool ends = complex.arcs[a].start >= 0;
+    run_length[a] = segments[a] + (ends ? 1 : 0);
+    new_first[a] = std::uint32_t(new_total);
+    new_total += segments[a] - (ends ? 1 : 0);
+    if (new_total >= kNewPointBase) return too_many();
   }
-  s.arc_points.reset(arcs, std::size_t(arc_point_count) + arcs);  // with each arc's end
-  for (std::size_t a = 0; a < arcs; ++a) place_arc_points(complex, geometry(a), segments[a], a, s.positions, s.arc_points);
+  s.arc_points.lay_out(run_length, std::size_t(arc_point_count) + arcs);  // room with each arc's end
+  std::vector<std::uint32_t>().swap(run_length);
+  s.positions.resize(new_total);
+  for (std::size_t v = 0; v < complex.vertices.size(); ++v) s.positions[v] = complex.vertices[v].p;
+  parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
+      const CircleArc& arc = complex.arcs[a];
+      const ArcGeometry g = geometry(a);
+      std::uint32_t* run = s.arc_points.slot(a);
+      std::uint32_t at = new_first[a];
+      if (arc.start >= 0) *run++ = std::uint32_t(arc.start);
+      for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments[a]; ++k) {
+        *run++ = at;
+        s.positions[at++] = arc_point(g, double(k) / double(segments[a]));
+      }
+      if (arc.start >= 0) *run = std::uint32_t(arc.end);
+    }
+  });
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.
   if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())

@@ -56,6 +56,23 @@ class ArcPoints {
     points_.push_back(point);
     ++count_[last_];
   }
+  // Every arc at once, arc a with counts[a] points, laid out as place_arc and add one arc
+  // after another in order would; room for `reserve` points in all. The points are then
+  // written through slot(a), by any thread for its own arcs.
+  void lay_out(const std::vector<std::uint32_t>& counts, std::size_t reserve) {
+    points_.clear();
+    points_.reserve(reserve);
+    first_.resize(counts.size());
+    count_ = counts;
+    std::size_t at = 0;
+    for (std::size_t a = 0; a < counts.size(); ++a) {
+      first_[a] = at;
+      at += counts[a];
+    }
+    points_.resize(at);
+    last_ = counts.empty() ? 0 : counts.size() - 1;
+  }
+  std::uint32_t* slot(std::size_t a) { return points_.data() + first_[a]; }
 
  private:
   std::vector<std::uint32_t> points_;
