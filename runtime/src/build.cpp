@@ -54,10 +54,11 @@ detail::SelfCheckInput check_input(const std::vector<Vec3>& positions, const std
 }
 
 // The default is one tile: on the two cores of the build machine tiles do not pay (the 1M
-// blob: 11.7 s in 2 tiles against 11.9 s untiled; the loose 1M union: 50.8 s against 45.0 s),
-// since everything but the regular triangulation already runs on both cores, and the tiles
-// add their halos, the search for meeting balls and the join. Where tiles pay off (more
-// cores, less memory at a time) they are asked for.
+// blob: 10.7 s in 2 tiles against 8.8 s untiled, bench_peers 2026-12-24; the loose 1M union:
+// 50.8 s against 45.0 s before that), since everything already runs on both cores (the
+// regular triangulation of 500k balls or more too, by CGAL's parallel insertion), and the
+// tiles add their halos, the search for meeting balls and the join. Where tiles pay off
+// (more cores, less memory at a time) they are asked for.
 std::uint32_t tile_count(const BuildOptions& options, std::size_t balls) {
   if (options.tiles == 0) return 1;
   return std::uint32_t(std::min<std::size_t>(options.tiles, std::max<std::size_t>(balls, 1)));

@@ -26,6 +26,9 @@
 #include "detail/tbb_arena.h"
 
 #include <tbb/scalable_allocator.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace ballmesh::detail {
 namespace {
@@ -402,6 +405,13 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   Status st;
   if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
     progress.log(LogLevel::Debug, "triangulation: CGAL's parallel insertion (TBB)");
+    // Its cells come from tbbmalloc, which cannot use the memory glibc holds free (an earlier
+    // build's, in a reused context): glibc hands it back first. A context's second build of
+    // the 1M blob peaked at 865 MiB without this, 818 MiB with it, and 800 MiB with the
+    // sequential insertion.
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
     {
       ParallelRt rt;
       const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
