@@ -412,19 +412,20 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
 #ifdef __GLIBC__
     malloc_trim(0);
 #endif
-    {
-      ParallelRt rt;
-      const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
-      ParallelRt::Lock_data_structure lock(box, kLockGridCells);
-      rt.set_lock_data_structure(&lock);
-      out.seconds_triangulation = insert_points(rt, points, progress.hooks());
-      rt.set_lock_data_structure(nullptr);  // the classification only reads
-      std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
-      st = classify(rt, balls, progress, out, owned);
-    }
-    // The parallel triangulation's cells came from tbbmalloc, which would keep them for
-    // itself: give them back, for the patches to use.
-    scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr);
+    // The parallel triangulation's cells come from tbbmalloc, which would keep them for
+    // itself once freed: given back when it is destroyed (declared first: destroyed last),
+    // also when an exception leaves.
+    struct TbbmallocHandBack {
+      ~TbbmallocHandBack() { scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr); }
+    } hand_back;
+    const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+    ParallelRt::Lock_data_structure lock(box, kLockGridCells);  // outlives the triangulation
+    ParallelRt rt;
+    rt.set_lock_data_structure(&lock);
+    out.seconds_triangulation = insert_points(rt, points, progress.hooks());
+    rt.set_lock_data_structure(nullptr);  // the classification only reads
+    std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);  // the triangulation has copies
+    st = classify(rt, balls, progress, out, owned);
   } else {
     SequentialRt rt;
     out.seconds_triangulation = insert_points(rt, points, progress.hooks());
