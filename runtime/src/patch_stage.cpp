@@ -73,17 +73,30 @@ Vec3 choose_pole(const std::vector<Ball>& balls, const DualComplex& complex, con
   return pole;
 }
 
-// (Re)places the interior points of arc a, appending them to `positions`.
+// Arc a's run of points: its start vertex, its segments' interior points, its end vertex
+// (a full circle: its segments' points alone). The interior points are new positions.
+std::uint32_t run_length(const CircleArc& arc, std::uint32_t segments) { return segments + (arc.start >= 0 ? 1 : 0); }
+std::uint32_t new_point_count(const CircleArc& arc, std::uint32_t segments) { return segments - (arc.start >= 0 ? 1 : 0); }
+
+// Writes arc a's run to `run`, its new points to positions[first_new, ...).
+void write_arc_run(const CircleArc& arc, const ArcGeometry& g, std::uint32_t segments, std::uint32_t first_new,
+                   std::uint32_t* run, Vec3* positions) {
+  std::uint32_t at = first_new;
+  if (arc.start >= 0) *run++ = std::uint32_t(arc.start);
+  for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments; ++k) {
+    *run++ = at;
+    positions[at++] = arc_point(g, double(k) / double(segments));
+  }
+  if (arc.start >= 0) *run = std::uint32_t(arc.end);
+}
+
+// Places the points of arc a again, appending its new points to `positions`.
 void place_arc_points(const DualComplex& complex, const ArcGeometry& g, std::uint32_t segments,
                       std::size_t a, std::vector<Vec3>& positions, ArcPoints& points) {
   const CircleArc& arc = complex.arcs[a];
-  points.place_arc(a);
-  if (arc.start >= 0) points.add(std::uint32_t(arc.start));
-  for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments; ++k) {
-    points.add(std::uint32_t(positions.size()));
-    positions.push_back(arc_point(g, double(k) / double(segments)));
-  }
-  if (arc.start >= 0) points.add(std::uint32_t(arc.end));
+  const std::uint32_t first_new = std::uint32_t(positions.size());
+  positions.resize(positions.size() + new_point_count(arc, segments));
+  write_arc_run(arc, g, segments, first_new, points.place_run(a, run_length(arc, segments)), positions.data());
 }
 
 // Which balls' loops pass through each boundary point, as a compressed table.
@@ -250,34 +263,23 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   // would put them: arc a's new positions from new_first[a], its run of points (with its end
   // vertices) laid out by ArcPoints::lay_out.
   std::uint64_t arc_point_count = 0;
-  std::vector<std::uint32_t> run_length(arcs), new_first(arcs);
+  std::vector<std::uint32_t> run_lengths(arcs), new_first(arcs);
   std::size_t new_total = complex.vertices.size();
   for (std::size_t a = 0; a < arcs; ++a) {
     arc_point_count += segments[a];
     if (arc_point_count > max_points) return too_many();
-    const bool ends = complex.arcs[a].start >= 0;
-    run_length[a] = segments[a] + (ends ? 1 : 0);
+    run_lengths[a] = run_length(complex.arcs[a], segments[a]);
     new_first[a] = std::uint32_t(new_total);
-    new_total += segments[a] - (ends ? 1 : 0);
+    new_total += new_point_count(complex.arcs[a], segments[a]);
     if (new_total >= kNewPointBase) return too_many();
   }
-  s.arc_points.lay_out(run_length, std::size_t(arc_point_count) + arcs);  // room with each arc's end
-  std::vector<std::uint32_t>().swap(run_length);
+  s.arc_points.lay_out(run_lengths, std::size_t(arc_point_count) + arcs);  // room with each arc's end
+  std::vector<std::uint32_t>().swap(run_lengths);
   s.positions.resize(new_total);
   for (std::size_t v = 0; v < complex.vertices.size(); ++v) s.positions[v] = complex.vertices[v].p;
   parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t a = begin; a < end; ++a) {
-      const CircleArc& arc = complex.arcs[a];
-      const ArcGeometry g = geometry(a);
-      std::uint32_t* run = s.arc_points.slot(a);
-      std::uint32_t at = new_first[a];
-      if (arc.start >= 0) *run++ = std::uint32_t(arc.start);
-      for (std::uint32_t k = arc.start >= 0 ? 1 : 0; k < segments[a]; ++k) {
-        *run++ = at;
-        s.positions[at++] = arc_point(g, double(k) / double(segments[a]));
-      }
-      if (arc.start >= 0) *run = std::uint32_t(arc.end);
-    }
+    for (std::size_t a = begin; a < end; ++a)
+      write_arc_run(complex.arcs[a], geometry(a), segments[a], new_first[a], s.arc_points.slot(a), s.positions.data());
   });
 
   // Balls (indices into s.loops) still to tessellate; all of them at first.

@@ -22,7 +22,7 @@ namespace ballmesh::detail {
 // its old run left unused, so resampling a few arcs moves no other.
 class ArcPoints {
  public:
-  // One arc's points; valid until the next place_arc.
+  // One arc's points; valid until the next place_run.
   struct Run {
     const std::uint32_t *first, *last;
     const std::uint32_t* begin() const { return first; }
@@ -35,30 +35,21 @@ class ArcPoints {
     std::uint32_t back() const { return last[-1]; }
   };
 
-  // `arcs` arcs without points; room for `points` points in all.
-  void reset(std::size_t arcs, std::size_t points) {
-    points_.clear();
-    points_.reserve(points);
-    first_.assign(arcs, 0);
-    count_.assign(arcs, 0);
-  }
   Run operator[](std::size_t a) const {
     const std::uint32_t* p = points_.data() + first_[a];
     return {p, p + count_[a]};
   }
-  // Arc a's points from now on are those added next (until another arc is placed).
-  void place_arc(std::size_t a) {
+  // Arc a placed again: a run of `length` points appended at the end (its old run left
+  // unused), to be written through the pointer returned.
+  std::uint32_t* place_run(std::size_t a, std::uint32_t length) {
     first_[a] = points_.size();
-    count_[a] = 0;
-    last_ = a;
+    count_[a] = length;
+    points_.resize(points_.size() + length);
+    return points_.data() + first_[a];
   }
-  void add(std::uint32_t point) {
-    points_.push_back(point);
-    ++count_[last_];
-  }
-  // Every arc at once, arc a with counts[a] points, laid out as place_arc and add one arc
-  // after another in order would; room for `reserve` points in all. The points are then
-  // written through slot(a), by any thread for its own arcs.
+  // Every arc at once, arc a with counts[a] points, laid out as place_run one arc after
+  // another in order would; room for `reserve` points in all. The points are then written
+  // through slot(a), by any thread for its own arcs.
   void lay_out(const std::vector<std::uint32_t>& counts, std::size_t reserve) {
     points_.clear();
     points_.reserve(reserve);
@@ -70,7 +61,6 @@ class ArcPoints {
       at += counts[a];
     }
     points_.resize(at);
-    last_ = counts.empty() ? 0 : counts.size() - 1;
   }
   std::uint32_t* slot(std::size_t a) { return points_.data() + first_[a]; }
 
@@ -78,7 +68,6 @@ class ArcPoints {
   std::vector<std::uint32_t> points_;
   std::vector<std::size_t> first_;
   std::vector<std::uint32_t> count_;
-  std::size_t last_ = 0;
 };
 
 struct BallLoops {
