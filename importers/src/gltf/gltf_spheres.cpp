@@ -62,8 +62,11 @@ int collider_shape(const tinygltf::Node& node, const char* body_extension) {
   const tinygltf::Value& collider = it->second.Get("collider");
   if (!collider.IsObject()) return -1;
   const tinygltf::Value& geometry = collider.Get("geometry");
-  if (geometry.IsObject() && geometry.Get("shape").IsNumber()) return geometry.Get("shape").GetNumberAsInt();
-  if (collider.Get("shape").IsNumber()) return collider.Get("shape").GetNumberAsInt();
+  // Only integers name a shape: tinygltf's GetNumberAsInt converts a real number with a
+  // cast, undefined past int's range (found by the gltf fuzz target with 2.2e34).
+  auto shape_index = [](const tinygltf::Value& v) { return v.IsInt() ? v.GetNumberAsInt() : -1; };
+  if (geometry.IsObject() && geometry.Get("shape").IsNumber()) return shape_index(geometry.Get("shape"));
+  if (collider.Get("shape").IsNumber()) return shape_index(collider.Get("shape"));
   return -1;
 }
 
