@@ -83,6 +83,10 @@ TEST_CASE("line-based errors name the line and what was expected", "[importers][
                        Case{"json-short-ball.json", ": balls[0]: expected [x, y, z, r]"},
                        Case{"json-not-json.json", ": parse error at line 2"},
                        Case{"gltf-nonuniform-scale.gltf", ": node 0: a sphere collider under a non-uniform scale"},
+                       // The gltf fuzz target's input: 2.2e34 was cast to int (undefined), then
+                       // left out as a collider without a shape.
+                       Case{"gltf-shape-index-not-integer.gltf",
+                            ": node 1 ('b'): OMI_physics_body collider: expected a shape index (an integer >= 0)"},
                        Case{"unknown-format.dat", ": unknown ball format"}}) {
     const Read r = read(kData + "/bad/" + c.file);
     INFO(r.status.message);

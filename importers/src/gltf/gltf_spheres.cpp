@@ -55,19 +55,22 @@ std::vector<Shape> read_shapes(const tinygltf::Model& m, const char* extension, 
   return out;
 }
 
-// The shape index a node's collider refers to, or -1.
-int collider_shape(const tinygltf::Node& node, const char* body_extension) {
+// The shape index a node's collider refers to, or -1 when the node has no collider. A
+// collider whose "shape" is not an index (a real number, a negative one, a string) is an
+// error, not a collider left out.
+int collider_shape(const tinygltf::Node& node, const char* body_extension, const std::string& where) {
   const auto it = node.extensions.find(body_extension);
   if (it == node.extensions.end()) return -1;
   const tinygltf::Value& collider = it->second.Get("collider");
   if (!collider.IsObject()) return -1;
   const tinygltf::Value& geometry = collider.Get("geometry");
+  const tinygltf::Value& shape = geometry.IsObject() && geometry.Has("shape") ? geometry.Get("shape") : collider.Get("shape");
+  if (shape.Type() == tinygltf::NULL_TYPE) return -1;
   // Only integers name a shape: tinygltf's GetNumberAsInt converts a real number with a
   // cast, undefined past int's range (found by the gltf fuzz target with 2.2e34).
-  auto shape_index = [](const tinygltf::Value& v) { return v.IsInt() ? v.GetNumberAsInt() : -1; };
-  if (geometry.IsObject() && geometry.Get("shape").IsNumber()) return shape_index(geometry.Get("shape"));
-  if (collider.Get("shape").IsNumber()) return shape_index(collider.Get("shape"));
-  return -1;
+  if (!shape.IsInt() || shape.GetNumberAsInt() < 0)
+    throw ParseFailure{where + body_extension + " collider: expected a shape index (an integer >= 0)"};
+  return shape.GetNumberAsInt();
 }
 
 std::string node_label(const Rig& rig, std::size_t i) {
@@ -139,7 +142,7 @@ void parse_gltf_spheres(const Source& src, Balls& out, ImportReport& report) {
     const std::string where = src.name + ": " + node_label(rig, index) + ": ";
     for (const auto& [ext, shapes] : {std::pair<const char*, const std::vector<Shape>*>{"KHR_physics_rigid_bodies", &khr},
                                       {"OMI_physics_body", &omi}}) {
-      const int s = collider_shape(node, ext);
+      const int s = collider_shape(node, ext, where);
       if (s < 0) continue;
       if (std::size_t(s) >= shapes->size())
         throw ParseFailure{where + "collider shape " + std::to_string(s) + " is not defined"};
