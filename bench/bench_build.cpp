@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // build_mesh throughput and peak memory on random blobs, in both modes.
 //
-//   bench_build [--repeat N] [--threads T] [SIZE...]   (default sizes: 10000 100000 1000000;
-//                                                     threads 0 = all cores, 1 = no threads)
+//   bench_build [--repeat N] [--threads T] [--loose] [SIZE...]
+//     default sizes: 10000 100000 1000000; threads 0 = all cores, 1 = no threads;
+//     --loose: the loose random unions of bench_peers (much exposed surface: the cost per
+//     triangle) instead of the blobs
 //
 // Each (size, mode) runs in its own child process so that its peak resident memory is its
 // own; the child builds N times (default 3) and reports the median time (the stage times
@@ -27,7 +29,10 @@
 
 namespace {
 
-std::vector<double> blob(std::size_t n) { return ballmesh::test::random_blob(n, n); }
+bool g_loose = false;
+std::vector<double> blob(std::size_t n) {
+  return g_loose ? ballmesh::test::loose_blob(n, n) : ballmesh::test::random_blob(n, n);
+}
 
 struct Result {
   double median_seconds, complex_seconds, triangulation_seconds, patch_seconds, check_seconds;
@@ -77,9 +82,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = std::max(0, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--loose") == 0) g_loose = true;
     else sizes.push_back(std::size_t(std::strtoull(argv[i], nullptr, 10)));
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
+  std::printf("%s\n", g_loose ? "loose random unions (bench_peers --loose)" : "random blobs");
   std::printf("%10s %-9s %10s %12s %10s %8s %10s %8s %10s %9s %9s %9s\n", "balls", "mode", "median_s",
               "balls_per_s", "complex_s", "(rt_s)", "patches_s", "check_s", "triangles", "patches", "resampled",
               "peak_MiB");
