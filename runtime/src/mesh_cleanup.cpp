@@ -2,6 +2,7 @@
 #include "detail/mesh_cleanup.h"
 
 #include "detail/mesh_self_check.h"
+#include "detail/parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -473,7 +474,7 @@ std::uint32_t collapse_short_arcs(DualComplex& complex, const std::vector<Ball>&
 void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                    std::vector<std::uint32_t>& triangle_ball,
                    std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                   const MergeScale& merge, double diagonal, CleanupStats& stats) {
+                   const MergeScale& merge, double diagonal, CleanupStats& stats, const ContextHooks& hooks) {
   stats = CleanupStats{};
   const std::size_t tcount = triangles.size() / 3;
   Incidence incident(positions.size(), triangles);
@@ -504,38 +505,62 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
     std::uint32_t a, b;
     std::uint32_t sliver;  // the sliver this edge would remove, or kNone for a short edge
   };
+  // Candidates: edges shorter than the merge distance, and the edges of a sliver (area below
+  // twice the self-check's bound, so that what the collapses move does not leave one just
+  // under it), shortest first.
+  constexpr double kSliverMargin = 2.0;
+  auto add_candidates = [&](std::size_t t, std::vector<Candidate>& out) {
+    if (dead[t]) return;
+    const double r = balls[triangle_ball[t]].r;
+    const double min_edge = merge.distance(r);
+    const double min2 = min_edge * min_edge;
+    const std::uint32_t* f = &triangles[3 * t];
+    double l2[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
+      l2[k] = glm::dot(d, d);
+      if (l2[k] < min2)
+        out.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), kNone});
+    }
+    const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
+    // Only edges below a hundredth of the radius (and the merge cap): a flat "cap" of three
+    // nearly collinear far-apart points is left for the self-check to report.
+    const double max_edge = std::min(1e-2 * r, merge.cap);
+    if (area < kSliverMargin * sliver_area_bound(r, diagonal))
+      for (int k = 0; k < 3; ++k)
+        if (l2[k] >= min2 && l2[k] < max_edge * max_edge)
+          out.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), std::uint32_t(t)});
+  };
+  // A live sliver too small for an edge collapse, which collapse_triangle may take whole.
+  auto whole_sliver = [&](std::size_t t) {
+    if (dead[t]) return false;
+    const std::uint32_t* f = &triangles[3 * t];
+    const double r = balls[triangle_ball[t]].r;
+    const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
+    const double longest = std::max({glm::length(positions[f[1]] - positions[f[0]]),
+                                     glm::length(positions[f[2]] - positions[f[1]]),
+                                     glm::length(positions[f[0]] - positions[f[2]])});
+    return !(area >= kSliverMargin * sliver_area_bound(r, diagonal) || longest >= std::min(1e-2 * r, merge.cap));
+  };
+  // The scans over every triangle run in blocks on the context's threads; the edits stay on
+  // this thread, in triangle order (a block's candidates follow the block before's).
+  constexpr std::size_t kGrain = 4096;
+  const std::size_t blocks = (tcount + kGrain - 1) / kGrain;
+  std::vector<std::vector<Candidate>> block_candidates(blocks);
   std::vector<Candidate> candidates;
+  std::vector<std::uint8_t> maybe_sliver(tcount, 0);
   std::vector<std::uint32_t> na, nb, nx, common, shared;
   // Collapses can leave new short edges or needles behind: a few rounds settle them.
   for (int round = 0; round < 4; ++round) {
-    // Candidates: edges shorter than the merge distance, and the edges of a sliver (area below
-    // twice the self-check's bound, so that what the collapses move does not leave one just
-    // under it), shortest first.
-    constexpr double kSliverMargin = 2.0;
     candidates.clear();
-    for (std::size_t t = 0; t < tcount; ++t) {
-      if (dead[t]) continue;
-      const double r = balls[triangle_ball[t]].r;
-      const double min_edge = merge.distance(r);
-      const double min2 = min_edge * min_edge;
-      const std::uint32_t* f = &triangles[3 * t];
-      double l2[3];
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 d = positions[f[k]] - positions[f[(k + 1) % 3]];
-        l2[k] = glm::dot(d, d);
-        if (l2[k] < min2)
-          candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]), kNone});
+    parallel_for(hooks, blocks, 1, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        block_candidates[b].clear();
+        for (std::size_t t = b * kGrain; t < std::min(tcount, (b + 1) * kGrain); ++t)
+          add_candidates(t, block_candidates[b]);
       }
-      const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
-      // Only edges below a hundredth of the radius (and the merge cap): a flat "cap" of three
-      // nearly collinear far-apart points is left for the self-check to report.
-      const double max_edge = std::min(1e-2 * r, merge.cap);
-      if (area < kSliverMargin * sliver_area_bound(r, diagonal))
-        for (int k = 0; k < 3; ++k)
-          if (l2[k] >= min2 && l2[k] < max_edge * max_edge)
-            candidates.push_back({l2[k], std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]),
-                                  std::uint32_t(t)});
-    }
+    });
+    for (const std::vector<Candidate>& c : block_candidates) candidates.insert(candidates.end(), c.begin(), c.end());
     if (candidates.empty()) break;
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
       return std::tie(x.length2, x.a, x.b, x.sliver) < std::tie(y.length2, y.a, y.b, y.sliver);
@@ -603,18 +628,20 @@ void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& tri
     // A sliver none of whose edges could collapse (a tiny patch in a cluster where four
     // spheres nearly meet, every pair of its corners joined by an arc) goes as a whole: its
     // three corners become one, kept when the result checks out locally.
+    // Until a collapse succeeds the triangles are those the parallel scan saw (positions never
+    // move); from then on each is looked at as it is reached, as a collapse edits those after it.
+    parallel_for(hooks, tcount, kGrain, [&](std::size_t t0, std::size_t t1) {
+      for (std::size_t t = t0; t < t1; ++t) maybe_sliver[t] = whole_sliver(t);
+    });
+    bool edited = false;
     for (std::uint32_t t = 0; t < tcount; ++t) {
-      if (dead[t]) continue;
-      const std::uint32_t* f = &triangles[3 * t];
+      if (!(edited ? whole_sliver(t) : maybe_sliver[t])) continue;
       const double r = balls[triangle_ball[t]].r;
-      const double area = triangle_area(positions[f[0]], positions[f[1]], positions[f[2]]);
-      const double longest = std::max({glm::length(positions[f[1]] - positions[f[0]]),
-                                       glm::length(positions[f[2]] - positions[f[1]]),
-                                       glm::length(positions[f[0]] - positions[f[2]])});
-      if (area >= kSliverMargin * sliver_area_bound(r, diagonal) || longest >= std::min(1e-2 * r, merge.cap)) continue;
       if (collapse_triangle(t, triangles, positions, vertex_balls, incident, dead, merged_away,
-                            std::min(1e-2 * r, merge.cap)))
+                            std::min(1e-2 * r, merge.cap))) {
         stats.merged_vertices += 2;
+        edited = true;
+      }
     }
     if (stats.merged_vertices == merged_before) break;
   }

@@ -129,7 +129,7 @@ Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progres
   if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   CleanupStats cleanup;
   clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls, in.merge, in.diagonal,
-                cleanup);
+                cleanup, progress.hooks());
   stats.merged_vertices = merged_boundary + cleanup.merged_vertices;
   stats.filled_voids = fill_tiny_voids(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls,
                                        void_fill_scale(in.merge.cap), in.diagonal, &stats.filled_void_boxes,

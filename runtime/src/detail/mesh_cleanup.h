@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <ballmesh/context.h>
+
 #include "detail/dual_complex.h"
 #include "detail/geometry.h"
 
@@ -106,10 +108,12 @@ struct CleanupStats {
 // `diagonal`), shortest first, each only when the link condition holds (the two
 // ends share exactly the two neighbours of the edge) and no remaining triangle flips. The
 // survivor is the end on more spheres, so vertices stay on the union's boundary. Unused
-// vertices are then dropped and the rest renumbered in their original order.
+// vertices are then dropped and the rest renumbered in their original order. `hooks` may
+// run the scans over all triangles in parallel; the result does not depend on it.
 void clean_up_mesh(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
                    std::vector<std::uint32_t>& triangle_ball,
                    std::vector<std::uint32_t>& vertex_balls, const std::vector<Ball>& balls,
-                   const MergeScale& merge, double diagonal, CleanupStats& stats);
+                   const MergeScale& merge, double diagonal, CleanupStats& stats,
+                   const ContextHooks& hooks = {});
 
 }  // namespace ballmesh::detail
