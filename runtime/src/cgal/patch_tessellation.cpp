@@ -303,11 +303,22 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
       return Status::success();
     }
   }
+  // A patch's boundary points lie anywhere in `positions` and in the boundary balls' lists
+  // (their arcs are numbered by ball pair): fetch them all at once, so that their cache
+  // misses overlap instead of each stalling one point's insertion (a fifth of this function's
+  // time on the loose 100k union).
+  const BoundaryBalls& members = *request.boundary_balls;
+  for (const auto& loop : *request.loops)
+    for (const std::uint32_t id : loop) {
+      __builtin_prefetch(&positions[id]);
+      if (id < members.size()) __builtin_prefetch(&members.offsets[id]);
+    }
   b.handles.clear();
   for (const auto& loop : *request.loops) {
     const std::size_t first = b.handles.size();
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const std::uint32_t id = loop[k];
+      if (id < members.size()) __builtin_prefetch(members.begin(id));  // read by the refinement
       const Vec3 q = glm::normalize(positions[id] - ball.c);
       const std::size_t before = cdt.number_of_vertices();
       const Vertex_handle v = cdt.insert(proj.project(q));
@@ -365,7 +376,6 @@ Status tessellate_patch(const PatchRequest& request, const std::vector<Vec3>& po
   // from the sphere.
   const double unit_tol =
       request.mode == MeshMode::Tolerance ? request.tolerance / ball.r : HUGE_VAL;
-  const BoundaryBalls& members = *request.boundary_balls;
   auto on_boundary = [&](Vertex_handle v) { return v->info() < members.size(); };
   auto share_circle = [&](Vertex_handle u, Vertex_handle v) {
     if (!on_boundary(u) || !on_boundary(v)) return false;
