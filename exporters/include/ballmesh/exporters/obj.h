@@ -9,7 +9,8 @@
 
 namespace ballmesh::exporters {
 
-// Writes `mesh` to `path` atomically; on failure an existing file is left untouched.
+// Writes `mesh` to `path` atomically, a few MB at a time; on failure an existing file is left
+// untouched (IoError, or InvalidArgument for a triangle whose corner is past the vertices).
 [[nodiscard]] Status write_obj(const std::string& path, const Mesh& mesh) noexcept;
 
 }  // namespace ballmesh::exporters

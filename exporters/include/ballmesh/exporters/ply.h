@@ -15,7 +15,9 @@ struct PlyOptions {
 };
 
 // Writes `mesh` to `path` atomically (a temporary file beside it, then renamed); on failure
-// any existing file at `path` is left untouched and the status is IoError.
+// any existing file at `path` is left untouched and the status is IoError (InvalidArgument
+// for a triangle whose corner is past the vertices). The file is written a few MB at a time,
+// never held whole in memory.
 [[nodiscard]] Status write_ply(const std::string& path, const Mesh& mesh,
                                const PlyOptions& options = {}) noexcept;
 
