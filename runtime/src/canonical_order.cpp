@@ -21,8 +21,8 @@ void put_in_canonical_order(std::vector<Vec3>& positions, std::vector<std::uint3
   }
   triangles.swap(sorted);
   triangle_ball.swap(sorted_ball);
-  // The unsorted arrays go before the vertices' new arrays come: 16 bytes a triangle less at
-  // the build's peak, which is here on unions with much exposed surface.
+  // The unsorted arrays go before the vertices' new arrays come: 16 bytes a triangle less in
+  // the build's last steps, where unions with much exposed surface came to their peak.
   std::vector<std::uint32_t>().swap(sorted);
   std::vector<std::uint32_t>().swap(sorted_ball);
   // Vertices: by first use in that order.
