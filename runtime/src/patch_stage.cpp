@@ -128,20 +128,41 @@ void index_boundary_balls(const std::vector<BallLoops>& loops, std::size_t point
 }
 
 // Reorders the triangles so that each ball's are together, balls ascending, keeping their
-// order within a ball (a counting sort).
-void group_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& triangle_ball,
-                   std::size_t ball_count) {
-  std::vector<std::uint32_t> start(ball_count + 1, 0);
-  for (const std::uint32_t b : triangle_ball) ++start[b + 1];
-  for (std::size_t b = 0; b < ball_count; ++b) start[b + 1] += start[b];
-  std::vector<std::uint32_t> sorted(triangles.size()), sorted_ball(triangle_ball.size());
-  for (std::size_t t = 0; t < triangle_ball.size(); ++t) {
-    const std::uint32_t to = start[triangle_ball[t]]++;
-    for (int c = 0; c < 3; ++c) sorted[3 * to + c] = triangles[3 * t + c];
-    sorted_ball[to] = triangle_ball[t];
+// order within a ball: what a stable counting sort gives. The array is in that order up to
+// the patches redone, which were appended at its end: those (a few percent) are sorted apart
+// and merged in from the back, in place. A counting sort's copy of the whole array was the
+// loose 1M union's peak (16 bytes a triangle, 217 MiB).
+void group_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& triangle_ball) {
+  const std::size_t n = triangle_ball.size();
+  const std::size_t prefix = std::size_t(std::is_sorted_until(triangle_ball.begin(), triangle_ball.end()) -
+                                         triangle_ball.begin());
+  if (prefix == n) return;
+  const std::size_t m = n - prefix;
+  std::vector<std::uint32_t> order(m);
+  for (std::size_t k = 0; k < m; ++k) order[k] = std::uint32_t(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return triangle_ball[prefix + x] < triangle_ball[prefix + y];
+  });
+  std::vector<std::uint32_t> tail(3 * m), tail_ball(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t t = prefix + order[k];
+    tail_ball[k] = triangle_ball[t];
+    for (int c = 0; c < 3; ++c) tail[3 * k + c] = triangles[3 * t + c];
   }
-  triangles.swap(sorted);
-  triangle_ball.swap(sorted_ball);
+  // From the back: the larger ball goes last; on a tie the sorted part's triangle stays first.
+  std::size_t i = prefix, j = m, w = n;
+  while (j > 0) {
+    --w;
+    if (i > 0 && triangle_ball[i - 1] > tail_ball[j - 1]) {
+      --i;
+      triangle_ball[w] = triangle_ball[i];
+      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = triangles[3 * i + c];
+    } else {
+      --j;
+      triangle_ball[w] = tail_ball[j];
+      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = tail[3 * j + c];
+    }
+  }
 }
 
 // Extends the table to the new points [first, end) of arc `arc`: they lie on its two balls.
@@ -438,7 +459,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   }
   // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
   // a tile's triangles in the untiled build's order.
-  if (resampled) group_by_ball(s.triangles, s.triangle_ball, s.balls.size());
+  if (resampled) group_by_ball(s.triangles, s.triangle_ball);
   for (const BallLoops& bl : s.loops) {
     if (tile && (*tile->ring)[bl.ball] != 0) continue;  // a tile counts its owned balls
     stats.patches += components[bl.ball];
