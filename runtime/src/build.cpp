@@ -142,7 +142,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
   stats.seconds_check = seconds_since(t_check);
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
-  detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls.size());
+  detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls);
 
   detail::write_output_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
   progress.report("cleanup", 1, 1);

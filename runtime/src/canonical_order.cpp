@@ -1,30 +1,52 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/canonical_order.h"
 
+#include <algorithm>
+
 #include "detail/geometry.h"
 
 namespace ballmesh::detail {
 
-void put_in_canonical_order(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
-                            std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls,
-                            std::size_t ball_count) {
-  // Triangles: a stable counting sort by ball.
-  const std::size_t nt = triangle_ball.size();
-  std::vector<std::uint32_t> start(ball_count + 1, 0);
-  for (const std::uint32_t b : triangle_ball) ++start[b + 1];
-  for (std::size_t b = 0; b < ball_count; ++b) start[b + 1] += start[b];
-  std::vector<std::uint32_t> sorted(3 * nt), sorted_ball(nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::uint32_t to = start[triangle_ball[t]]++;
-    for (int c = 0; c < 3; ++c) sorted[3 * to + c] = triangles[3 * t + c];
-    sorted_ball[to] = triangle_ball[t];
+void group_triangles_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& triangle_ball) {
+  const std::size_t n = triangle_ball.size();
+  const std::size_t prefix = std::size_t(std::is_sorted_until(triangle_ball.begin(), triangle_ball.end()) -
+                                         triangle_ball.begin());
+  if (prefix == n) return;
+  const std::size_t m = n - prefix;
+  std::vector<std::uint32_t> order(m);
+  for (std::size_t k = 0; k < m; ++k) order[k] = std::uint32_t(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return triangle_ball[prefix + x] < triangle_ball[prefix + y];
+  });
+  std::vector<std::uint32_t> tail(3 * m), tail_ball(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t t = prefix + order[k];
+    tail_ball[k] = triangle_ball[t];
+    for (int c = 0; c < 3; ++c) tail[3 * k + c] = triangles[3 * t + c];
   }
-  triangles.swap(sorted);
-  triangle_ball.swap(sorted_ball);
-  // The unsorted arrays go before the vertices' new arrays come: 16 bytes a triangle less in
-  // the build's last steps, where unions with much exposed surface came to their peak.
-  std::vector<std::uint32_t>().swap(sorted);
-  std::vector<std::uint32_t>().swap(sorted_ball);
+  // From the back: the larger ball goes last; on a tie the sorted part's triangle stays first.
+  std::size_t i = prefix, j = m, w = n;
+  while (j > 0) {
+    --w;
+    if (i > 0 && triangle_ball[i - 1] > tail_ball[j - 1]) {
+      --i;
+      triangle_ball[w] = triangle_ball[i];
+      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = triangles[3 * i + c];
+    } else {
+      --j;
+      triangle_ball[w] = tail_ball[j];
+      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = tail[3 * j + c];
+    }
+  }
+}
+
+void put_in_canonical_order(std::vector<Vec3>& positions, std::vector<std::uint32_t>& triangles,
+                            std::vector<std::uint32_t>& triangle_ball, std::vector<std::uint32_t>& vertex_balls) {
+  group_triangles_by_ball(triangles, triangle_ball);
+  // The returned mesh takes these arrays: without the slack of their growth in the patch
+  // stage (a third of the loose 1M union's triangle array).
+  triangles.shrink_to_fit();
+  triangle_ball.shrink_to_fit();
   // Vertices: by first use in that order.
   std::vector<std::uint32_t> new_index(positions.size(), kNone);
   std::uint32_t next = 0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/patch_stage.h"
 
+#include "detail/canonical_order.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -125,44 +127,6 @@ void index_boundary_balls(const std::vector<BallLoops>& loops, std::size_t point
   }
   offsets[points] = w;
   table.balls.resize(w);
-}
-
-// Reorders the triangles so that each ball's are together, balls ascending, keeping their
-// order within a ball: what a stable counting sort gives. The array is in that order up to
-// the patches redone, which were appended at its end: those (a few percent) are sorted apart
-// and merged in from the back, in place. A counting sort's copy of the whole array was the
-// loose 1M union's peak (16 bytes a triangle, 217 MiB).
-void group_by_ball(std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>& triangle_ball) {
-  const std::size_t n = triangle_ball.size();
-  const std::size_t prefix = std::size_t(std::is_sorted_until(triangle_ball.begin(), triangle_ball.end()) -
-                                         triangle_ball.begin());
-  if (prefix == n) return;
-  const std::size_t m = n - prefix;
-  std::vector<std::uint32_t> order(m);
-  for (std::size_t k = 0; k < m; ++k) order[k] = std::uint32_t(k);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return triangle_ball[prefix + x] < triangle_ball[prefix + y];
-  });
-  std::vector<std::uint32_t> tail(3 * m), tail_ball(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t t = prefix + order[k];
-    tail_ball[k] = triangle_ball[t];
-    for (int c = 0; c < 3; ++c) tail[3 * k + c] = triangles[3 * t + c];
-  }
-  // From the back: the larger ball goes last; on a tie the sorted part's triangle stays first.
-  std::size_t i = prefix, j = m, w = n;
-  while (j > 0) {
-    --w;
-    if (i > 0 && triangle_ball[i - 1] > tail_ball[j - 1]) {
-      --i;
-      triangle_ball[w] = triangle_ball[i];
-      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = triangles[3 * i + c];
-    } else {
-      --j;
-      triangle_ball[w] = tail_ball[j];
-      for (int c = 0; c < 3; ++c) triangles[3 * w + c] = tail[3 * j + c];
-    }
-  }
 }
 
 // Extends the table to the new points [first, end) of arc `arc`: they lie on its two balls.
@@ -459,7 +423,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   }
   // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
   // a tile's triangles in the untiled build's order.
-  if (resampled) group_by_ball(s.triangles, s.triangle_ball);
+  if (resampled) group_triangles_by_ball(s.triangles, s.triangle_ball);
   for (const BallLoops& bl : s.loops) {
     if (tile && (*tile->ring)[bl.ball] != 0) continue;  // a tile counts its owned balls
     stats.patches += components[bl.ball];

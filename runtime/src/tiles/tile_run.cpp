@@ -302,7 +302,7 @@ void join_tile_outputs(std::vector<TileOutput>& parts, std::size_t balls, TiledM
     std::vector<std::uint32_t>().swap(t.triangles);
   }
   // Welded-away copies are left unused; the canonical order drops them.
-  put_in_canonical_order(out.positions, out.triangles, out.triangle_ball, out.vertex_balls, n);
+  put_in_canonical_order(out.positions, out.triangles, out.triangle_ball, out.vertex_balls);
 
   for (const TileOutput& t : parts) add_tile_stats(t.stats, out.stats);
 }
