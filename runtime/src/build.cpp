@@ -90,18 +90,6 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
   return Status::success();
 }
 
-// What the patch stage worked from (the complex, the arcs' points and the boundary balls) is
-// let go rather than kept for the next build: the check, the canonical order and the output
-// arrays that follow are where a union with much exposed surface peaks, and these held 480 MB
-// of the loose 1M union's peak there. A context's next build also triangulates without them
-// (the triangulation is where a blob peaks). Touching them afresh costs the next build of that
-// size about a tenth of a second.
-void release_patch_inputs(Context::Scratch& s) {
-  s.complex = detail::DualComplex{};
-  s.arc_points = detail::ArcPoints{};
-  s.boundary_balls = detail::BoundaryBalls{};
-}
-
 Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
              detail::Progress& progress, Mesh& out, BuildStats& stats) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -136,9 +124,8 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   // The mesh must be the union's boundary before it is returned (always on; linear).
   const auto t_check = std::chrono::steady_clock::now();
   detail::SelfCheckInput check = check_input(s.positions, s.triangles, s.triangle_ball, s, diagonal);
-  check.topology = s.complex.topology;
+  check.topology = stats.topology;  // the complex's; mesh_union has let the complex go
   check.topology.voids -= stats.filled_voids;
-  release_patch_inputs(s);
   const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
   stats.seconds_check = seconds_since(t_check);
   if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};

@@ -126,6 +126,12 @@ Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progres
               "mesh check failed: ball " + std::to_string(lost) + " is exposed but its patch has no triangle"};
   }
 
+  // The patch stage's inputs are no longer read. At a million loose balls they were 480 MB,
+  // lifting the clean-up's peak (its incidence table) by as much.
+  s.arc_points = ArcPoints{};
+  s.boundary_balls = BoundaryBalls{};
+  if (!in.keep_complex) s.complex = DualComplex{};
+
   if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   CleanupStats cleanup;
   clean_up_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, s.balls, in.merge, in.diagonal,

@@ -98,6 +98,7 @@ void run_tile(Context::Scratch& s, const std::vector<Ball>& tile_balls, const Un
   meshing.owned = &owned;
   meshing.tile = &role;
   meshing.filled_lowest_balls = &filled_lowest;
+  meshing.keep_complex = true;  // its arcs, vertices and owned simplices are read below
   std::vector<std::uint32_t> vb;
   out.status = mesh_union(s, meshing, progress, out.stats, vb);
   out.ids = ids;
