@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "detail/boundary_loops.h"
 
-#include "detail/parallel.h"
-
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -80,11 +78,8 @@ Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, Ball
   return Status::success();
 }
 
-Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
-                            const ContextHooks& hooks, std::vector<BallLoops>& out) {
-  out.clear();
-  // Each arc once on each of its balls, grouped by ball (a counting sort keeps the arcs of
-  // one ball ascending).
+void group_arcs_by_ball(const DualComplex& complex, BallArcs& out) {
+  // A counting sort keeps the arcs of one ball ascending.
   std::uint32_t balls = 0;
   for (const CircleArc& a : complex.arcs) balls = std::max({balls, a.i + 1, a.j + 1});
   std::vector<std::uint32_t> start(std::size_t(balls) + 1, 0);
@@ -93,32 +88,22 @@ Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
     ++start[a.j + 1];
   }
   for (std::uint32_t b = 0; b < balls; ++b) start[b + 1] += start[b];
-  std::vector<std::uint32_t> arcs_by_ball(start[balls]);
+  out.arcs.assign(start[balls], 0);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::uint32_t a = 0; a < complex.arcs.size(); ++a) {
-      arcs_by_ball[fill[complex.arcs[a].i]++] = a;
-      arcs_by_ball[fill[complex.arcs[a].j]++] = a;
+      out.arcs[fill[complex.arcs[a].i]++] = a;
+      out.arcs[fill[complex.arcs[a].j]++] = a;
     }
   }
+  out.balls.clear();
+  out.start.clear();
   for (std::uint32_t b = 0; b < balls; ++b) {
     if (start[b] == start[b + 1]) continue;
-    BallLoops ball;
-    ball.ball = b;
-    ball.arcs.assign(arcs_by_ball.begin() + start[b], arcs_by_ball.begin() + start[b + 1]);
-    out.push_back(std::move(ball));
+    out.balls.push_back(b);
+    out.start.push_back(start[b]);
   }
-  // Each ball's loops apart; the first failure in ball order is the one reported (linked
-  // again here for its message: failures are bugs, not a path worth a Status per ball).
-  std::vector<std::uint8_t> failed(out.size(), 0);
-  parallel_for(hooks, out.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    LinkScratch scratch;
-    for (std::size_t k = begin; k < end; ++k) failed[k] = !link_ball_loops(complex, points, out[k], scratch).ok();
-  });
-  LinkScratch scratch;
-  for (std::size_t k = 0; k < out.size(); ++k)
-    if (failed[k]) return link_ball_loops(complex, points, out[k], scratch);
-  return Status::success();
+  out.start.push_back(start[balls]);
 }
 
 }  // namespace ballmesh::detail

@@ -101,22 +101,24 @@ void place_arc_points(const DualComplex& complex, const ArcGeometry& g, std::uin
   write_arc_run(arc, g, segments, first_new, points.place_run(a, run_length(arc, segments)), positions.data());
 }
 
-// Which balls' loops pass through each boundary point, as a compressed table.
-void index_boundary_balls(const std::vector<BallLoops>& loops, std::size_t points,
+// Which balls' loops pass through each boundary point, as a compressed table. A ball's
+// loops are made of its arcs' points (link_ball_loops), so these are the balls of the arcs
+// through the point.
+void index_boundary_balls(const BallArcs& ball_arcs, const ArcPoints& arc_points, std::size_t points,
                           BoundaryBalls& table) {
   std::vector<std::uint32_t>& offsets = table.offsets;
   offsets.assign(points + 1, 0);
-  for (const BallLoops& bl : loops)
-    for (const auto& loop : bl.loops)
-      for (const std::uint32_t v : loop) ++offsets[v + 1];
+  for (std::size_t k = 0; k < ball_arcs.size(); ++k)
+    for (const std::uint32_t* a = ball_arcs.arcs_begin(k); a != ball_arcs.arcs_end(k); ++a)
+      for (const std::uint32_t v : arc_points[*a]) ++offsets[v + 1];
   for (std::size_t v = 0; v < points; ++v) offsets[v + 1] += offsets[v];
   table.balls.assign(offsets[points], 0);
   std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-  for (const BallLoops& bl : loops)
-    for (const auto& loop : bl.loops)
-      for (const std::uint32_t v : loop) table.balls[fill[v]++] = bl.ball;
-  // Sort each point's balls and drop repeats (a loop may pass a merged point twice),
-  // compacting the table as we go.
+  for (std::size_t k = 0; k < ball_arcs.size(); ++k)
+    for (const std::uint32_t* a = ball_arcs.arcs_begin(k); a != ball_arcs.arcs_end(k); ++a)
+      for (const std::uint32_t v : arc_points[*a]) table.balls[fill[v]++] = ball_arcs.balls[k];
+  // Sort each point's balls and drop repeats (a boundary vertex ends two arcs of a ball, and
+  // a loop may pass a merged point twice), compacting the table as we go.
   std::uint32_t w = 0;
   for (std::size_t v = 0; v < points; ++v) {
     auto first = table.balls.begin() + offsets[v], last = table.balls.begin() + offsets[v + 1];
@@ -142,11 +144,17 @@ void extend_boundary_balls(BoundaryBalls& table, std::size_t first, std::size_t 
   }
 }
 
-void run_patch_job(const Context::Scratch& s, const BallLoops& bl, MeshMode mode, double tolerance,
+// Entry k of s.ball_arcs: its loops chained, then its patch tessellated.
+void run_patch_job(const Context::Scratch& s, std::uint32_t k, MeshMode mode, double tolerance,
                    std::uint64_t max_points, std::vector<Ball>& neighbours, PatchJob& job) {
   const DualComplex& complex = s.complex;
   job.points.clear();
   job.triangles.clear();
+  BallLoops& bl = job.loops;
+  bl.ball = s.ball_arcs.balls[k];
+  bl.arcs.assign(s.ball_arcs.arcs_begin(k), s.ball_arcs.arcs_end(k));
+  job.link_status = link_ball_loops(complex, s.arc_points, bl, job.link);
+  if (!job.link_status.ok()) return;
   PatchRequest request;
   request.ball = s.balls[bl.ball];
   request.ball_id = bl.ball;
@@ -267,10 +275,10 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       write_arc_run(complex.arcs[a], geometry(a), segments[a], new_first[a], s.arc_points.slot(a), s.positions.data());
   });
 
-  // Balls (indices into s.loops) still to tessellate; all of them at first.
-  if (Status st = build_boundary_loops(complex, s.arc_points, progress.hooks(), s.loops); !st.ok())
-    return st;
-  index_boundary_balls(s.loops, s.positions.size(), s.boundary_balls);
+  // Balls (entries of s.ball_arcs) still to tessellate; all of them at first.
+  group_arcs_by_ball(complex, s.ball_arcs);
+  const BallArcs& ball_arcs = s.ball_arcs;
+  index_boundary_balls(ball_arcs, s.arc_points, s.positions.size(), s.boundary_balls);
   auto meshed = [&](std::uint32_t ball) {
     return !tile || (*tile->ring)[ball] != tile->edge_ring;
   };
@@ -295,12 +303,13 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     return lo != hi;
   };
   std::vector<std::uint32_t> pending;
-  for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-    if (meshed(s.loops[k].ball)) pending.push_back(k);
+  for (std::uint32_t k = 0; k < ball_arcs.size(); ++k)
+    if (meshed(ball_arcs.balls[k])) pending.push_back(k);
   std::vector<std::uint8_t> redo;
   std::vector<std::uint32_t> failed;
   std::vector<std::uint32_t> refine;  // arcs to sample finer after this round
   std::vector<std::uint32_t> components(s.balls.size(), 0);
+  std::vector<std::uint32_t> loop_counts(ball_arcs.size(), 0);  // of each entry's patch kept
   // Patches are tessellated a block at a time, concurrently through the context's
   // parallel_for, each into its own job; the jobs are then appended in order, so the output
   // is the same whatever the thread count.
@@ -320,15 +329,15 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       parallel_for(progress.hooks(), count, kGrain, [&](std::size_t begin, std::size_t end) {
         std::vector<Ball> neighbours;
         for (std::size_t x = begin; x < end; ++x)
-          run_patch_job(s, s.loops[pending[first + x]], options.mode, tolerance, max_points,
-                        neighbours, jobs[x]);
+          run_patch_job(s, pending[first + x], options.mode, tolerance, max_points, neighbours, jobs[x]);
       });
       for (std::size_t x = 0; x < count; ++x) {
         if (!progress.report("patches", first + x, pending.size()))
           return {StatusCode::Cancelled, "cancelled"};
         const std::uint32_t k = pending[first + x];
-        const BallLoops& bl = s.loops[k];
         PatchJob& job = jobs[x];
+        if (!job.link_status.ok()) return job.link_status;
+        const BallLoops& bl = job.loops;
         if (is_imposed(bl.ball)) {
           // Its owner's requests, not its own; without any, its triangles if it has them.
           const auto [lo, hi] = imposed_at(std::uint32_t(round), bl.ball);
@@ -362,6 +371,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
           s.triangles.push_back(v >= kNewPointBase ? base + (v - kNewPointBase) : v);
         s.triangle_ball.resize(s.triangles.size() / 3, bl.ball);
         components[bl.ball] = job.result.components;
+        loop_counts[k] = std::uint32_t(bl.loops.size());
         if (s.triangles.size() / 3 > options.max_triangles) return too_many();
       }
     }
@@ -369,14 +379,14 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     if (failed.empty()) {
       // Nothing failed here, but a halo ball's owner saw a request in a later round.
       pending.clear();
-      for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-        if (has_imposed(std::uint32_t(round + 1), s.loops[k].ball) && meshed(s.loops[k].ball)) pending.push_back(k);
+      for (std::uint32_t k = 0; k < ball_arcs.size(); ++k)
+        if (has_imposed(std::uint32_t(round + 1), ball_arcs.balls[k]) && meshed(ball_arcs.balls[k])) pending.push_back(k);
       continue;
     }
     if (round == kMaxResampling)
-      return {StatusCode::Internal, "the arcs of ball " + std::to_string(s.loops[failed[0]].ball) +
+      return {StatusCode::Internal, "the arcs of ball " + std::to_string(ball_arcs.balls[failed[0]]) +
                                         " still cross after resampling"};
-    for (const std::uint32_t k : failed) stats.resampled_balls += !tile || (*tile->ring)[s.loops[k].ball] == 0;
+    for (const std::uint32_t k : failed) stats.resampled_balls += !tile || (*tile->ring)[ball_arcs.balls[k]] == 0;
     resampled = true;
 
     // Sample the offending arcs finer. The balls on both sides of those arcs must be
@@ -398,7 +408,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       extend_boundary_balls(s.boundary_balls, before, s.positions.size(), complex.arcs[a]);
       redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
     }
-    for (const std::uint32_t k : failed) redo[s.loops[k].ball] = 1;
+    for (const std::uint32_t k : failed) redo[ball_arcs.balls[k]] = 1;
     std::size_t w = 0;
     for (std::size_t t = 0; t < s.triangle_ball.size(); ++t) {
       if (redo[s.triangle_ball[t]]) continue;
@@ -408,32 +418,29 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     s.triangles.resize(3 * w);
     s.triangle_ball.resize(w);
     pending.clear();
-    LinkScratch link_scratch;
-    for (std::uint32_t k = 0; k < s.loops.size(); ++k)
-      if ((redo[s.loops[k].ball] || has_imposed(std::uint32_t(round + 1), s.loops[k].ball)) && meshed(s.loops[k].ball)) {
-        pending.push_back(k);
-        if (Status st = link_ball_loops(complex, s.arc_points, s.loops[k], link_scratch); !st.ok()) return st;
-      }
+    for (std::uint32_t k = 0; k < ball_arcs.size(); ++k) {
+      const std::uint32_t b = ball_arcs.balls[k];
+      if ((redo[b] || has_imposed(std::uint32_t(round + 1), b)) && meshed(b)) pending.push_back(k);
+    }
     redone += pending.size();
-    if (redone > kResamplingBudget * s.loops.size() + kResamplingSlack)
-      return {StatusCode::Internal, "the arcs of ball " + std::to_string(s.loops[failed[0]].ball) +
+    if (redone > kResamplingBudget * ball_arcs.size() + kResamplingSlack)
+      return {StatusCode::Internal, "the arcs of ball " + std::to_string(ball_arcs.balls[failed[0]]) +
                                         " still cross after resampling (its budget of " +
-                                        std::to_string(kResamplingBudget * s.loops.size() + kResamplingSlack) +
+                                        std::to_string(kResamplingBudget * ball_arcs.size() + kResamplingSlack) +
                                         " patches redone is spent)"};
   }
   // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
   // a tile's triangles in the untiled build's order.
   if (resampled) group_triangles_by_ball(s.triangles, s.triangle_ball);
-  for (const BallLoops& bl : s.loops) {
-    if (tile && (*tile->ring)[bl.ball] != 0) continue;  // a tile counts its owned balls
-    stats.patches += components[bl.ball];
-    stats.loops += std::uint32_t(bl.loops.size());
-    if (components[bl.ball] > 0) ++stats.exposed_balls;
+  for (std::size_t k = 0; k < ball_arcs.size(); ++k) {
+    const std::uint32_t b = ball_arcs.balls[k];
+    if (tile && (*tile->ring)[b] != 0) continue;  // a tile counts its owned balls
+    stats.patches += components[b];
+    stats.loops += loop_counts[k];
+    if (components[b] > 0) ++stats.exposed_balls;
   }
-  // Every build makes its loops afresh (build_boundary_loops), so keeping them would save
-  // nothing: freed before the clean-up, whose peak they were part of (a vector per ball and
-  // per loop).
-  std::vector<BallLoops>().swap(s.loops);
+  // Every build groups the arcs afresh, so keeping them would save nothing.
+  s.ball_arcs = BallArcs{};
   return Status::success();
 }
 

@@ -76,11 +76,19 @@ struct BallLoops {
   std::vector<std::uint32_t> arcs;                // arcs on this ball (indices into complex.arcs)
 };
 
-// Groups the arcs by ball and chains them, balls in parallel through `hooks`. Fails with
-// Internal when the arcs do not close up into loops (a boundary vertex reached by other
-// than one incoming and one outgoing arc).
-Status build_boundary_loops(const DualComplex& complex, const ArcPoints& points,
-                            const ContextHooks& hooks, std::vector<BallLoops>& out);
+// Every ball with an arc, ascending, and its arcs, ascending: entry k is ball balls[k], with
+// arcs[start[k] .. start[k + 1]). The loops are chained from it a ball at a time where they
+// are used (link_ball_loops), not kept for every ball at once: as a vector per ball and per
+// loop they were 261 MiB of the loose 1M union's patch-stage peak; this is 53 MB.
+struct BallArcs {
+  std::vector<std::uint32_t> balls, start, arcs;
+  std::size_t size() const { return balls.size(); }
+  const std::uint32_t* arcs_begin(std::size_t k) const { return arcs.data() + start[k]; }
+  const std::uint32_t* arcs_end(std::size_t k) const { return arcs.data() + start[k + 1]; }
+};
+
+// Each arc once on each of its balls, grouped by ball.
+void group_arcs_by_ball(const DualComplex& complex, BallArcs& out);
 
 // Buffers link_ball_loops works in, reused from one ball to the next.
 struct LinkScratch {
@@ -89,8 +97,9 @@ struct LinkScratch {
   std::vector<std::uint32_t> loop;
 };
 
-// Chains the loops of one ball again from its arcs (`ball.ball`, `ball.arcs`), after some of
-// those arcs were sampled anew.
+// Chains the loops of one ball from its arcs (`ball.ball`, `ball.arcs`), reusing the
+// vectors of `ball.loops`. Fails with Internal when the arcs do not close up into loops (a
+// boundary vertex reached by other than one incoming and one outgoing arc).
 Status link_ball_loops(const DualComplex& complex, const ArcPoints& points, BallLoops& ball,
                        LinkScratch& scratch);
 

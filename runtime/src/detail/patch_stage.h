@@ -43,7 +43,7 @@ struct TileRole {
 };
 
 // Fills s.positions (boundary vertices, then arc points, then interior points),
-// s.arc_points, s.loops, s.triangles and s.triangle_ball (grouped by ball, ascending) from
+// s.arc_points, s.boundary_balls, s.triangles and s.triangle_ball (grouped by ball, ascending) from
 // s.complex. Patches whose chords cross, or whose loops have fewer than three points, get
 // their arcs sampled finer and only the balls on those arcs are tessellated again.
 Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tolerance,

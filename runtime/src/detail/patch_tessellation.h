@@ -10,6 +10,7 @@
 #include <ballmesh/build.h>
 #include <ballmesh/status.h>
 
+#include "detail/boundary_loops.h"
 #include "detail/geometry.h"
 
 namespace ballmesh::detail {
@@ -70,6 +71,10 @@ struct PatchScratch {
 
 // One ball's tessellation, done apart from the shared output (patches run concurrently).
 struct PatchJob {
+  // The ball's loops, chained in the job (link_status says whether they closed).
+  BallLoops loops;
+  LinkScratch link;
+  Status link_status;
   Status status;
   PatchResult result;
   std::vector<Vec3> points;

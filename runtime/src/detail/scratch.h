@@ -39,7 +39,7 @@ struct Context::Scratch {
   std::vector<std::uint32_t> triangles;
   std::vector<std::uint32_t> triangle_ball;
   detail::ArcPoints arc_points;
-  std::vector<detail::BallLoops> loops;
+  detail::BallArcs ball_arcs;
   detail::BoundaryBalls boundary_balls;
   detail::SelfCheckScratch check;
   std::vector<detail::PatchJob> patch_jobs;  // a block of patches in flight, with their buffers
