@@ -213,6 +213,9 @@ SelfCheckResult check_built_mesh(const SelfCheckInput& in, const ContextHooks& h
       return fail(manifold_failure(VertexFault(fault[v]), TB[t]));
     }
 
+  if (!in.scratch || half_edges.capacity() * sizeof(Out) > SelfCheckScratch::kKeptBytes)
+    std::vector<Out>().swap(half_edges);  // not needed below
+
   // 4. Shells: components over edges, each one's signed volume and Euler characteristic
   // (closed: E = 3F/2, so chi = V - F/2).
   UnionFind components(nv);

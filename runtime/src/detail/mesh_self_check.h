@@ -3,6 +3,7 @@
 // union's boundary is an error naming the balls, never a returned mesh. Linear in the mesh.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,12 +25,17 @@ inline double sliver_area_bound(double radius, double diagonal) {
 }
 
 // The check's half-edges, kept by the Context between builds: on the 1M blob they are 53 MB,
-// which the allocator maps afresh (and the kernel faults in page by page) every time.
+// which the allocator maps afresh (and the kernel faults in page by page) every time. Past
+// kKeptBytes they are let go once the check has used them: a union with that much surface
+// peaks in the steps after the check (the canonical order's new arrays), which they lifted
+// by 326 MiB for the loose 1M union (14M triangles), and mapping them again is a small part
+// of a build that size.
 struct SelfCheckScratch {
   struct HalfEdge {
     std::uint32_t to, link;  // for triangle (a, b, c): a -> b, with c the link vertex
   };
   std::vector<HalfEdge> out;
+  static constexpr std::size_t kKeptBytes = std::size_t(64) << 20;
 };
 
 struct SelfCheckInput {
