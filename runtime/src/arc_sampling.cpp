@@ -21,7 +21,7 @@ Vec3 any_perpendicular(const Vec3& u) {
 }
 }  // namespace
 
-ArcGeometry arc_geometry(const std::vector<Ball>& balls, const DualComplex& complex,
+ArcGeometry arc_geometry(const std::vector<Ball>& balls, const std::vector<Vec3>& vertex_points,
                          const CircleArc& arc) {
   const Ball& bi = balls[arc.i];
   const Ball& bj = balls[arc.j];
@@ -38,8 +38,8 @@ ArcGeometry arc_geometry(const std::vector<Ball>& balls, const DualComplex& comp
     g.sweep = kTwoPi;
     return g;
   }
-  const Vec3 ps = complex.vertices[std::size_t(arc.start)].p - g.centre;
-  const Vec3 pe = complex.vertices[std::size_t(arc.end)].p - g.centre;
+  const Vec3 ps = vertex_points[std::size_t(arc.start)] - g.centre;
+  const Vec3 pe = vertex_points[std::size_t(arc.end)] - g.centre;
   const Vec3 ps_flat = ps - glm::dot(ps, g.axis) * g.axis;
   const double len = glm::length(ps_flat);
   g.e1 = len > 0 ? ps_flat / len : any_perpendicular(g.axis);

@@ -87,7 +87,7 @@ struct Pieces {
 
 bool arc_is_short(const DualComplex& complex, const std::vector<Ball>& balls, const MergeScale& merge,
                   const CircleArc& a) {
-  const Vec3 d = complex.vertices[std::size_t(a.start)].p - complex.vertices[std::size_t(a.end)].p;
+  const Vec3 d = complex.vertex_points[std::size_t(a.start)] - complex.vertex_points[std::size_t(a.end)];
   const double min_distance = merge.distance(std::min(balls[a.i].r, balls[a.j].r));
   return glm::dot(d, d) < min_distance * min_distance;
 }
@@ -273,8 +273,8 @@ std::uint32_t count_tiny_pieces(const DualComplex& complex, const std::vector<Ba
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t k = slot[pieces.find(v)];
     if (k == kNone) continue;
-    piece[k].lo = glm::min(piece[k].lo, complex.vertices[v].p);
-    piece[k].hi = glm::max(piece[k].hi, complex.vertices[v].p);
+    piece[k].lo = glm::min(piece[k].lo, complex.vertex_points[v]);
+    piece[k].hi = glm::max(piece[k].hi, complex.vertex_points[v]);
   }
   std::vector<std::uint8_t> tiny(piece.size(), 0);
   std::uint32_t count = 0;

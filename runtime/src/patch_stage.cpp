@@ -238,7 +238,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   const std::size_t arcs = complex.arcs.size();
   // Each arc's geometry is computed again where its points are placed rather than kept: 112
   // bytes an arc were 635 MB of the loose 1M union's peak (5.7M arcs).
-  auto geometry = [&](std::size_t a) { return arc_geometry(s.balls, complex, complex.arcs[a]); };
+  // The boundary vertices' points: the complex's, then the same ones as the first positions.
+  const std::vector<Vec3>* vertex_points = &complex.vertex_points;
+  auto geometry = [&](std::size_t a) { return arc_geometry(s.balls, *vertex_points, complex.arcs[a]); };
   std::vector<std::uint32_t> segments(arcs);
   parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) segments[a] = arc_segments(geometry(a), options.mode, tolerance);
@@ -269,7 +271,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   s.arc_points.lay_out(run_lengths, std::size_t(arc_point_count) + arcs);  // room with each arc's end
   std::vector<std::uint32_t>().swap(run_lengths);
   s.positions.resize(new_total);
-  for (std::size_t v = 0; v < complex.vertices.size(); ++v) s.positions[v] = complex.vertices[v].p;
+  std::copy(complex.vertex_points.begin(), complex.vertex_points.end(), s.positions.begin());
+  vertex_points = &s.positions;
+  std::vector<Vec3>().swap(s.complex.vertex_points);
   parallel_for(progress.hooks(), arcs, 16384, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a)
       write_arc_run(complex.arcs[a], geometry(a), segments[a], new_first[a], s.arc_points.slot(a), s.positions.data());

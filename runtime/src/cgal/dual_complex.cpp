@@ -258,7 +258,7 @@ Status classify(Rt& rt, const std::vector<Ball>& balls, Progress& progress, Dual
       for (std::size_t x = b * kGrain; x < std::min(cells.size(), (b + 1) * kGrain); ++x)
         for (int k = 0; k < 4; ++k) {
           if (facet_in[4 * x + std::size_t(k)] != 2) continue;
-          add_boundary_vertices(balls, rt, cells[x], k, std::int32_t(at), out);
+          add_boundary_vertices(rt, cells[x], k, std::int32_t(at), out);
           at += std::size_t(boundary_vertex_count(cells[x], k));
         }
     }
@@ -433,8 +433,13 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     st = classify(rt, balls, progress, out, owned);
   }
   if (!st.ok()) return st;
-  // Once the triangulation is freed: the sort's keys and buffer would add to its peak.
+  // Once the triangulation is freed: the sort's keys and buffer, and the vertices' points,
+  // would add to its peak.
   canonicalize(progress.hooks(), out);
+  out.vertex_points.resize(out.vertices.size());
+  parallel_for(progress.hooks(), out.vertices.size(), 65536, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) out.vertex_points[v] = boundary_vertex_point(balls, out.vertices[v]);
+  });
   progress.report("classification", 1, 1);
   return Status::success();
 }

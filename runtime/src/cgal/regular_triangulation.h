@@ -87,8 +87,8 @@ int boundary_vertex_count(CellHandle c, int k) {
 // CellInfo::bv (DESIGN.md §2). Touches only this facet's data: safe on several threads.
 // (Instantiated for SequentialRt and ParallelRt.)
 template <class Rt>
-void add_boundary_vertices(const std::vector<Ball>& balls, const Rt& rt, typename Rt::Cell_handle c, int k,
-                           std::int32_t first, DualComplex& out);
+void add_boundary_vertices(const Rt& rt, typename Rt::Cell_handle c, int k, std::int32_t first,
+                           DualComplex& out);
 
 // Walks around every edge of R between real balls: edges of K become arcs between boundary
 // vertices, or full circles (DESIGN.md §3). Marks the balls of K's edges in

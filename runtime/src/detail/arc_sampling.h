@@ -20,7 +20,9 @@ struct ArcGeometry {
   double sweep = 0;
 };
 
-ArcGeometry arc_geometry(const std::vector<Ball>& balls, const DualComplex& complex,
+// `vertex_points[v]` is where boundary vertex v lies: the complex's vertex_points, or the
+// patch stage's positions, which start with them.
+ArcGeometry arc_geometry(const std::vector<Ball>& balls, const std::vector<Vec3>& vertex_points,
                          const CircleArc& arc);
 
 // Chord segments an arc needs: every chord within `tolerance` of the circle in tolerance

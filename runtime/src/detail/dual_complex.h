@@ -23,7 +23,6 @@ struct BoundaryVertex {
   // (c1 - c0) × (c2 - c0) points to, else 0. Exact (from the orientation of the dual cell on
   // this side), and unlike that cell's fourth ball the same in a tile as in the whole input.
   std::uint8_t side;
-  Vec3 p;
 };
 
 // An exposed arc of the circle S_i ∩ S_j. On the patch of ball i it runs from `start` to
@@ -40,6 +39,10 @@ struct CircleArc {
 
 struct DualComplex {
   std::vector<BoundaryVertex> vertices;
+  // Where each vertex lies (boundary_vertex_point), placed once the triangulation is freed:
+  // kept with the vertices, 24 bytes each were 89 MB of the loose 1M union's peak while
+  // the triangulation was classified. The patch stage takes them as its first positions.
+  std::vector<Vec3> vertex_points;
   std::vector<CircleArc> arcs;
   std::vector<std::uint32_t> isolated_balls;  // balls exposed as a whole sphere
   std::uint32_t hidden_balls = 0;             // balls with no exposed part
@@ -54,6 +57,9 @@ struct DualComplex {
   std::uint64_t owned_vertices = 0, owned_edges = 0, owned_triangles = 0, owned_cells = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> owned_edge_list;
 };
+
+// Where the spheres of v's three balls meet on v's side.
+Vec3 boundary_vertex_point(const std::vector<Ball>& balls, const BoundaryVertex& v);
 
 // Computes the dual complex of `balls` (at least one ball, all radii > 0). The output is in
 // a canonical order (vertices by balls and side, arcs by balls and start), independent of how the

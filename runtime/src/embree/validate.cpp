@@ -364,10 +364,10 @@ Status validate(const BallsView& view, const Mesh& mesh, const ValidationOptions
     std::vector<std::uint32_t> boundary_ball;
     for (std::size_t v = 0; v < complex.vertices.size(); ++v) {
       if (!tiny_vertex.empty() && tiny_vertex[v]) {
-        filled_points.push_back(complex.vertices[v].p);
+        filled_points.push_back(complex.vertex_points[v]);
         continue;
       }
-      boundary_points.push_back(complex.vertices[v].p);
+      boundary_points.push_back(complex.vertex_points[v]);
       boundary_ball.push_back(complex.vertices[v].ball[0]);
     }
     detail::embree::CoverageRequest request;
