@@ -126,10 +126,10 @@ Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progres
               "mesh check failed: ball " + std::to_string(lost) + " is exposed but its patch has no triangle"};
   }
 
-  // The patch stage's inputs are no longer read. At a million loose balls they were 480 MB,
-  // lifting the clean-up's peak (its incidence table) by as much.
+  // The patch stage's inputs are no longer read (it has let its own go). At a million loose
+  // balls these were 480 MB with the boundary balls, lifting the clean-up's peak (its
+  // incidence table) by as much.
   s.arc_points = ArcPoints{};
-  s.boundary_balls = BoundaryBalls{};
   if (!in.keep_complex) s.complex = DualComplex{};
 
   if (!progress.report("cleanup", 0, 1)) return {StatusCode::Cancelled, "cancelled"};

@@ -268,7 +268,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     new_total += new_point_count(complex.arcs[a], segments[a]);
     if (new_total >= kNewPointBase) return too_many();
   }
-  s.arc_points.lay_out(run_lengths, std::size_t(arc_point_count) + arcs);  // room with each arc's end
+  const std::size_t runs = std::size_t(arc_point_count) + arcs;  // with each arc's end
+  if (runs > ArcPoints::kMaxEntries) return too_many();
+  s.arc_points.lay_out(run_lengths, runs);
   std::vector<std::uint32_t>().swap(run_lengths);
   s.positions.resize(new_total);
   std::copy(complex.vertex_points.begin(), complex.vertex_points.end(), s.positions.begin());
@@ -278,6 +280,8 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     for (std::size_t a = begin; a < end; ++a)
       write_arc_run(complex.arcs[a], geometry(a), segments[a], new_first[a], s.arc_points.slot(a), s.positions.data());
   });
+  std::vector<std::uint32_t>().swap(new_first);
+  const std::size_t arc_positions = s.positions.size();
 
   // Balls (entries of s.ball_arcs) still to tessellate; all of them at first.
   group_arcs_by_ball(complex, s.ball_arcs);
@@ -323,6 +327,24 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
   if (jobs.size() < std::min(kBlock, pending.size())) jobs.resize(std::min(kBlock, pending.size()));
   std::size_t redone = 0;  // patches tessellated again, over all rounds
   bool resampled = false;
+  // Once a sixteenth of the first round's patches is in, the mesh's arrays get room for all
+  // of them at the rate so far, with a quarter to spare. Grown by doubling instead, the last
+  // copy of the triangles (134 MB for the loose 1M union) came late in the round, where the
+  // stage peaks. Room reserved and not used is never touched: it costs address space, not
+  // memory. The output is the same either way.
+  bool reserved = false;
+  auto reserve_at_rate = [&](std::size_t done) {
+    reserved = true;
+    const double scale = 1.25 * double(pending.size()) / double(done);
+    const double triangles = std::min(scale * double(s.triangle_ball.size()), double(options.max_triangles) + 1.0);
+    const double points = double(arc_positions) + scale * double(s.positions.size() - arc_positions);
+    if (triangles > double(s.triangle_ball.capacity())) {
+      s.triangle_ball.reserve(std::size_t(triangles));
+      s.triangles.reserve(3 * std::size_t(triangles));
+    }
+    if (points > double(s.positions.capacity()))
+      s.positions.reserve(std::size_t(std::min(points, double(kNewPointBase))));
+  };
   for (int round = 0;; ++round) {
     failed.clear();
     refine.clear();
@@ -378,6 +400,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
         loop_counts[k] = std::uint32_t(bl.loops.size());
         if (s.triangles.size() / 3 > options.max_triangles) return too_many();
       }
+      if (round == 0 && !reserved && 16 * (first + count) >= pending.size()) reserve_at_rate(first + count);
     }
     if (failed.empty() && (imposed.empty() || std::uint32_t(round) >= last_imposed_round)) break;
     if (failed.empty()) {
@@ -406,6 +429,7 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
       arc_point_count += segments[a];
       if (arc_point_count > max_points) return too_many();
+      if (!s.arc_points.has_room(run_length(complex.arcs[a], segments[a]))) return too_many();
       const std::size_t before = s.positions.size();
       place_arc_points(complex, geometry(a), segments[a], a, s.positions, s.arc_points);
       // The new points lie on the loops of the arc's two balls only.
@@ -433,9 +457,6 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
                                         std::to_string(kResamplingBudget * ball_arcs.size() + kResamplingSlack) +
                                         " patches redone is spent)"};
   }
-  // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
-  // a tile's triangles in the untiled build's order.
-  if (resampled) group_triangles_by_ball(s.triangles, s.triangle_ball);
   for (std::size_t k = 0; k < ball_arcs.size(); ++k) {
     const std::uint32_t b = ball_arcs.balls[k];
     if (tile && (*tile->ring)[b] != 0) continue;  // a tile counts its owned balls
@@ -443,8 +464,14 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     stats.loops += loop_counts[k];
     if (components[b] > 0) ++stats.exposed_balls;
   }
-  // Every build groups the arcs afresh, so keeping them would save nothing.
+  // What only the patches read goes before the grouping below, which would otherwise peak
+  // on top of it (the loose 1M union's stage peaked there): every build makes it afresh.
   s.ball_arcs = BallArcs{};
+  s.boundary_balls = BoundaryBalls{};
+  std::vector<std::uint32_t>().swap(segments);
+  // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
+  // a tile's triangles in the untiled build's order.
+  if (resampled) group_triangles_by_ball(s.triangles, s.triangle_ball);
   return Status::success();
 }
 

@@ -19,9 +19,14 @@ namespace ballmesh::detail {
 // boundary vertices: start, interior points..., end. For a full circle: its points only.
 // Every arc's points are in one array (a vector per arc cost about 40 bytes and an allocation
 // an arc, 5.6M of them for the loose 1M union): an arc placed again is appended at the end,
-// its old run left unused, so resampling a few arcs moves no other.
+// its old run left unused, so resampling a few arcs moves no other. The array holds at most
+// kMaxEntries (runs start at 32-bit offsets: 8-byte ones were 23 MB more of the loose 1M
+// union's patch stage); the caller checks has_room first.
 class ArcPoints {
  public:
+  static constexpr std::size_t kMaxEntries = 0xffffffffu;
+  bool has_room(std::size_t more) const { return more <= kMaxEntries - points_.size(); }
+
   // One arc's points; valid until the next place_run.
   struct Run {
     const std::uint32_t *first, *last;
@@ -42,7 +47,7 @@ class ArcPoints {
   // Arc a placed again: a run of `length` points appended at the end (its old run left
   // unused), to be written through the pointer returned.
   std::uint32_t* place_run(std::size_t a, std::uint32_t length) {
-    first_[a] = points_.size();
+    first_[a] = std::uint32_t(points_.size());
     count_[a] = length;
     points_.resize(points_.size() + length);
     return points_.data() + first_[a];
@@ -57,7 +62,7 @@ class ArcPoints {
     count_ = counts;
     std::size_t at = 0;
     for (std::size_t a = 0; a < counts.size(); ++a) {
-      first_[a] = at;
+      first_[a] = std::uint32_t(at);
       at += counts[a];
     }
     points_.resize(at);
@@ -66,7 +71,7 @@ class ArcPoints {
 
  private:
   std::vector<std::uint32_t> points_;
-  std::vector<std::size_t> first_;
+  std::vector<std::uint32_t> first_;
   std::vector<std::uint32_t> count_;
 };
 

@@ -48,8 +48,8 @@ void write_output_mesh(const std::vector<Vec3>& positions, std::vector<std::uint
 // Meshes s.balls (working frame, contact rule applied) into s.positions, s.triangles,
 // s.triangle_ball and `vertex_balls` (three slots per vertex, Mesh::no_ball when unused),
 // filling the stats of those stages (not the frame's, the check's or the totals). The patch
-// stage's inputs (s.arc_points, s.boundary_balls, and s.complex unless in.keep_complex) are
-// freed once the patches are made: the complex's topology is in stats.topology.
+// stage's inputs (s.arc_points, and s.complex unless in.keep_complex) are freed once the
+// patches are made: the complex's topology is in stats.topology.
 Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progress, BuildStats& stats,
                   std::vector<std::uint32_t>& vertex_balls);
 
