@@ -258,6 +258,12 @@ Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base
   vertices.reserve(ball_in_complex.size());
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
     if (is_real(rt, v)) vertices.push_back(v);
+  // Room for every arc at once: each boundary vertex ends three arcs (one on each of its
+  // circles) and each arc but a full circle has two ends, with up to one full circle for two
+  // balls besides. Grown by doubling, the last copy of the arcs (113 MB for the loose 1M
+  // union) came where the classification peaks, the triangulation still held; room not used
+  // is never touched.
+  out.arcs.reserve(out.arcs.size() + 3 * out.vertices.size() / 2 + ball_in_complex.size() / 2);
   constexpr std::size_t kBlock = 2048, kWave = 64;
   const std::size_t blocks = (vertices.size() + kBlock - 1) / kBlock;
   std::vector<EdgeBlock> wave(std::min(kWave, blocks));
