@@ -47,22 +47,28 @@ void put_in_canonical_order(std::vector<Vec3>& positions, std::vector<std::uint3
   // stage (a third of the loose 1M union's triangle array).
   triangles.shrink_to_fit();
   triangle_ball.shrink_to_fit();
-  // Vertices: by first use in that order.
+  // Vertices: by first use in that order; any unused ones after them, to be dropped.
   std::vector<std::uint32_t> new_index(positions.size(), kNone);
   std::uint32_t next = 0;
   for (std::uint32_t& v : triangles) {
     if (new_index[v] == kNone) new_index[v] = next++;
     v = new_index[v];
   }
-  std::vector<Vec3> moved(next);
-  std::vector<std::uint32_t> moved_balls(3 * std::size_t(next));
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    if (new_index[v] == kNone) continue;
-    moved[new_index[v]] = positions[v];
-    for (int k = 0; k < 3; ++k) moved_balls[3 * std::size_t(new_index[v]) + k] = vertex_balls[3 * v + k];
-  }
-  positions.swap(moved);
-  vertex_balls.swap(moved_balls);
+  const std::uint32_t used = next;
+  for (std::uint32_t& x : new_index)
+    if (x == kNone) x = next++;
+  // Moved along the permutation's cycles, in place: new arrays of positions and balls were
+  // 261 MB on top of the loose 1M union's mesh, the build's peak after its check. The vertex
+  // at i goes to new_index[i]; the one it displaces is then at i, with its own target.
+  for (std::uint32_t i = 0; i < new_index.size(); ++i)
+    while (new_index[i] != i) {
+      const std::uint32_t j = new_index[i];
+      std::swap(positions[i], positions[j]);
+      for (int k = 0; k < 3; ++k) std::swap(vertex_balls[3 * std::size_t(i) + k], vertex_balls[3 * std::size_t(j) + k]);
+      std::swap(new_index[i], new_index[j]);
+    }
+  positions.resize(used);
+  vertex_balls.resize(3 * std::size_t(used));
 }
 
 }  // namespace ballmesh::detail
