@@ -281,6 +281,12 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
       write_arc_run(complex.arcs[a], geometry(a), segments[a], new_first[a], s.arc_points.slot(a), s.positions.data());
   });
   std::vector<std::uint32_t>().swap(new_first);
+  // From here an arc's segments are read off its run of points (23 MB less for the loose 1M
+  // union's 5.7M arcs).
+  std::vector<std::uint32_t>().swap(segments);
+  auto segments_of = [&](std::size_t a) {
+    return std::uint32_t(s.arc_points[a].size()) - (complex.arcs[a].start >= 0 ? 1u : 0u);
+  };
   const std::size_t arc_positions = s.positions.size();
 
   // Balls (entries of s.ball_arcs) still to tessellate; all of them at first.
@@ -422,16 +428,16 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     std::sort(refine.begin(), refine.end());
     refine.erase(std::unique(refine.begin(), refine.end()), refine.end());
     for (const std::uint32_t a : refine) {
-      if (segments[a] >= kMaxArcSegments)
+      if (segments_of(a) >= kMaxArcSegments)
         return {StatusCode::Internal, "arcs of balls " + std::to_string(complex.arcs[a].i) + " and " +
                                           std::to_string(complex.arcs[a].j) +
                                           " still cross another arc at the finest sampling"};
-      segments[a] = std::max<std::uint32_t>(2, 2 * segments[a]);
-      arc_point_count += segments[a];
+      const std::uint32_t finer = std::max<std::uint32_t>(2, 2 * segments_of(a));
+      arc_point_count += finer;
       if (arc_point_count > max_points) return too_many();
-      if (!s.arc_points.has_room(run_length(complex.arcs[a], segments[a]))) return too_many();
+      if (!s.arc_points.has_room(run_length(complex.arcs[a], finer))) return too_many();
       const std::size_t before = s.positions.size();
-      place_arc_points(complex, geometry(a), segments[a], a, s.positions, s.arc_points);
+      place_arc_points(complex, geometry(a), finer, a, s.positions, s.arc_points);
       // The new points lie on the loops of the arc's two balls only.
       extend_boundary_balls(s.boundary_balls, before, s.positions.size(), complex.arcs[a]);
       redo[complex.arcs[a].i] = redo[complex.arcs[a].j] = 1;
@@ -465,10 +471,9 @@ Status mesh_patches(Context::Scratch& s, const BuildOptions& options, double tol
     if (components[b] > 0) ++stats.exposed_balls;
   }
   // What only the patches read goes before the grouping below, which would otherwise peak
-  // on top of it (the loose 1M union's stage peaked there): every build makes it afresh.
+  // on top of it (the loose 1M union's stage peaked there): every build makes them afresh.
   s.ball_arcs = BallArcs{};
   s.boundary_balls = BoundaryBalls{};
-  std::vector<std::uint32_t>().swap(segments);
   // Grouped whenever a patch was redone (a tile's halo ball too), so that the clean-up meets
   // a tile's triangles in the untiled build's order.
   if (resampled) group_triangles_by_ball(s.triangles, s.triangle_ball);
