@@ -129,6 +129,10 @@ void index_boundary_balls(const BallArcs& ball_arcs, const ArcPoints& arc_points
   }
   offsets[points] = w;
   table.balls.resize(w);
+  // Each vertex came in twice a ball (it ends two of the ball's arcs): the array was filled
+  // at 1.7 times its size, and those pages stay with it unless it is made anew (46 MB for
+  // the loose 1M union, all through the patch stage).
+  table.balls.shrink_to_fit();
 }
 
 // Extends the table to the new points [first, end) of arc `arc`: they lie on its two balls.
