@@ -97,7 +97,7 @@ Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, 
 // The clean-up's and the void filling's temporaries are mid-sized: glibc keeps them in its
 // heap once freed (133 MiB of the loose 1M union's), where the check's half-edges, mapped
 // apart, cannot use them. Handed back to the system, the check no longer peaks on top of
-// them (1,020 MiB there before, 904 after).
+// them (1,020 MiB there before; 945 after, 342 MB of it the half-edges).
 void hand_back_free_heap() {
 #if defined(__GLIBC__)
   malloc_trim(0);
