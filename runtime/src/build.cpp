@@ -30,6 +30,7 @@
 #include "detail/progress.h"
 #include "detail/scratch.h"
 #include "detail/working_frame.h"
+#include "tiles/tile_plan.h"
 #include "tiles/tiled_build.h"
 
 namespace ballmesh {
@@ -72,13 +73,13 @@ std::uint32_t tile_count(const BuildOptions& options, std::size_t balls) {
 // says whether `out` and `stats` now hold the mesh; when not (the tiles could not be shown to
 // give the untiled mesh), the caller builds untiled.
 Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, std::uint32_t tiles,
-                      const detail::WorkingFrame& frame, detail::Progress& progress, Mesh& out,
+                      const std::vector<std::uint32_t>& owner, const detail::WorkingFrame& frame, detail::Progress& progress, Mesh& out,
                       BuildStats& stats, bool& built) {
   built = false;
   detail::TiledMesh tiled;
   bool equal = false;
   std::string why;
-  if (Status st = detail::build_tiled(s.balls, meshing, tiles, s.tile_scratch, progress, tiled, equal, why); !st.ok()) return st;
+  if (Status st = detail::build_tiled(s.balls, owner, meshing, tiles, s.tile_scratch, progress, tiled, equal, why); !st.ok()) return st;
   if (equal)
     if (Status st = detail::check_triangle_limit(tiled.triangles.size() / 3, meshing.options->max_triangles);
         !st.ok())
@@ -116,16 +117,22 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   const double diagonal = frame.diagonal;
   if (!std::isfinite(diagonal))
     return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
+  // Tiles are split on the balls as given, before the contact rule moves near-duplicates
+  // together: a plan that streams the balls splits them so (tiles/tile_plan.h).
+  const std::uint32_t tiles = tile_count(options, n);
+  std::vector<std::uint32_t> owner;
+  if (tiles > 1) detail::split_into_tiles(s.balls, tiles, owner);
   detail::apply_contact_rule(s.balls);
   stats.diagonal = diagonal;
 
   detail::UnionMeshing meshing;
   if (Status st = detail::meshing_parameters(options, diagonal, meshing); !st.ok()) return st;
   stats.tolerance_used = meshing.tolerance;
-  const std::uint32_t tiles = tile_count(options, n);
   if (tiles > 1) {
     bool built = false;
-    if (Status st = build_in_tiles(s, meshing, tiles, frame, progress, out, stats, built); !st.ok() || built) {
+    Status st = build_in_tiles(s, meshing, tiles, owner, frame, progress, out, stats, built);
+    std::vector<std::uint32_t>().swap(owner);
+    if (!st.ok() || built) {
       if (st.ok()) stats.seconds_total = seconds_since(t_start);
       return st;
     }

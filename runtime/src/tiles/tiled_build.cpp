@@ -15,8 +15,8 @@
 
 namespace ballmesh::detail {
 
-Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
-                   TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why) {
+Status build_tiled(const std::vector<Ball>& balls, const std::vector<std::uint32_t>& owner, const UnionMeshing& meshing,
+                   std::uint32_t tiles, TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why) {
   equal = false;
   out = TiledMesh{};
   struct EmptyPool {
@@ -27,8 +27,6 @@ Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, 
   if (!progress.report("tiles", 0, tiles)) return {StatusCode::Cancelled, "cancelled"};
   MeetingBalls meets;
   find_meeting_balls(balls, progress.hooks(), meets);
-  std::vector<std::uint32_t> owner;
-  split_into_tiles(balls, tiles, owner);
 
   // Each tile on its own thread, in its own scratch. Then the tiles whose halo saw other
   // requests than the owners saw run again with the owners' requests, until none does.

@@ -15,13 +15,14 @@
 
 namespace ballmesh::detail {
 
-// Meshes `balls` (working frame, contact rule applied) in `tiles` tiles. On success,
+// Meshes `balls` (working frame, contact rule applied) in the tiles `owner` gives each ball
+// (split_into_tiles of the balls before the contact rule). On success,
 // `equal` says whether the joined mesh is the untiled build's: false (with `why` saying
 // which tile saw what) when a tile's halo was too shallow for the resampling it met, or a
 // tile failed; the caller then builds untiled. A non-success status (cancelled, out of
 // memory) ends the build. The tiles work in scratch from `pool` (emptied before returning).
-Status build_tiled(const std::vector<Ball>& balls, const UnionMeshing& meshing, std::uint32_t tiles,
-                   TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why);
+Status build_tiled(const std::vector<Ball>& balls, const std::vector<std::uint32_t>& owner, const UnionMeshing& meshing,
+                   std::uint32_t tiles, TileScratchPool& pool, Progress& progress, TiledMesh& out, bool& equal, std::string& why);
 
 // The untiled build's limit on the joined mesh: its triangles above `max_triangles` give the
 // untiled build's error. (The untiled build counts as it goes, before the clean-up removes
