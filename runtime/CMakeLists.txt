@@ -8,6 +8,8 @@ add_library(ballmesh_runtime
   src/tiles/tile_run.cpp
   src/tiles/tile_files.cpp
   src/tiles/out_of_core.cpp
+  src/tiles/streamed_plan.cpp
+  src/tiles/streamed_split.cpp
   src/tiles/join_stream.cpp
   src/tiles/seam_check.cpp
   src/tiles/tiled_build.cpp

@@ -54,7 +54,7 @@ target_compile_definitions(test_simplify PRIVATE BALLMESH_SHARED_DATA="${PROJECT
 catch_discover_tests(test_simplify PROPERTIES TIMEOUT 600)
 
 # Tiled builds (issue 18): the untiled mesh, array for array.
-add_executable(test_tiles main.cpp runtime/test_tiles.cpp runtime/test_tiles_streaming.cpp)
+add_executable(test_tiles main.cpp runtime/test_tiles.cpp runtime/test_tiles_streaming.cpp runtime/test_tiles_streamed_plan.cpp)
 target_link_libraries(test_tiles PRIVATE ballmesh_test_support ballmesh::importers ballmesh::exporters Catch2::Catch2)
 # The streaming join's test damages built tiles through the tile files' own reader and writer.
 target_include_directories(test_tiles PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)

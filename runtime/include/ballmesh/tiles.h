@@ -41,10 +41,40 @@ struct TilePlanInfo {
 // Splits the balls into `options.tiles` tiles (>= 1, at most the ball count; the k-d split of
 // BuildOptions::tiles) and writes the plan to `directory` (created if missing; an existing
 // plan there is replaced, and its tile-K.bin files removed). The build options are fixed here:
-// every tile and the join read them from the plan. Finding each tile's halo needs every ball
-// in memory: the plan of a 20M-ball packing peaked at 6.6 GiB, about 350 bytes per ball.
+// every tile and the join read them from the plan. Finding each tile's halo this way needs
+// every ball in memory: the plan of a 20M-ball packing peaked at 6.6 GiB, about 350 bytes
+// per ball (plan_tiles_streaming does not hold them).
 [[nodiscard]] Status plan_tiles(Context& context, const BallsView& balls, const BuildOptions& options,
                                 const std::string& directory, TilePlanInfo* info = nullptr) noexcept;
+
+// Balls read once, front to back, by plan_tiles_streaming: read() writes up to `max` balls
+// (x, y, z, r) to `xyzr` and returns how many, 0 at the end. On bad input it returns 0 and
+// sets `error` (the file and line, say), which the plan then returns.
+struct BallReader {
+  std::size_t (*read)(void* user, double* xyzr, std::size_t max, Status* error) = nullptr;
+  void* user = nullptr;
+};
+
+struct StreamingPlanOptions {
+  // Owned balls per tile: the tile count is then ceil(balls / tile_balls), once every ball is
+  // read. 0: BuildOptions::tiles gives the count.
+  std::uint64_t tile_balls = 0;
+  // The memory the split's selections and the routing of balls to tiles may use.
+  std::uint64_t memory_bytes = std::uint64_t(1) << 30;
+};
+
+// plan_tiles without holding the balls: the same plan, byte for byte (tiles.bin and
+// input.bin), for the same balls and tile count. The balls are read once into input.bin,
+// then in passes over it: one per level of the k-d split for its boxes and a few for its
+// cuts, one for the tiles' boxes and one that copies each ball to the tiles it may be a halo
+// ball of (every tile whose owned balls' box it is within 6 largest radii of, with a margin
+// for the contact rule), into a file per tile. Each tile's halo is then found from its own
+// file, one tile at a time. Memory: `memory_bytes` for the selections and the copying, and
+// one tile's halo search (about 300 bytes per ball the tile reads); disk: input.bin (32 bytes
+// per ball) and, while planning, about 80 per ball a tile reads, besides tiles.bin.
+[[nodiscard]] Status plan_tiles_streaming(Context& context, const BallReader& reader, const BuildOptions& options,
+                                          const StreamingPlanOptions& streaming, const std::string& directory,
+                                          TilePlanInfo* info = nullptr) noexcept;
 
 // Reads the plan's header and index (not its balls).
 [[nodiscard]] Status read_tile_plan(const std::string& directory, TilePlanInfo& out) noexcept;

@@ -79,6 +79,18 @@ Status run_and_write(Context::Scratch& scratch, const std::string& directory, co
 
 namespace detail {
 
+Status prepare_plan_folder(const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) return {StatusCode::IoError, directory + ": cannot create the folder: " + ec.message()};
+  // A plan replaces the one before it; its tiles' outputs would be refused by their key.
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("tile-", 0) == 0 && entry.path().extension() == ".bin") std::filesystem::remove(entry.path(), ec);
+  }
+  return Status::success();
+}
+
 Status settle_tiles(const std::string& directory, const PlanHeader& header, const std::vector<PlanTile>& index,
                     Progress& progress, bool skip_mesh, std::vector<TileOutput>& parts,
                     std::vector<TileMeshArrays>& arrays, TileJoinReport& report) {
@@ -138,25 +150,19 @@ Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& o
     const detail::WorkingFrame frame = detail::read_working_frame(view, balls);
     if (!std::isfinite(frame.diagonal))
       return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
+    // Split before the contact rule, as build_mesh splits and plan_tiles_streaming must.
+    std::vector<std::uint32_t> owner;
+    detail::split_into_tiles(balls, options.tiles, owner);
     detail::apply_contact_rule(balls);
     detail::UnionMeshing meshing;
     if (Status st = detail::meshing_parameters(options, frame.diagonal, meshing); !st.ok()) return st;
 
-    std::error_code ec;
-    std::filesystem::create_directories(directory, ec);
-    if (ec) return {StatusCode::IoError, directory + ": cannot create the folder: " + ec.message()};
-    // A plan replaces the one before it; its tiles' outputs would be refused by their key.
-    for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("tile-", 0) == 0 && entry.path().extension() == ".bin") std::filesystem::remove(entry.path(), ec);
-    }
+    if (Status st = detail::prepare_plan_folder(directory); !st.ok()) return st;
 
     detail::Progress progress(context.hooks());
     if (!progress.report("tiles", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
     detail::MeetingBalls meets;
     detail::find_meeting_balls(balls, progress.hooks(), meets);
-    std::vector<std::uint32_t> owner;
-    detail::split_into_tiles(balls, options.tiles, owner);
 
     PlanHeader header;
     header.tiles = options.tiles;

@@ -20,4 +20,7 @@ Status settle_tiles(const std::string& directory, const PlanHeader& header, cons
                     Progress& progress, bool skip_mesh, std::vector<TileOutput>& parts,
                     std::vector<TileMeshArrays>& arrays, TileJoinReport& report);
 
+// Creates the plan's folder if missing and removes the tile outputs of a plan before.
+Status prepare_plan_folder(const std::string& directory);
+
 }  // namespace ballmesh::detail

@@ -76,6 +76,17 @@ class AtomicWriter {
     bytes(v.data(), v.size() * sizeof(T));
   }
   std::uint64_t written() const { return written_; }
+  const std::string& temp_path() const { return temp_; }
+
+  // Overwrites n bytes at `offset` (written before) and flushes: the file can then be read
+  // back under temp_path() before it is committed.
+  bool patch_and_flush(std::uint64_t offset, const void* p, std::size_t n) {
+    if (!file_ || failed_) return false;
+    if (std::fflush(file_) != 0 || std::fseek(file_, long(offset), SEEK_SET) != 0 ||
+        std::fwrite(p, 1, n, file_) != n || std::fflush(file_) != 0 || std::fseek(file_, 0, SEEK_END) != 0)
+      failed_ = true;
+    return !failed_;
+  }
 
   Status commit() {
     if (!file_) return io_error(temp_, "cannot be created");
@@ -276,6 +287,83 @@ Status write_input(const std::string& directory, const BallsView& balls) {
     double b[4];
     read_ball(balls, i, b);
     w.bytes(b, sizeof b);
+  }
+  return w.commit();
+}
+
+struct InputWriter::Impl {
+  AtomicWriter writer;
+  std::uint64_t count = 0;
+  explicit Impl(const std::string& path) : writer(path) {}
+};
+
+InputWriter::InputWriter(const std::string& directory) : impl_(std::make_unique<Impl>(input_path(directory))) {
+  impl_->writer.bytes(kInputMagic, sizeof kInputMagic);
+  impl_->writer.put(std::uint64_t(0));  // the count, filled in by finish()
+}
+InputWriter::~InputWriter() = default;
+
+void InputWriter::add(const double* xyzr, std::size_t balls) {
+  impl_->writer.bytes(xyzr, 4 * sizeof(double) * balls);
+  impl_->count += balls;
+}
+
+Status InputWriter::finish() {
+  errno = 0;
+  if (!impl_->writer.patch_and_flush(sizeof kInputMagic, &impl_->count, sizeof impl_->count))
+    return io_error(impl_->writer.temp_path(), "could not be written");
+  return Status::success();
+}
+
+const std::string& InputWriter::path() const { return impl_->writer.temp_path(); }
+std::uint64_t InputWriter::header_bytes() { return sizeof kInputMagic + sizeof(std::uint64_t); }
+Status InputWriter::commit() { return impl_->writer.commit(); }
+
+Status write_plan_part(const std::string& path, const std::vector<std::uint32_t>& ids,
+                       const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls) {
+  std::vector<BallRecord> records(ids.size());
+  for (std::size_t x = 0; x < ids.size(); ++x) {
+    const Ball& b = balls[x];
+    records[x] = BallRecord{b.c.x, b.c.y, b.c.z, b.r, ids[x], ring[x], {0, 0, 0}};
+  }
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return io_error(path, "cannot be created");
+  const bool written = std::fwrite(records.data(), sizeof(BallRecord), records.size(), f) == records.size();
+  if (std::fclose(f) != 0 || !written) return io_error(path, "could not be written");
+  return Status::success();
+}
+
+Status write_plan_from_parts(const std::string& directory, PlanHeader& header, std::vector<PlanTile>& index,
+                             const std::vector<std::string>& parts) {
+  const StoredHeader s = stored(header);
+  std::uint64_t offset = sizeof kPlanMagic + sizeof s + sizeof(std::uint64_t) + 16ull * header.tiles;
+  for (PlanTile& t : index) {
+    t.offset = offset;
+    offset += sizeof(BallRecord) * std::uint64_t(t.count);
+  }
+  header.key = plan_key(s, index);
+  AtomicWriter w(plan_path(directory));
+  w.bytes(kPlanMagic, sizeof kPlanMagic);
+  w.put(s);
+  w.put(header.key);
+  for (const PlanTile& t : index) {
+    w.put(t.offset);
+    w.put(t.count);
+    w.put(t.owned);
+  }
+  std::vector<unsigned char> buffer(std::size_t(1) << 20);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    errno = 0;
+    std::FILE* f = std::fopen(parts[k].c_str(), "rb");
+    if (!f) return io_error(parts[k], "cannot be opened");
+    std::uint64_t copied = 0;
+    for (std::size_t got; (got = std::fread(buffer.data(), 1, buffer.size(), f)) > 0; copied += got)
+      w.bytes(buffer.data(), got);
+    const bool read_error = std::ferror(f) != 0;
+    std::fclose(f);
+    if (read_error || copied != sizeof(BallRecord) * std::uint64_t(index[k].count))
+      return io_error(parts[k], "could not be read back whole");
   }
   return w.commit();
 }

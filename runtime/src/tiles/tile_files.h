@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,36 @@ Status write_plan(const std::string& directory, PlanHeader& header, const std::v
                                  std::vector<std::uint8_t>& ring),
                   void* user, std::vector<PlanTile>& index);
 Status write_input(const std::string& directory, const BallsView& balls);
+
+// input.bin written as the balls arrive (plan_tiles_streaming): the same bytes as
+// write_input. finish() fills in the count and flushes, after which the balls can be read
+// back from path() (x, y, z, r doubles after header_bytes()); commit() renames the file into
+// place, and a writer destroyed before it leaves no file.
+class InputWriter {
+ public:
+  explicit InputWriter(const std::string& directory);
+  ~InputWriter();
+  InputWriter(const InputWriter&) = delete;
+  InputWriter& operator=(const InputWriter&) = delete;
+  void add(const double* xyzr, std::size_t balls);
+  Status finish();
+  const std::string& path() const;
+  static std::uint64_t header_bytes();
+  Status commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One tile's records as tiles.bin stores them, alone in a file of their own (balls[x] is
+// ball ids[x]), and tiles.bin made from such files, one per tile in order: the index's counts
+// and owned counts come filled, its offsets and header.key are filled here. The bytes are
+// write_plan's for the same tiles.
+Status write_plan_part(const std::string& path, const std::vector<std::uint32_t>& ids,
+                       const std::vector<std::uint8_t>& ring, const std::vector<Ball>& balls);
+Status write_plan_from_parts(const std::string& directory, PlanHeader& header, std::vector<PlanTile>& index,
+                             const std::vector<std::string>& parts);
 
 Status read_plan(const std::string& directory, PlanHeader& header, std::vector<PlanTile>& index);
 // Tile k's balls: ids ascending, their rings and working-frame balls.
