@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 set(ballmesh_importer_sources
-  src/import.cpp src/common/text.cpp src/common/weld.cpp src/xyzr/xyzr.cpp src/csv/csv.cpp src/pqr/pqr.cpp
+  src/import.cpp src/common/text.cpp src/common/weld.cpp src/xyzr/xyzr.cpp src/xyzr/xyzr_stream.cpp src/csv/csv.cpp src/pqr/pqr.cpp
   src/pdb/pdb.cpp src/pdb/bondi_radii.cpp src/sph/sphere_tree.cpp src/sph/sofa_sph.cpp
   src/ma/medial_axis.cpp src/gltf/gltf_data.cpp src/gltf/meshopt_decode.cpp src/gltf/glb_chunks.cpp src/gltf/gltf_spheres.cpp src/gltf/skinned_mesh.cpp src/rig/rig_pose.cpp src/json/json_balls.cpp
   src/mesh/mesh_import.cpp src/polar/polar_balls.cpp src/polar/polar_stages.cpp src/polar/delaunay_poles.cpp src/polar/power_crust.cpp

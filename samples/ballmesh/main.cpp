@@ -316,6 +316,10 @@ int main(int argc, char** argv) {
   tplan->add_option("--max-triangles", tps.build.max_triangles,
                     "the join fails rather than emit more triangles than this (default 50000000)")
       ->check(CLI::PositiveNumber);
+  tplan->add_option("--memory", tps.memory_mib,
+                    "MiB the split and the copying to tiles may hold when an .xyzr input streams (default 1024; "
+                    "besides one tile's halo search)")
+      ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 30));
   tplan->add_option("--threads", tps.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
   tplan->add_flag("--json", tps.json, "print a JSON summary");
   tplan->add_flag("-q,--quiet", tps.quiet, "print nothing on success");

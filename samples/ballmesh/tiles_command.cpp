@@ -20,6 +20,7 @@
 #include <ballmesh/exporters/obj.h>
 #include <ballmesh/exporters/ply.h>
 #include <ballmesh/exporters/tileset.h>
+#include <ballmesh/importers/ball_stream.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/tiles.h>
 #include <ballmesh/validate.h>
@@ -52,31 +53,68 @@ struct Threads {
 
 }  // namespace
 
+namespace {
+
+// A .xyzr file as plan_tiles_streaming reads it.
+std::size_t read_xyzr(void* user, double* xyzr, std::size_t max, Status* error) {
+  auto* stream = static_cast<importers::XyzrStream*>(user);
+  const std::size_t got = stream->read(xyzr, max);
+  if (!stream->status().ok()) *error = stream->status();
+  return got;
+}
+
+}  // namespace
+
 int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err) {
   if ((s.build.tiles == 0) == (s.tile_balls == 0)) {
     err << "ballmesh: error: tiles plan: give --tiles N or --tile-balls N (one of them)\n";
-    return kExitUsage;
-  }
-  Balls balls;
-  if (Status st = importers::import_balls_file(s.input, s.import, balls); !st.ok()) {
-    err << "ballmesh: error: " << st.message << "\n";
-    return kExitInput;
-  }
-  BuildOptions build = s.build;
-  if (s.tile_balls > 0)
-    build.tiles = std::uint32_t(std::max<std::size_t>(1, (balls.size() + s.tile_balls - 1) / s.tile_balls));
-  if (build.tiles > balls.size()) {
-    err << "ballmesh: error: " << s.input << ": " << build.tiles << " tiles asked for " << balls.size()
-        << " balls (at most one tile per ball)\n";
     return kExitUsage;
   }
   const auto t0 = std::chrono::steady_clock::now();
   Threads threads(s.threads);
   Context context(threads.hooks);
   TilePlanInfo info;
-  if (Status st = plan_tiles(context, balls.view(), build, s.plan, &info); !st.ok()) {
-    err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
-    return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
+  if (importers::reads_as_xyzr(s.input, s.import)) {
+    // Streamed: the balls are never all in memory (ballmesh/tiles.h).
+    importers::XyzrStream stream(s.input, s.import);
+    StreamingPlanOptions streaming;
+    streaming.tile_balls = s.tile_balls;
+    streaming.memory_bytes = s.memory_mib << 20;
+    const Status st = plan_tiles_streaming(context, BallReader{&read_xyzr, &stream}, s.build, streaming, s.plan, &info);
+    if (!st.ok()) {
+      if (!stream.status().ok()) {
+        err << "ballmesh: error: " << st.message << "\n";
+        return kExitInput;
+      }
+      // More tiles than balls, known once every ball is read: said as for a file read whole.
+      const std::uint64_t n = stream.balls();
+      const std::uint64_t tiles = s.tile_balls > 0 ? (n + s.tile_balls - 1) / s.tile_balls : s.build.tiles;
+      if (st.code == StatusCode::InvalidArgument && n > 0 && tiles > n) {
+        err << "ballmesh: error: " << s.input << ": " << tiles << " tiles asked for " << n
+            << " balls (at most one tile per ball)\n";
+        return kExitUsage;
+      }
+      err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
+      return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
+    }
+  } else {
+    Balls balls;
+    if (Status st = importers::import_balls_file(s.input, s.import, balls); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    BuildOptions build = s.build;
+    if (s.tile_balls > 0)
+      build.tiles = std::uint32_t(std::max<std::size_t>(1, (balls.size() + s.tile_balls - 1) / s.tile_balls));
+    if (build.tiles > balls.size()) {
+      err << "ballmesh: error: " << s.input << ": " << build.tiles << " tiles asked for " << balls.size()
+          << " balls (at most one tile per ball)\n";
+      return kExitUsage;
+    }
+    if (Status st = plan_tiles(context, balls.view(), build, s.plan, &info); !st.ok()) {
+      err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
+      return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::uint64_t read = 0;
