@@ -230,6 +230,22 @@ std::uint64_t plan_key(const StoredHeader& s, const std::vector<PlanTile>& index
   return h;
 }
 
+// Where tiles.bin's first ball record lies, after the magic, header, key and index.
+std::uint64_t first_record_offset(std::uint32_t tiles) {
+  return sizeof kPlanMagic + sizeof(StoredHeader) + sizeof(std::uint64_t) + 16ull * tiles;
+}
+
+void put_plan_head(AtomicWriter& w, const StoredHeader& s, std::uint64_t key, const std::vector<PlanTile>& index) {
+  w.bytes(kPlanMagic, sizeof kPlanMagic);
+  w.put(s);
+  w.put(key);
+  for (const PlanTile& t : index) {
+    w.put(t.offset);
+    w.put(t.count);
+    w.put(t.owned);
+  }
+}
+
 }  // namespace
 
 std::string plan_path(const std::string& directory) { return directory + "/tiles.bin"; }
@@ -247,7 +263,7 @@ Status write_plan(const std::string& directory, PlanHeader& header, const std::v
   std::vector<std::uint8_t> ring;
   const StoredHeader s = stored(header);
   index.assign(header.tiles, PlanTile{});
-  std::uint64_t offset = sizeof kPlanMagic + sizeof s + sizeof(std::uint64_t) + 16ull * header.tiles;
+  std::uint64_t offset = first_record_offset(header.tiles);
   for (std::uint32_t k = 0; k < header.tiles; ++k) {
     gather(user, k, ids, ring);
     index[k].offset = offset;
@@ -258,14 +274,7 @@ Status write_plan(const std::string& directory, PlanHeader& header, const std::v
   header.key = plan_key(s, index);
 
   AtomicWriter w(plan_path(directory));
-  w.bytes(kPlanMagic, sizeof kPlanMagic);
-  w.put(s);
-  w.put(header.key);
-  for (const PlanTile& t : index) {
-    w.put(t.offset);
-    w.put(t.count);
-    w.put(t.owned);
-  }
+  put_plan_head(w, s, header.key, index);
   std::vector<BallRecord> records;
   for (std::uint32_t k = 0; k < header.tiles; ++k) {
     gather(user, k, ids, ring);
@@ -337,21 +346,14 @@ Status write_plan_part(const std::string& path, const std::vector<std::uint32_t>
 Status write_plan_from_parts(const std::string& directory, PlanHeader& header, std::vector<PlanTile>& index,
                              const std::vector<std::string>& parts) {
   const StoredHeader s = stored(header);
-  std::uint64_t offset = sizeof kPlanMagic + sizeof s + sizeof(std::uint64_t) + 16ull * header.tiles;
+  std::uint64_t offset = first_record_offset(header.tiles);
   for (PlanTile& t : index) {
     t.offset = offset;
     offset += sizeof(BallRecord) * std::uint64_t(t.count);
   }
   header.key = plan_key(s, index);
   AtomicWriter w(plan_path(directory));
-  w.bytes(kPlanMagic, sizeof kPlanMagic);
-  w.put(s);
-  w.put(header.key);
-  for (const PlanTile& t : index) {
-    w.put(t.offset);
-    w.put(t.count);
-    w.put(t.owned);
-  }
+  put_plan_head(w, s, header.key, index);
   std::vector<unsigned char> buffer(std::size_t(1) << 20);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     errno = 0;
