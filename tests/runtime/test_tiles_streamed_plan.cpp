@@ -159,7 +159,7 @@ TEST_CASE("a streamed plan counts its tiles from balls per tile") {
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a streamed plan refuses bad balls and reader errors and leaves no plan behind") {
+TEST_CASE("a streamed plan refuses bad balls and reader errors and leaves no plan behind or keeps the one before") {
   BuildOptions o;
   o.tiles = 2;
   auto leaves_nothing = [](const std::string& dir) {
@@ -194,6 +194,23 @@ TEST_CASE("a streamed plan refuses bad balls and reader errors and leaves no pla
     CHECK(st.code == StatusCode::ParseError);
     CHECK(st.message == "balls.xyzr:3001: expected a number for r");
     leaves_nothing(dir);
+    std::filesystem::remove_all(dir);
+  }
+  {
+    // A plan there before is kept, with its built tiles, when the new one's balls are bad.
+    std::vector<double> xyzr = test::random_blob(3000, 5);
+    const std::string dir = fresh_folder("kept");
+    REQUIRE(stream_plan(xyzr, o, 1 << 20, dir).ok());
+    Context context;
+    REQUIRE(build_tile(context, dir, 0).ok());
+    const std::string plan = bytes_of(dir + "/tiles.bin"), tile = bytes_of(dir + "/tile-0.bin");
+    xyzr[4 * 2999 + 3] = 0;
+    CHECK(stream_plan(xyzr, o, 1 << 20, dir).message.find("ball 2999 has radius") != std::string::npos);
+    CHECK(bytes_of(dir + "/tiles.bin") == plan);
+    CHECK(bytes_of(dir + "/tile-0.bin") == tile);
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+    CHECK(files == 3);  // tiles.bin, input.bin, tile-0.bin: no temporary left
     std::filesystem::remove_all(dir);
   }
   {

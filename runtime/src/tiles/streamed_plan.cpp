@@ -20,7 +20,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "detail/api_guard.h"
@@ -148,7 +150,13 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
     if (!reader.read) return {StatusCode::InvalidArgument, "the ball reader has no read function"};
     if (streaming.tile_balls == 0 && options.tiles == 0)
       return {StatusCode::InvalidArgument, "a plan needs a tile count (BuildOptions::tiles) or balls per tile"};
-    if (Status st = detail::prepare_plan_folder(directory); !st.ok()) return st;
+    // The folder now, for input.bin's temporary; the plan before it is replaced only once every
+    // ball has been read.
+    {
+      std::error_code ec;
+      std::filesystem::create_directories(directory, ec);
+      if (ec) return {StatusCode::IoError, directory + ": cannot create the folder: " + ec.message()};
+    }
     detail::Progress progress(context.hooks());
     if (!progress.report("tiles", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
 
@@ -202,6 +210,7 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
     detail::UnionMeshing meshing;
     if (Status st = detail::meshing_parameters(fixed, diagonal, meshing); !st.ok()) return st;
     if (Status st = input.finish(); !st.ok()) return st;
+    if (Status st = detail::prepare_plan_folder(directory); !st.ok()) return st;
     const InputPass balls(input.path(), n, origin);
 
     // 2. The k-d split, as the balls' tree of cuts.
@@ -242,8 +251,10 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
       temporary.paths.push_back(parts[k]);
     }
     {
+      // Half the memory for the buffers (each flushed to its tile's file when full), and at
+      // least 16 balls a tile, however many tiles.
       const std::size_t per_tile =
-          std::max<std::size_t>(256, std::size_t(streaming.memory_bytes / 2 / sizeof(Candidate) / tiles));
+          std::max<std::size_t>(16, std::size_t(streaming.memory_bytes / 2 / sizeof(Candidate) / tiles));
       std::vector<std::vector<Candidate>> buffers(tiles);
       std::vector<std::uint8_t> started(tiles, 0);
       Status failed = Status::success();

@@ -91,13 +91,21 @@ Status split_streaming(const BallPass& pass, std::uint64_t balls, std::uint32_t 
 
     // Radix selection of every part's cut ball at once, a digit a pass, until its candidates
     // are few enough to hold.
+    // A part already that small is held at once (deep in the tree, all are): the histograms
+    // are only for the others, fewer than balls / limit.
     const std::uint64_t limit = std::max<std::uint64_t>(4096, memory_bytes / sizeof(Key) / parts);
-    std::vector<std::uint64_t> histogram(parts * kBuckets);
+    for (std::size_t s = 0; s < parts; ++s) select[s].collect = out.nodes[frontier[s]].count <= limit;
+    std::vector<std::uint32_t> row(parts, 0);
+    std::vector<std::uint64_t> histogram;
     for (;;) {
       bool pending = false;
-      for (const Selection& x : select) pending = pending || !x.done;
+      std::size_t rows = 0;
+      for (std::size_t s = 0; s < parts; ++s) {
+        pending = pending || !select[s].done;
+        if (!select[s].done && !select[s].collect) row[s] = std::uint32_t(rows++);
+      }
       if (!pending) break;
-      std::fill(histogram.begin(), histogram.end(), 0);
+      histogram.assign(rows * kBuckets, 0);
       auto count = [&](std::uint32_t id, const Vec3& c) {
         const std::int32_t s = slot[out.descend(c, id, depth)];
         if (s < 0) return;
@@ -109,7 +117,7 @@ Status split_streaming(const BallPass& pass, std::uint64_t balls, std::uint32_t 
           x.keys.push_back(key);
         } else {
           const std::size_t digit = std::size_t(key >> (kKeyBits - kDigitBits * (x.digits + 1))) & (kBuckets - 1);
-          ++histogram[std::size_t(s) * kBuckets + digit];
+          ++histogram[std::size_t(row[std::size_t(s)]) * kBuckets + digit];
         }
       };
       if (Status st = run_pass(pass, count); !st.ok()) return st;
@@ -124,7 +132,7 @@ Status split_streaming(const BallPass& pass, std::uint64_t balls, std::uint32_t 
           x.done = true;
           continue;
         }
-        const std::uint64_t* h = &histogram[s * kBuckets];
+        const std::uint64_t* h = &histogram[std::size_t(row[s]) * kBuckets];
         std::size_t b = 0;
         while (b < kBuckets && h[b] <= x.want) x.want -= h[b++];
         if (b == kBuckets) return {StatusCode::Internal, "the streamed split counted fewer balls than a part holds"};
