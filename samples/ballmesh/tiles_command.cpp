@@ -80,7 +80,9 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
     StreamingPlanOptions streaming;
     streaming.tile_balls = s.tile_balls;
     streaming.memory_bytes = s.memory_mib << 20;
-    const Status st = plan_tiles_streaming(context, BallReader{&read_xyzr, &stream}, s.build, streaming, s.plan, &info);
+    BallReader reader{&read_xyzr, &stream};
+    reader.fraction_read = [](void* user) { return static_cast<importers::XyzrStream*>(user)->fraction_read(); };
+    const Status st = plan_tiles_streaming(context, reader, s.build, streaming, s.plan, &info);
     if (!st.ok()) {
       if (!stream.status().ok()) {
         err << "ballmesh: error: " << st.message << "\n";

@@ -223,3 +223,57 @@ TEST_CASE("a streamed plan refuses bad balls and reader errors and leaves no pla
     std::filesystem::remove_all(dir);
   }
 }
+
+TEST_CASE("a streamed plan reports progress that never goes back and stops when cancelled at any point") {
+  const std::vector<double> xyzr = test::random_blob(20000, 11);
+  BuildOptions o;
+  o.tiles = 8;
+  struct Watch {
+    std::vector<double> fractions;
+    std::size_t cancel_at = ~std::size_t(0);
+    static bool call(void* user, const char* stage, double fraction) {
+      auto* w = static_cast<Watch*>(user);
+      CHECK(std::string(stage) == "tiles");
+      w->fractions.push_back(fraction);
+      return w->fractions.size() < w->cancel_at;
+    }
+  };
+  std::size_t read_balls = 0;
+  auto plan = [&](Watch& w, const std::string& dir) {
+    ContextHooks hooks;
+    hooks.progress = &Watch::call;
+    hooks.progress_user = &w;
+    Context context(hooks);
+    VectorReader r{&xyzr, 0, 500};
+    BallReader reader{&VectorReader::read, &r};
+    reader.fraction_read = [](void* user) {
+      const auto* v = static_cast<const VectorReader*>(user);
+      return double(v->at) / double(v->xyzr->size() / 4);
+    };
+    StreamingPlanOptions so;
+    so.memory_bytes = 4096;  // many passes
+    const Status st = plan_tiles_streaming(context, reader, o, so, dir);
+    read_balls = r.at;
+    return st;
+  };
+  Watch whole;
+  const std::string dir = fresh_folder("progress");
+  REQUIRE(plan(whole, dir).ok());
+  REQUIRE(whole.fractions.size() > 20);
+  CHECK(whole.fractions.back() == 1.0);
+  for (std::size_t k = 1; k < whole.fractions.size(); ++k) CHECK(whole.fractions[k] >= whole.fractions[k - 1]);
+  // Cancelled while reading, in the split's passes and among the tiles: nothing left behind.
+  for (const double at : {0.05, 0.3, 0.75}) {
+    INFO("cancelled at " << at);
+    Watch w;
+    w.cancel_at = 1;
+    while (w.cancel_at < whole.fractions.size() && whole.fractions[w.cancel_at - 1] < at) ++w.cancel_at;
+    const std::string cancelled = fresh_folder("cancelled");
+    CHECK(plan(w, cancelled).code == StatusCode::Cancelled);
+    CHECK(w.fractions.size() == w.cancel_at);
+    CHECK((read_balls < 20000) == (at < 0.1));  // cancelled while reading, or after
+    CHECK(std::filesystem::is_empty(cancelled));
+    std::filesystem::remove_all(cancelled);
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -4,6 +4,7 @@
 // ends a line, a NUL byte is binary data, a line may not exceed max_line_bytes.
 #include <ballmesh/importers/ball_stream.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -20,7 +21,11 @@ XyzrStream::XyzrStream(const std::string& path, const ImportOptions& options) no
     path_ = path;
     file_ = std::fopen(path.c_str(), "rb");
     if (!file_) status_ = {StatusCode::IoError, path + ": cannot open for reading"};
-    else std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+    else {
+      std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+      if (std::fseek(file_, 0, SEEK_END) == 0) size_ = std::ftell(file_);
+      std::rewind(file_);
+    }
   } catch (...) {
     status_ = Status::failure(StatusCode::OutOfMemory, "out of memory");
   }
@@ -94,6 +99,12 @@ std::size_t XyzrStream::read(double* xyzr, std::size_t max) noexcept {
     status_ = Status::failure(StatusCode::Internal, path_, ": unexpected error while parsing");
   }
   return 0;
+}
+
+double XyzrStream::fraction_read() const noexcept {
+  if (!file_ || size_ <= 0) return 0;
+  const long at = std::ftell(file_);
+  return at <= 0 ? 0.0 : std::min(1.0, double(at) / double(size_));
 }
 
 bool reads_as_xyzr(const std::string& path, const ImportOptions& options) noexcept {

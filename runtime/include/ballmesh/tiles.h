@@ -53,6 +53,8 @@ struct TilePlanInfo {
 struct BallReader {
   std::size_t (*read)(void* user, double* xyzr, std::size_t max, Status* error) = nullptr;
   void* user = nullptr;
+  // Optional: how far through its input the reader is, 0 to 1 (for the progress callback).
+  double (*fraction_read)(void* user) = nullptr;
 };
 
 struct StreamingPlanOptions {

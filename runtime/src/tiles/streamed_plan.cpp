@@ -44,6 +44,16 @@ using detail::Vec3;
 
 constexpr std::size_t kChunk = 65536;  // balls read at a time
 
+// The "tiles" stage's progress: reading the balls to 0.1 (as far as the reader says it is,
+// else a guess that nears 0.1 and never gets there), the passes over them to 0.5 (out of the
+// most the split can take: ten a level and two more) and the tiles' halos to 1. Reported
+// between chunks, so that a cancellation is seen within a percent of the stage.
+constexpr double kPassesStart = 0.1, kTilesStart = 0.5;
+bool report(detail::Progress& progress, double fraction) {
+  constexpr std::size_t kScale = 1000000;
+  return progress.report("tiles", std::size_t(fraction * kScale), kScale);
+}
+
 Status io_error(const std::string& path, const char* what) {
   return {StatusCode::IoError, path + ": " + what + (errno ? std::string(": ") + std::strerror(errno) : std::string())};
 }
@@ -52,10 +62,15 @@ Status io_error(const std::string& path, const char* what) {
 // read_working_frame makes, so the same bits).
 class InputPass {
  public:
-  InputPass(std::string path, std::uint64_t count, const Vec3& origin)
-      : path_(std::move(path)), count_(count), origin_(origin) {}
+  InputPass(std::string path, std::uint64_t count, const Vec3& origin, std::uint32_t tiles, detail::Progress& progress)
+      : path_(std::move(path)), count_(count), origin_(origin), progress_(&progress) {
+    std::uint32_t levels = 0;
+    while ((std::uint64_t(1) << levels) < tiles) ++levels;
+    most_passes_ = 10 * levels + 2;  // a box pass, 8 digits and a collection a level; boxes; copies
+  }
 
-  // visit(id, ball) for every ball in order.
+  // visit(id, ball) for every ball in order; Cancelled when the progress callback says stop
+  // (asked between chunks).
   template <class F>
   Status each(F&& visit) const {
     errno = 0;
@@ -64,6 +79,11 @@ class InputPass {
     std::vector<double> chunk(4 * kChunk);
     bool ok = std::fseek(f, long(detail::InputWriter::header_bytes()), SEEK_SET) == 0;
     for (std::uint64_t at = 0; ok && at < count_;) {
+      const double passes = std::min(double(passes_) + double(at) / double(count_), double(most_passes_));
+      if (!report(*progress_, kPassesStart + (kTilesStart - kPassesStart) * passes / double(most_passes_))) {
+        std::fclose(f);
+        return {StatusCode::Cancelled, "cancelled"};
+      }
       const std::size_t want = std::size_t(std::min<std::uint64_t>(kChunk, count_ - at));
       if (std::fread(chunk.data(), 4 * sizeof(double), want, f) != want) {
         ok = false;
@@ -78,6 +98,7 @@ class InputPass {
       at += want;
     }
     std::fclose(f);
+    ++passes_;
     return ok ? Status::success() : io_error(path_, "could not be read back whole");
   }
 
@@ -85,6 +106,9 @@ class InputPass {
   std::string path_;
   std::uint64_t count_;
   Vec3 origin_;
+  detail::Progress* progress_;
+  mutable std::uint64_t passes_ = 0;
+  std::uint64_t most_passes_ = 2;
 };
 
 // A ball as the copying to tiles stores it: working frame, before the contact rule.
@@ -177,13 +201,13 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
       if (n + got > 0xFFFFFFFEull) return {StatusCode::InvalidArgument, "a plan holds at most 2^32 - 2 balls"};
       for (std::size_t x = 0; x < got; ++x) {
         const double* b = &chunk[4 * x];
-        const std::string ball = "ball " + std::to_string(n + x);
+        auto ball = [&] { return "ball " + std::to_string(n + x); };
         if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]))
-          return {StatusCode::InvalidArgument, ball + " has a coordinate that is not finite"};
-        if (!std::isfinite(b[3])) return {StatusCode::InvalidArgument, ball + " has a radius that is not finite"};
+          return {StatusCode::InvalidArgument, ball() + " has a coordinate that is not finite"};
+        if (!std::isfinite(b[3])) return {StatusCode::InvalidArgument, ball() + " has a radius that is not finite"};
         if (!(b[3] > 0))
           return {StatusCode::InvalidArgument,
-                  ball + " has radius " + std::to_string(b[3]) + " (radii must be > 0)"};
+                  ball() + " has radius " + std::to_string(b[3]) + " (radii must be > 0)"};
         const Vec3 c(b[0], b[1], b[2]);
         lo = glm::min(lo, c - b[3]);
         hi = glm::max(hi, c + b[3]);
@@ -191,7 +215,9 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
       }
       input.add(chunk.data(), got);
       n += got;
-      if (!progress.report("tiles", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
+      const double read = reader.fraction_read ? std::clamp(reader.fraction_read(reader.user), 0.0, 1.0)
+                                               : double(n) / double(n + 16 * kChunk);
+      if (!report(progress, kPassesStart * read)) return {StatusCode::Cancelled, "cancelled"};
     }
     std::vector<double>().swap(chunk);
     if (n == 0) return {StatusCode::InvalidArgument, "no balls given"};
@@ -211,7 +237,7 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
     if (Status st = detail::meshing_parameters(fixed, diagonal, meshing); !st.ok()) return st;
     if (Status st = input.finish(); !st.ok()) return st;
     if (Status st = detail::prepare_plan_folder(directory); !st.ok()) return st;
-    const InputPass balls(input.path(), n, origin);
+    const InputPass balls(input.path(), n, origin, tiles, progress);
 
     // 2. The k-d split, as the balls' tree of cuts.
     struct SplitPass {
@@ -286,7 +312,8 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
       std::vector<std::uint8_t> ring;
       std::vector<Ball> chosen_balls;
       for (std::uint32_t k = 0; k < tiles; ++k) {
-        if (!progress.report("tiles", k, tiles)) return {StatusCode::Cancelled, "cancelled"};
+        if (!report(progress, kTilesStart + (1 - kTilesStart) * double(k) / tiles))
+          return {StatusCode::Cancelled, "cancelled"};
         if (Status st = read_candidates(candidates[k], read); !st.ok()) return st;
         std::remove(candidates[k].c_str());
         near.resize(read.size());

@@ -28,6 +28,8 @@ class XyzrStream {
   std::size_t read(double* xyzr, std::size_t max) noexcept;
   const Status& status() const { return status_; }
   std::size_t balls() const { return balls_; }
+  // How far through the file the balls read so far reach, 0 to 1.
+  double fraction_read() const noexcept;
 
  private:
   bool next_line(std::string& line);
@@ -35,6 +37,7 @@ class XyzrStream {
   std::size_t max_line_;
   std::FILE* file_ = nullptr;
   std::size_t line_number_ = 0, balls_ = 0;
+  long size_ = 0;
   std::string line_;
   Status status_ = Status::success();
 };
