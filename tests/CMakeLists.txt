@@ -29,7 +29,7 @@ target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR}/runtime/sr
 target_compile_definitions(test_runtime PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_runtime PROPERTIES TIMEOUT 600)
 
-add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp io/test_mesh_readers.cpp importers/test_importers.cpp)
+add_executable(test_io main.cpp io/test_xyzr.cpp io/test_ply_obj.cpp io/test_mesh_readers.cpp importers/test_importers.cpp importers/test_xyzr_stream.cpp)
 target_link_libraries(test_io PRIVATE ballmesh::importers ballmesh::exporters Catch2::Catch2)
 target_compile_definitions(test_io PRIVATE BALLMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(test_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
