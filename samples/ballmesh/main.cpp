@@ -285,8 +285,10 @@ int main(int argc, char** argv) {
   tiles->footer(std::string(
       "The tiles' joined mesh is the untiled build's, array for array (.ply and .obj are the bytes\n"
       "`ballmesh convert` writes; .glb and .gltf hold a mesh and node per tile, or with --single-mesh\n"
-      "convert's bytes). Each tile process reads only its tile and halo. The join streams .ply and .obj\n"
-      "from the tiles to the file without holding the mesh (glTF, tilesets and --validate hold it).\n\n"
+      "convert's bytes). An .xyzr input streams into the plan (never all in memory: --memory); other\n"
+      "formats are read whole. Each tile process reads only its tile and halo. The join streams\n"
+      ".ply and .obj from the tiles to the file without holding the mesh (glTF, tilesets and\n"
+      "--validate hold it).\n\n"
       "Example:\n"
       "  ballmesh tiles plan balls.xyzr -o plan --tile-balls 1000000\n"
       "  ballmesh tiles build plan 0        # ... for every tile K, anywhere, in any order\n"
