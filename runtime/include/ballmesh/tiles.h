@@ -71,9 +71,11 @@ struct StreamingPlanOptions {
 // cuts, one for the tiles' boxes and one that copies each ball to the tiles it may be a halo
 // ball of (every tile whose owned balls' box it is within 6 largest radii of, with a margin
 // for the contact rule), into a file per tile. Each tile's halo is then found from its own
-// file, one tile at a time. Memory: `memory_bytes` for the selections and the copying, and
-// one tile's halo search (about 300 bytes per ball the tile reads); disk: input.bin (32 bytes
-// per ball) and, while planning, about 80 per ball a tile reads, besides tiles.bin.
+// file, one tile at a time. Memory: at most `memory_bytes` for the selections and the
+// copying, and one tile's halo search (about 400 bytes per ball copied to the tile, 1.3 per
+// ball in all for tiles of a million: the 20M-ball packing's plan peaked at 552 MiB); disk:
+// input.bin (32 bytes per ball) and, while planning, about 80 per ball copied, besides
+// tiles.bin.
 [[nodiscard]] Status plan_tiles_streaming(Context& context, const BallReader& reader, const BuildOptions& options,
                                           const StreamingPlanOptions& streaming, const std::string& directory,
                                           TilePlanInfo* info = nullptr) noexcept;
