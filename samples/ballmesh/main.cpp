@@ -285,8 +285,8 @@ int main(int argc, char** argv) {
   tiles->footer(std::string(
       "The tiles' joined mesh is the untiled build's, array for array (.ply and .obj are the bytes\n"
       "`ballmesh convert` writes; .glb and .gltf hold a mesh and node per tile, or with --single-mesh\n"
-      "convert's bytes). An .xyzr input streams into the plan (never all in memory: --memory); other\n"
-      "formats are read whole. Each tile process reads only its tile and halo. The join streams\n"
+      "convert's bytes). Balls that do not fit in the plan's --memory stream to it (an .xyzr file is\n"
+      "never all in memory). Each tile process reads only its tile and halo. The join streams\n"
       ".ply and .obj from the tiles to the file without holding the mesh (glTF, tilesets and\n"
       "--validate hold it).\n\n"
       "Example:\n"
@@ -319,9 +319,10 @@ int main(int argc, char** argv) {
                     "the join fails rather than emit more triangles than this (default 50000000)")
       ->check(CLI::PositiveNumber);
   tplan->add_option("--memory", tps.memory_mib,
-                    "MiB the split and the copying to tiles may hold when an .xyzr input streams (default 1024; "
-                    "besides one tile's halo search)")
+                    "MiB the plan may hold (default 1024): balls that need more with their meeting balls "
+                    "(about 360 bytes each) stream to the plan, which then holds one tile's halo search and this")
       ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 30));
+  tplan->add_flag("--stream", tps.stream, "stream the balls to the plan even when they fit in --memory (the same plan)");
   tplan->add_option("--threads", tps.threads, "threads (default 0: all cores)")->check(CLI::Range(0, 1024));
   tplan->add_flag("--json", tps.json, "print a JSON summary");
   tplan->add_flag("-q,--quiet", tps.quiet, "print nothing on success");

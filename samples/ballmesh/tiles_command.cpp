@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <system_error>
@@ -55,70 +56,8 @@ struct Threads {
 
 namespace {
 
-// A .xyzr file as plan_tiles_streaming reads it.
-std::size_t read_xyzr(void* user, double* xyzr, std::size_t max, Status* error) {
-  auto* stream = static_cast<importers::XyzrStream*>(user);
-  const std::size_t got = stream->read(xyzr, max);
-  if (!stream->status().ok()) *error = stream->status();
-  return got;
-}
-
-}  // namespace
-
-int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err) {
-  if ((s.build.tiles == 0) == (s.tile_balls == 0)) {
-    err << "ballmesh: error: tiles plan: give --tiles N or --tile-balls N (one of them)\n";
-    return kExitUsage;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  Threads threads(s.threads);
-  Context context(threads.hooks);
-  TilePlanInfo info;
-  if (importers::reads_as_xyzr(s.input, s.import)) {
-    // Streamed: the balls are never all in memory (ballmesh/tiles.h).
-    importers::XyzrStream stream(s.input, s.import);
-    StreamingPlanOptions streaming;
-    streaming.tile_balls = s.tile_balls;
-    streaming.memory_bytes = s.memory_mib << 20;
-    BallReader reader{&read_xyzr, &stream};
-    reader.fraction_read = [](void* user) { return static_cast<importers::XyzrStream*>(user)->fraction_read(); };
-    const Status st = plan_tiles_streaming(context, reader, s.build, streaming, s.plan, &info);
-    if (!st.ok()) {
-      if (!stream.status().ok()) {
-        err << "ballmesh: error: " << st.message << "\n";
-        return kExitInput;
-      }
-      // More tiles than balls, known once every ball is read: said as for a file read whole.
-      const std::uint64_t n = stream.balls();
-      const std::uint64_t tiles = s.tile_balls > 0 ? (n + s.tile_balls - 1) / s.tile_balls : s.build.tiles;
-      if (st.code == StatusCode::InvalidArgument && n > 0 && tiles > n) {
-        err << "ballmesh: error: " << s.input << ": " << tiles << " tiles asked for " << n
-            << " balls (at most one tile per ball)\n";
-        return kExitUsage;
-      }
-      err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
-      return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
-    }
-  } else {
-    Balls balls;
-    if (Status st = importers::import_balls_file(s.input, s.import, balls); !st.ok()) {
-      err << "ballmesh: error: " << st.message << "\n";
-      return kExitInput;
-    }
-    BuildOptions build = s.build;
-    if (s.tile_balls > 0)
-      build.tiles = std::uint32_t(std::max<std::size_t>(1, (balls.size() + s.tile_balls - 1) / s.tile_balls));
-    if (build.tiles > balls.size()) {
-      err << "ballmesh: error: " << s.input << ": " << build.tiles << " tiles asked for " << balls.size()
-          << " balls (at most one tile per ball)\n";
-      return kExitUsage;
-    }
-    if (Status st = plan_tiles(context, balls.view(), build, s.plan, &info); !st.ok()) {
-      err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
-      return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
-    }
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// What a plan holds, said as the user asked (JSON or text).
+int report_plan(const TilesPlanSettings& s, const TilePlanInfo& info, double seconds, std::ostream& out) {
   std::uint64_t read = 0;
   std::uint32_t largest = 0;
   for (std::uint32_t k = 0; k < info.tiles; ++k) {
@@ -139,6 +78,105 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
   }
   return kExitOk;
 }
+
+// A .xyzr file as plan_tiles_streaming reads it.
+std::size_t read_xyzr(void* user, double* xyzr, std::size_t max, Status* error) {
+  auto* stream = static_cast<importers::XyzrStream*>(user);
+  const std::size_t got = stream->read(xyzr, max);
+  if (!stream->status().ok()) *error = stream->status();
+  return got;
+}
+
+}  // namespace
+
+int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err) {
+  if ((s.build.tiles == 0) == (s.tile_balls == 0)) {
+    err << "ballmesh: error: tiles plan: give --tiles N or --tile-balls N (one of them)\n";
+    return kExitUsage;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Threads threads(s.threads);
+  Context context(threads.hooks);
+  TilePlanInfo info;
+  // Balls that fit in --memory with their meeting balls (kPlanBytesPerBall) are planned in
+  // memory (plan_tiles: faster, above all with small tiles). Others stream to the plan
+  // (plan_tiles_streaming), which holds neither them nor their meeting balls: an .xyzr file a
+  // piece at a time, any other format read whole and handed over from memory. The plan is
+  // the same bytes either way (ballmesh/tiles.h).
+  constexpr std::uint64_t kPlanBytesPerBall = 360;  // plan_tiles' peak: 351 for the 20M packing
+  constexpr std::uint64_t kXyzrLineBytes = 16;      // fewer than most .xyzr lines hold
+  const std::uint64_t memory = s.memory_mib << 20;
+  struct Source {
+    std::unique_ptr<importers::XyzrStream> stream;
+    Balls balls;
+    std::size_t at = 0;  // balls handed over
+  } source;
+  BallReader reader;
+  std::error_code size_error;
+  const std::uint64_t file_bytes = std::filesystem::file_size(s.input, size_error);
+  const bool stream_file =
+      importers::reads_as_xyzr(s.input, s.import) &&
+      (s.stream || size_error || file_bytes > s.import.max_bytes ||
+       file_bytes / kXyzrLineBytes * kPlanBytesPerBall > memory);
+  if (stream_file) {
+    source.stream = std::make_unique<importers::XyzrStream>(s.input, s.import);
+    reader = BallReader{&read_xyzr, source.stream.get()};
+    reader.fraction_read = [](void* user) { return static_cast<importers::XyzrStream*>(user)->fraction_read(); };
+  } else {
+    if (Status st = importers::import_balls_file(s.input, s.import, source.balls); !st.ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    const std::size_t n = source.balls.size();
+    if (!s.stream && n * kPlanBytesPerBall <= memory) {
+      BuildOptions build = s.build;
+      if (s.tile_balls > 0) build.tiles = std::uint32_t(std::max<std::size_t>(1, (n + s.tile_balls - 1) / s.tile_balls));
+      if (build.tiles > n) {
+        err << "ballmesh: error: " << s.input << ": " << build.tiles << " tiles asked for " << n
+            << " balls (at most one tile per ball)\n";
+        return kExitUsage;
+      }
+      if (Status st = plan_tiles(context, source.balls.view(), build, s.plan, &info); !st.ok()) {
+        err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
+        return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
+      }
+      return report_plan(s, info, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out);
+    }
+    reader.user = &source;
+    reader.read = [](void* user, double* xyzr, std::size_t max, Status*) {
+      auto* from = static_cast<Source*>(user);
+      const std::size_t n = std::min(max, from->balls.size() - from->at);
+      std::copy_n(from->balls.xyzr.begin() + std::ptrdiff_t(4 * from->at), 4 * n, xyzr);
+      from->at += n;
+      return n;
+    };
+    reader.fraction_read = [](void* user) {
+      const auto* from = static_cast<const Source*>(user);
+      return double(from->at) / double(std::max<std::size_t>(from->balls.size(), 1));
+    };
+  }
+  StreamingPlanOptions streaming;
+  streaming.tile_balls = s.tile_balls;
+  streaming.memory_bytes = memory;
+  if (Status st = plan_tiles_streaming(context, reader, s.build, streaming, s.plan, &info); !st.ok()) {
+    if (source.stream && !source.stream->status().ok()) {
+      err << "ballmesh: error: " << st.message << "\n";
+      return kExitInput;
+    }
+    // More tiles than balls, known once every ball is counted.
+    const std::uint64_t n = source.stream ? source.stream->balls() : source.balls.size();
+    const std::uint64_t tiles = s.tile_balls > 0 ? (n + s.tile_balls - 1) / s.tile_balls : s.build.tiles;
+    if (st.code == StatusCode::InvalidArgument && n > 0 && tiles > n) {
+      err << "ballmesh: error: " << s.input << ": " << tiles << " tiles asked for " << n
+          << " balls (at most one tile per ball)\n";
+      return kExitUsage;
+    }
+    err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
+    return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
+  }
+  return report_plan(s, info, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out);
+}
+
 
 int tiles_build(const TilesBuildSettings& s, std::ostream& out, std::ostream& err) {
   TilePlanInfo info;

@@ -19,7 +19,8 @@ struct TilesPlanSettings {
   std::string plan;   // the folder written
   BuildOptions build;             // mode and tolerance; build.tiles is the tile count, or
   std::uint32_t tile_balls = 0;   // this many balls per tile (owned), rounded up to a count
-  std::uint64_t memory_mib = 1024;  // .xyzr inputs stream: the plan's working memory
+  std::uint64_t memory_mib = 1024;  // the plan's memory: balls that need more stream
+  bool stream = false;              // stream the balls to the plan even when they would fit
   int threads = 0;
   bool json = false, quiet = false;
 };

@@ -20,10 +20,10 @@ ballmesh_tiles_test("tiles in separate processes join to the bytes ballmesh conv
   "ubiquitin 7 tiles: ply same, obj same, glb same, validation: passed, streamed ply same, ascii same.*node per tile: 7 tile nodes, validate exit 0, closed manifold, result: passed.*ubiquitin paper 64 tiles: ply same, reruns [1-9].*actin 5 tiles: ply same, validation: passed"
   same ${env} ${ubq} ${actin})
 
-# An .xyzr plan streams: plan_tiles' bytes (the same balls read whole from CSV), and a bad
-# line is named by file and line with nothing left behind.
+# Balls stream to the plan (from an .xyzr file, or from memory): the plan made in memory, and
+# a bad line is named by file and line with nothing left behind.
 ballmesh_tiles_test("tiles plan streams an xyzr file to the plan it makes of the balls in memory" 0
-  "streamed plan: tiles.bin same, input.bin same, files input.bin tiles.bin *\n.*bad line: ballmesh: error: bad.xyzr:41: expected a number for r \\(lines are 'x y z r'\\).*exit 2.*bad plan left: 0 files"
+  "streamed plan: tiles.bin same, input.bin same, files input.bin tiles.bin *\nfrom memory: tiles.bin same, input.bin same.*bad line: ballmesh: error: bad.xyzr:41: expected a number for r \\(lines are 'x y z r'\\).*exit 2.*bad plan left: 0 files.*too many streamed: .*: 5000 tiles asked for [0-9]+ balls \\(at most one tile per ball\\).*exit 1"
   stream ${env} ${ubq})
 
 # The tileset streams into 3d-tiles-renderer (TilesRenderer under Node), and every tile's

@@ -64,18 +64,22 @@ same)
   echo "actin 5 tiles: ply $(same_or_differ a5.ply ca.ply), $(grep -o 'validation: passed' a5.txt)"
   ;;
 stream)
-  # An .xyzr input streams (plan_tiles_streaming); the same balls as CSV are read whole
-  # (plan_tiles). Both plans must be the same bytes, with a working memory small enough to
-  # take the split's selection through several passes.
+  # The .xyzr input streamed from the file (importers::XyzrStream), the same balls as CSV read
+  # whole and streamed from memory, and the CSV planned in memory (plan_tiles, as balls that
+  # fit in --memory are): the same bytes, with a working memory small enough to take the
+  # split's selection through several passes.
   ubq=$1
-  rm -rf sx sc bad bad.xyzr ubq.csv
+  rm -rf sx sc sm bad bad.xyzr ubq.csv
   { echo "x,y,z,r"; grep -v '^#' "$ubq" | awk 'NF >= 4 {print $1 "," $2 "," $3 "," $4}'; } > ubq.csv
-  "$bm" tiles plan "$ubq" -o sx --tiles 7 --memory 1 -q || exit 1
-  "$bm" tiles plan ubq.csv -o sc --tiles 7 -q || exit 1
-  echo "streamed plan: tiles.bin $(same_or_differ sx/tiles.bin sc/tiles.bin), input.bin $(same_or_differ sx/input.bin sc/input.bin), files $(ls -A sx | tr '\n' ' ')"
+  "$bm" tiles plan "$ubq" -o sx --tiles 7 --memory 1 --stream -q || exit 1
+  "$bm" tiles plan ubq.csv -o sc --tiles 7 --memory 1 --stream -q || exit 1
+  "$bm" tiles plan ubq.csv -o sm --tiles 7 -q || exit 1
+  echo "streamed plan: tiles.bin $(same_or_differ sx/tiles.bin sm/tiles.bin), input.bin $(same_or_differ sx/input.bin sm/input.bin), files $(ls -A sx | tr '\n' ' ')"
+  echo "from memory: tiles.bin $(same_or_differ sc/tiles.bin sm/tiles.bin), input.bin $(same_or_differ sc/input.bin sm/input.bin)"
   { head -n 40 "$ubq"; echo "1.0 2.0 3.0 r"; tail -n +41 "$ubq"; } > bad.xyzr
-  try "bad line" "$bm" tiles plan bad.xyzr -o bad --tiles 2
+  try "bad line" "$bm" tiles plan bad.xyzr -o bad --tiles 2 --stream
   echo "bad plan left: $(ls -A bad 2>/dev/null | wc -l) files"
+  try "too many streamed" "$bm" tiles plan "$ubq" -o b9s --tiles 5000 --stream
   ;;
 tileset)
   ubq=$1 node=$2 npm=$3 client=$4 validator=$5
