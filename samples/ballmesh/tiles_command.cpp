@@ -52,10 +52,6 @@ struct Threads {
   explicit Threads(int threads) : parallel{threads} { use_tbb(hooks, parallel); }
 };
 
-}  // namespace
-
-namespace {
-
 // What a plan holds, said as the user asked (JSON or text).
 int report_plan(const TilesPlanSettings& s, const TilePlanInfo& info, double seconds, std::ostream& out) {
   std::uint64_t read = 0;
