@@ -105,6 +105,18 @@ TEST_CASE("a streamed plan writes the in-memory plan's files byte for byte at an
     }
 }
 
+TEST_CASE("a streamed plan of many small tiles in little memory selects its cuts in batches of parts") {
+  // 64 KiB holds the histogram of one part, or the candidates of one or two parts of 2,500:
+  // each level's parts take their passes a batch at a time.
+  const std::vector<double> xyzr = test::random_blob(5000, 13);
+  BuildOptions o;
+  for (const std::uint32_t tiles : {3u, 256u}) {
+    INFO(tiles << " tiles");
+    o.tiles = tiles;
+    require_same_plan(xyzr, o, 65536, "batches-" + std::to_string(tiles));
+  }
+}
+
 TEST_CASE("a streamed plan splits ties and repeated coordinates as the in-memory plan") {
   // A lattice: every coordinate shared by many balls, so cuts fall among equal coordinates
   // and the ids decide; copies and near-copies (the contact rule snaps them) across the cuts;

@@ -89,62 +89,73 @@ Status split_streaming(const BallPass& pass, std::uint64_t balls, std::uint32_t 
       select[s].want = n.count * left_tiles / n.tiles;  // below 2^63: balls < 2^32, tiles / 2 < 2^31
     }
 
-    // Radix selection of every part's cut ball at once, a digit a pass, until its candidates
-    // are few enough to hold.
-    // A part already that small is held at once (deep in the tree, all are): the histograms
-    // are only for the others, fewer than balls / limit.
+    // Radix selection of the parts' cut balls, a digit a pass, until a part's candidates are
+    // few enough to hold (a part already that small is held at once: deep in the tree, all
+    // are). The parts go in batches whose histograms (32 KiB a part) and held candidates
+    // (16 bytes each) fit in `memory_bytes`, one batch after another: with many small tiles
+    // a level then takes more passes, not more memory.
     const std::uint64_t limit = std::max<std::uint64_t>(4096, memory_bytes / sizeof(Key) / parts);
     for (std::size_t s = 0; s < parts; ++s) select[s].collect = out.nodes[frontier[s]].count <= limit;
+    auto cost = [&](std::size_t s) {
+      return select[s].collect ? out.nodes[frontier[s]].count * sizeof(Key)
+                               : std::max<std::uint64_t>(kBuckets * sizeof(std::uint64_t), limit * sizeof(Key));
+    };
     std::vector<std::uint32_t> row(parts, 0);
     std::vector<std::uint64_t> histogram;
-    for (;;) {
-      bool pending = false;
-      std::size_t rows = 0;
-      for (std::size_t s = 0; s < parts; ++s) {
-        pending = pending || !select[s].done;
-        if (!select[s].done && !select[s].collect) row[s] = std::uint32_t(rows++);
+    for (std::size_t first = 0; first < parts;) {
+      std::size_t last = first;
+      for (std::uint64_t used = 0; last < parts && (last == first || used + cost(last) <= memory_bytes); ++last)
+        used += cost(last);
+      for (;;) {
+        bool pending = false;
+        std::size_t rows = 0;
+        for (std::size_t s = first; s < last; ++s) {
+          pending = pending || !select[s].done;
+          if (!select[s].done && !select[s].collect) row[s] = std::uint32_t(rows++);
+        }
+        if (!pending) break;
+        histogram.assign(rows * kBuckets, 0);
+        auto count = [&](std::uint32_t id, const Vec3& c) {
+          const std::int32_t s = slot[out.descend(c, id, depth)];
+          if (s < std::int32_t(first) || s >= std::int32_t(last)) return;
+          Selection& x = select[std::size_t(s)];
+          if (x.done) return;
+          const Key key = make_key(c[axis[std::size_t(s)]], id);
+          if ((key >> (kKeyBits - kDigitBits * x.digits)) != x.prefix) return;
+          if (x.collect) {
+            x.keys.push_back(key);
+          } else {
+            const std::size_t digit = std::size_t(key >> (kKeyBits - kDigitBits * (x.digits + 1))) & (kBuckets - 1);
+            ++histogram[std::size_t(row[std::size_t(s)]) * kBuckets + digit];
+          }
+        };
+        if (Status st = run_pass(pass, count); !st.ok()) return st;
+        for (std::size_t s = first; s < last; ++s) {
+          Selection& x = select[s];
+          if (x.done) continue;
+          if (x.collect) {
+            if (x.want >= x.keys.size()) return {StatusCode::Internal, "the streamed split lost a part's cut ball"};
+            std::nth_element(x.keys.begin(), x.keys.begin() + std::ptrdiff_t(x.want), x.keys.end());
+            x.cut = x.keys[std::size_t(x.want)];
+            std::vector<Key>().swap(x.keys);
+            x.done = true;
+            continue;
+          }
+          const std::uint64_t* h = &histogram[std::size_t(row[s]) * kBuckets];
+          std::size_t b = 0;
+          while (b < kBuckets && h[b] <= x.want) x.want -= h[b++];
+          if (b == kBuckets) return {StatusCode::Internal, "the streamed split counted fewer balls than a part holds"};
+          x.prefix = (x.prefix << kDigitBits) | Key(b);
+          ++x.digits;
+          if (x.digits * kDigitBits == kKeyBits) {  // the whole key: one ball
+            x.cut = x.prefix;
+            x.done = true;
+          } else if (h[b] <= limit) {
+            x.collect = true;
+          }
+        }
       }
-      if (!pending) break;
-      histogram.assign(rows * kBuckets, 0);
-      auto count = [&](std::uint32_t id, const Vec3& c) {
-        const std::int32_t s = slot[out.descend(c, id, depth)];
-        if (s < 0) return;
-        Selection& x = select[std::size_t(s)];
-        if (x.done) return;
-        const Key key = make_key(c[axis[std::size_t(s)]], id);
-        if ((key >> (kKeyBits - kDigitBits * x.digits)) != x.prefix) return;
-        if (x.collect) {
-          x.keys.push_back(key);
-        } else {
-          const std::size_t digit = std::size_t(key >> (kKeyBits - kDigitBits * (x.digits + 1))) & (kBuckets - 1);
-          ++histogram[std::size_t(row[std::size_t(s)]) * kBuckets + digit];
-        }
-      };
-      if (Status st = run_pass(pass, count); !st.ok()) return st;
-      for (std::size_t s = 0; s < parts; ++s) {
-        Selection& x = select[s];
-        if (x.done) continue;
-        if (x.collect) {
-          if (x.want >= x.keys.size()) return {StatusCode::Internal, "the streamed split lost a part's cut ball"};
-          std::nth_element(x.keys.begin(), x.keys.begin() + std::ptrdiff_t(x.want), x.keys.end());
-          x.cut = x.keys[std::size_t(x.want)];
-          std::vector<Key>().swap(x.keys);
-          x.done = true;
-          continue;
-        }
-        const std::uint64_t* h = &histogram[std::size_t(row[s]) * kBuckets];
-        std::size_t b = 0;
-        while (b < kBuckets && h[b] <= x.want) x.want -= h[b++];
-        if (b == kBuckets) return {StatusCode::Internal, "the streamed split counted fewer balls than a part holds"};
-        x.prefix = (x.prefix << kDigitBits) | Key(b);
-        ++x.digits;
-        if (x.digits * kDigitBits == kKeyBits) {  // the whole key: one ball
-          x.cut = x.prefix;
-          x.done = true;
-        } else if (h[b] <= limit) {
-          x.collect = true;
-        }
-      }
+      first = last;
     }
 
     // The cuts, and the parts below them.
