@@ -73,8 +73,8 @@ std::uint32_t tile_count(const BuildOptions& options, std::size_t balls) {
 // says whether `out` and `stats` now hold the mesh; when not (the tiles could not be shown to
 // give the untiled mesh), the caller builds untiled.
 Status build_in_tiles(Context::Scratch& s, const detail::UnionMeshing& meshing, std::uint32_t tiles,
-                      const std::vector<std::uint32_t>& owner, const detail::WorkingFrame& frame, detail::Progress& progress, Mesh& out,
-                      BuildStats& stats, bool& built) {
+                      const std::vector<std::uint32_t>& owner, const detail::WorkingFrame& frame,
+                      detail::Progress& progress, Mesh& out, BuildStats& stats, bool& built) {
   built = false;
   detail::TiledMesh tiled;
   bool equal = false;

@@ -12,7 +12,9 @@ namespace ballmesh::detail {
 
 // The owner tile of every ball: a k-d split by count, each cut across the longest side of
 // its part's box of centres at the ball that divides the count in proportion to the tiles
-// on either side (ties by index). Deterministic; `tiles` >= 1.
+// on either side (ties by index). Deterministic; `tiles` >= 1. Given the balls in the
+// working frame before the contact rule, as build_mesh, plan_tiles and plan_tiles_streaming
+// (streamed_split.h, which makes the same split in passes) all give them.
 void split_into_tiles(const std::vector<Ball>& balls, std::uint32_t tiles, std::vector<std::uint32_t>& owner);
 
 // How far a tile's halo reaches, in steps from ball to meeting ball. Ring 1 completes the
