@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "detail/ball_check.h"
+
 namespace ballmesh {
 
 void read_ball(const BallsView& view, std::size_t i, double out[4]) noexcept {
@@ -29,6 +31,21 @@ std::uint32_t read_joint(const BallsView& view, std::size_t i) noexcept {
   return j;
 }
 
+namespace detail {
+
+Status check_ball(const double b[4], std::size_t i) {
+  if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]))
+    return {StatusCode::InvalidArgument, "ball " + std::to_string(i) + " has a coordinate that is not finite"};
+  if (!std::isfinite(b[3]))
+    return {StatusCode::InvalidArgument, "ball " + std::to_string(i) + " has a radius that is not finite"};
+  if (!(b[3] > 0))
+    return {StatusCode::InvalidArgument,
+            "ball " + std::to_string(i) + " has radius " + std::to_string(b[3]) + " (radii must be > 0)"};
+  return Status::success();
+}
+
+}  // namespace detail
+
 Status validate_balls(const BallsView& view) noexcept {
   try {
     if (view.count == 0) return {StatusCode::InvalidArgument, "no balls given"};
@@ -43,16 +60,7 @@ Status validate_balls(const BallsView& view) noexcept {
     for (std::size_t i = 0; i < view.count; ++i) {
       double b[4];
       read_ball(view, i, b);
-      if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]))
-        return {StatusCode::InvalidArgument,
-                "ball " + std::to_string(i) + " has a coordinate that is not finite"};
-      if (!std::isfinite(b[3]))
-        return {StatusCode::InvalidArgument,
-                "ball " + std::to_string(i) + " has a radius that is not finite"};
-      if (!(b[3] > 0))
-        return {StatusCode::InvalidArgument,
-                "ball " + std::to_string(i) + " has radius " + std::to_string(b[3]) +
-                    " (radii must be > 0)"};
+      if (Status st = detail::check_ball(b, i); !st.ok()) return st;
     }
     return Status::success();
   } catch (...) {

@@ -102,6 +102,11 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
   constexpr std::uint64_t kPlanBytesPerBall = 360;  // plan_tiles' peak: 351 for the 20M packing
   constexpr std::uint64_t kXyzrLineBytes = 16;      // fewer than most .xyzr lines hold
   const std::uint64_t memory = s.memory_mib << 20;
+  auto too_many_tiles = [&](std::uint64_t tiles, std::uint64_t n) {
+    err << "ballmesh: error: " << s.input << ": " << tiles << " tiles asked for " << n
+        << " balls (at most one tile per ball)\n";
+    return kExitUsage;
+  };
   struct Source {
     std::unique_ptr<importers::XyzrStream> stream;
     Balls balls;
@@ -127,11 +132,7 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
     if (!s.stream && n * kPlanBytesPerBall <= memory) {
       BuildOptions build = s.build;
       if (s.tile_balls > 0) build.tiles = std::uint32_t(std::max<std::size_t>(1, (n + s.tile_balls - 1) / s.tile_balls));
-      if (build.tiles > n) {
-        err << "ballmesh: error: " << s.input << ": " << build.tiles << " tiles asked for " << n
-            << " balls (at most one tile per ball)\n";
-        return kExitUsage;
-      }
+      if (build.tiles > n) return too_many_tiles(build.tiles, n);
       if (Status st = plan_tiles(context, source.balls.view(), build, s.plan, &info); !st.ok()) {
         err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
         return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
@@ -162,11 +163,7 @@ int tiles_plan(const TilesPlanSettings& s, std::ostream& out, std::ostream& err)
     // More tiles than balls, known once every ball is counted.
     const std::uint64_t n = source.stream ? source.stream->balls() : source.balls.size();
     const std::uint64_t tiles = s.tile_balls > 0 ? (n + s.tile_balls - 1) / s.tile_balls : s.build.tiles;
-    if (st.code == StatusCode::InvalidArgument && n > 0 && tiles > n) {
-      err << "ballmesh: error: " << s.input << ": " << tiles << " tiles asked for " << n
-          << " balls (at most one tile per ball)\n";
-      return kExitUsage;
-    }
+    if (st.code == StatusCode::InvalidArgument && n > 0 && tiles > n) return too_many_tiles(tiles, n);
     err << "ballmesh: error: " << s.input << ": tiles plan: " << st.message << "\n";
     return st.code == StatusCode::IoError ? kExitOutput : kExitBuild;
   }

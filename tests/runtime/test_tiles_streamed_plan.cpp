@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -92,29 +93,31 @@ void require_same_plan(const std::vector<double>& xyzr, const BuildOptions& o, s
   std::filesystem::remove_all(streamed);
 }
 
+// require_same_plan for each tile count, named `name`-K.
+void require_same_plans(const std::vector<double>& xyzr, std::initializer_list<std::uint32_t> tile_counts,
+                        std::uint64_t memory, const std::string& name) {
+  BuildOptions o;
+  for (const std::uint32_t tiles : tile_counts) {
+    INFO(tiles << " tiles");
+    o.tiles = tiles;
+    require_same_plan(xyzr, o, memory, name + "-" + std::to_string(tiles));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a streamed plan writes the in-memory plan's files byte for byte at any memory budget") {
   const std::vector<double> xyzr = test::random_blob(20000, 7);
-  BuildOptions o;
-  for (const std::uint32_t tiles : {1u, 2u, 7u, 64u})
-    for (const std::uint64_t memory : {std::uint64_t(1) << 30, std::uint64_t(4096)}) {
-      INFO(tiles << " tiles, " << memory << " bytes");
-      o.tiles = tiles;
-      require_same_plan(xyzr, o, memory, "blob-" + std::to_string(tiles) + "-" + std::to_string(memory));
-    }
+  for (const std::uint64_t memory : {std::uint64_t(1) << 30, std::uint64_t(4096)}) {
+    INFO(memory << " bytes");
+    require_same_plans(xyzr, {1u, 2u, 7u, 64u}, memory, "blob-" + std::to_string(memory));
+  }
 }
 
 TEST_CASE("a streamed plan of many small tiles in little memory selects its cuts in batches of parts") {
   // 64 KiB holds the histogram of one part, or the candidates of one or two parts of 2,500:
   // each level's parts take their passes a batch at a time.
-  const std::vector<double> xyzr = test::random_blob(5000, 13);
-  BuildOptions o;
-  for (const std::uint32_t tiles : {3u, 256u}) {
-    INFO(tiles << " tiles");
-    o.tiles = tiles;
-    require_same_plan(xyzr, o, 65536, "batches-" + std::to_string(tiles));
-  }
+  require_same_plans(test::random_blob(5000, 13), {3u, 256u}, 65536, "batches");
 }
 
 TEST_CASE("a streamed plan splits ties and repeated coordinates as the in-memory plan") {
@@ -130,12 +133,7 @@ TEST_CASE("a streamed plan splits ties and repeated coordinates as the in-memory
         if ((x + y + z) % 7 == 0) xyzr.insert(xyzr.end(), {cx, 0.8 * y, 0.8 * z, 0.5});  // a copy
         if ((x + y + z) % 11 == 0) xyzr.insert(xyzr.end(), {cx * (1 + 1e-12), 0.8 * y, 0.8 * z, 0.5});
       }
-  BuildOptions o;
-  for (const std::uint32_t tiles : {3u, 16u}) {
-    INFO(tiles << " tiles");
-    o.tiles = tiles;
-    require_same_plan(xyzr, o, 4096, "lattice-" + std::to_string(tiles));
-  }
+  require_same_plans(xyzr, {3u, 16u}, 4096, "lattice");
 }
 
 TEST_CASE("a streamed plan of a shared sphere tree builds and joins to the untiled mesh") {

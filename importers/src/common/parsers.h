@@ -18,6 +18,9 @@ struct Source {
 };
 
 void parse_xyzr(const Source& src, Balls& out, ImportReport& report);
+// One .xyzr line: false for a blank or '#' line; else true, with the ball in `b` or, when the
+// line is bad, what was wrong in `error` (parse_xyzr and XyzrStream share it).
+bool parse_xyzr_line(std::string_view line, double b[4], std::string& error);
 void parse_csv(const Source& src, Balls& out, ImportReport& report);
 void parse_pqr(const Source& src, Balls& out, ImportReport& report);
 void parse_pdb(const Source& src, Balls& out, ImportReport& report);

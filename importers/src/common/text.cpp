@@ -98,10 +98,15 @@ void Skips::write(ImportReport& report) const {
   for (const auto& c : counts_) report.skipped += c.second;
 }
 
-void add_ball(Balls& out, const double b[4], const Lines& lines) {
+const char* ball_value_error(const double b[4]) {
   for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(b[k])) lines.fail("coordinate is not a finite number");
-  if (!std::isfinite(b[3]) || !(b[3] > 0)) lines.fail("expected a finite radius > 0");
+    if (!std::isfinite(b[k])) return "coordinate is not a finite number";
+  if (!std::isfinite(b[3]) || !(b[3] > 0)) return "expected a finite radius > 0";
+  return nullptr;
+}
+
+void add_ball(Balls& out, const double b[4], const Lines& lines) {
+  if (const char* error = ball_value_error(b)) lines.fail(error);
   out.xyzr.insert(out.xyzr.end(), b, b + 4);
 }
 

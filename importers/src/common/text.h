@@ -62,5 +62,7 @@ class Skips {
 
 // Appends a ball, rejecting non-finite values and radii <= 0 as `lines.fail` would.
 void add_ball(Balls& out, const double xyzr[4], const Lines& lines);
+// What add_ball refuses in a ball (a coordinate or radius not finite, a radius <= 0), or null.
+const char* ball_value_error(const double xyzr[4]);
 
 }  // namespace ballmesh::importers::detail

@@ -6,19 +6,30 @@
 
 namespace ballmesh::importers::detail {
 
+bool parse_xyzr_line(std::string_view line, double b[4], std::string& error) {
+  static const char* names[4] = {"x", "y", "z", "r"};
+  error.clear();
+  const std::string_view t = trim(line);
+  if (t.empty() || t.front() == '#') return false;
+  const auto fields = split(t);
+  for (int c = 0; c < 4; ++c)
+    if (c >= int(fields.size()) || !to_double(fields[std::size_t(c)], b[c])) {
+      error = std::string("expected a number for ") + names[c] + " (lines are 'x y z r')";
+      return true;
+    }
+  if (const char* bad = ball_value_error(b)) error = bad;
+  return true;
+}
+
 void parse_xyzr(const Source& src, Balls& out, ImportReport& report) {
   Lines lines(src.bytes, src.name, src.options.max_line_bytes);
   std::string_view line;
-  static const char* names[4] = {"x", "y", "z", "r"};
+  std::string error;
   while (lines.next(line)) {
-    const std::string_view t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    const auto fields = split(t);
     double b[4];
-    for (int c = 0; c < 4; ++c)
-      if (c >= int(fields.size()) || !to_double(fields[std::size_t(c)], b[c]))
-        lines.fail(std::string("expected a number for ") + names[c] + " (lines are 'x y z r')");
-    add_ball(out, b, lines);
+    if (!parse_xyzr_line(line, b, error)) continue;
+    if (!error.empty()) lines.fail(error);
+    out.xyzr.insert(out.xyzr.end(), b, b + 4);
   }
   (void)report;
 }

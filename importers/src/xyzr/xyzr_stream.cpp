@@ -5,12 +5,12 @@
 #include <ballmesh/importers/ball_stream.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <new>
 #include <string_view>
 
+#include "common/parsers.h"
 #include "common/text.h"
 
 namespace ballmesh::importers {
@@ -67,23 +67,12 @@ bool XyzrStream::next_line(std::string& line) {
 std::size_t XyzrStream::read(double* xyzr, std::size_t max) noexcept {
   if (!status_.ok() || !file_) return 0;
   try {
-    static const char* names[4] = {"x", "y", "z", "r"};
     std::size_t got = 0;
+    std::string error;
     while (got < max && next_line(line_)) {
-      const std::string_view t = detail::trim(line_);
-      if (t.empty() || t.front() == '#') continue;
-      const auto fields = detail::split(t);
-      double* b = xyzr + 4 * got;
-      std::string what;
-      for (int c = 0; c < 4 && what.empty(); ++c)
-        if (c >= int(fields.size()) || !detail::to_double(fields[std::size_t(c)], b[c]))
-          what = std::string("expected a number for ") + names[c] + " (lines are 'x y z r')";
-      if (what.empty())
-        for (int k = 0; k < 3 && what.empty(); ++k)
-          if (!std::isfinite(b[k])) what = "coordinate is not a finite number";
-      if (what.empty() && (!std::isfinite(b[3]) || !(b[3] > 0))) what = "expected a finite radius > 0";
-      if (!what.empty()) {
-        status_ = {StatusCode::ParseError, path_ + ":" + std::to_string(line_number_) + ": " + what};
+      if (!detail::parse_xyzr_line(line_, xyzr + 4 * got, error)) continue;
+      if (!error.empty()) {
+        status_ = {StatusCode::ParseError, path_ + ":" + std::to_string(line_number_) + ": " + error};
         return 0;
       }
       ++got;

@@ -31,19 +31,6 @@ using detail::PlanHeader;
 using detail::PlanTile;
 using detail::TileOutput;
 
-void fill_info(const PlanHeader& h, const std::vector<PlanTile>& index, TilePlanInfo& info) {
-  info = TilePlanInfo{};
-  info.balls = std::uint32_t(h.balls);
-  info.tiles = h.tiles;
-  info.mode = h.mode;
-  info.tolerance_used = h.tolerance;
-  info.diagonal = h.diagonal;
-  for (const PlanTile& t : index) {
-    info.owned_balls.push_back(t.owned);
-    info.tile_balls.push_back(t.count);
-  }
-}
-
 // The meshing options every tile runs with, as the plan fixed them.
 struct PlanMeshing {
   BuildOptions options;
@@ -78,6 +65,33 @@ Status run_and_write(Context::Scratch& scratch, const std::string& directory, co
 }  // namespace
 
 namespace detail {
+
+void fill_info(const PlanHeader& h, const std::vector<PlanTile>& index, TilePlanInfo& info) {
+  info = TilePlanInfo{};
+  info.balls = std::uint32_t(h.balls);
+  info.tiles = h.tiles;
+  info.mode = h.mode;
+  info.tolerance_used = h.tolerance;
+  info.diagonal = h.diagonal;
+  for (const PlanTile& t : index) {
+    info.owned_balls.push_back(t.owned);
+    info.tile_balls.push_back(t.count);
+  }
+}
+
+PlanHeader plan_header(const BuildOptions& options, std::uint32_t tiles, std::uint64_t balls,
+                       const UnionMeshing& meshing, const Vec3& origin) {
+  PlanHeader header;
+  header.tiles = tiles;
+  header.balls = balls;
+  header.mode = options.mode;
+  header.max_triangles = options.max_triangles;
+  header.tolerance = meshing.tolerance;
+  header.merge = meshing.merge;
+  header.diagonal = meshing.diagonal;
+  header.origin = origin;
+  return header;
+}
 
 Status prepare_plan_folder(const std::string& directory) {
   std::error_code ec;
@@ -164,15 +178,7 @@ Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& o
     detail::MeetingBalls meets;
     detail::find_meeting_balls(balls, progress.hooks(), meets);
 
-    PlanHeader header;
-    header.tiles = options.tiles;
-    header.balls = view.count;
-    header.mode = options.mode;
-    header.max_triangles = options.max_triangles;
-    header.tolerance = meshing.tolerance;
-    header.merge = meshing.merge;
-    header.diagonal = frame.diagonal;
-    header.origin = frame.origin;
+    PlanHeader header = detail::plan_header(options, options.tiles, view.count, meshing, frame.origin);
     struct Gather {
       const detail::MeetingBalls* meets;
       const std::vector<std::uint32_t>* owner;
@@ -188,7 +194,7 @@ Status plan_tiles(Context& context, const BallsView& view, const BuildOptions& o
         !st.ok())
       return st;
     if (Status st = detail::write_input(directory, view); !st.ok()) return st;
-    if (info) fill_info(header, index, *info);
+    if (info) detail::fill_info(header, index, *info);
     progress.report("tiles", 1, 1);
     return Status::success();
   });
@@ -199,7 +205,7 @@ Status read_tile_plan(const std::string& directory, TilePlanInfo& out) noexcept 
     PlanHeader header;
     std::vector<PlanTile> index;
     if (Status st = detail::read_plan(directory, header, index); !st.ok()) return st;
-    fill_info(header, index, out);
+    detail::fill_info(header, index, out);
     return Status::success();
   });
 }

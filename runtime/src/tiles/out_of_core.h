@@ -7,6 +7,7 @@
 
 #include <ballmesh/tiles.h>
 
+#include "detail/mesh_union.h"
 #include "detail/progress.h"
 #include "tiles/tile_files.h"
 
@@ -19,6 +20,12 @@ namespace ballmesh::detail {
 Status settle_tiles(const std::string& directory, const PlanHeader& header, const std::vector<PlanTile>& index,
                     Progress& progress, bool skip_mesh, std::vector<TileOutput>& parts,
                     std::vector<TileMeshArrays>& arrays, TileJoinReport& report);
+
+// What plan_tiles and plan_tiles_streaming tell of the plan they wrote, and the header they
+// write: the build options and frame every tile and the join read back.
+void fill_info(const PlanHeader& header, const std::vector<PlanTile>& index, TilePlanInfo& info);
+PlanHeader plan_header(const BuildOptions& options, std::uint32_t tiles, std::uint64_t balls,
+                       const UnionMeshing& meshing, const Vec3& origin);
 
 // Creates the plan's folder if missing and removes the tile outputs of a plan before.
 Status prepare_plan_folder(const std::string& directory);

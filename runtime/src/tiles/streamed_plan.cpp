@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "detail/api_guard.h"
+#include "detail/ball_check.h"
 #include "detail/contact_rule.h"
 #include "detail/meeting_balls.h"
 #include "detail/mesh_union.h"
@@ -73,33 +74,23 @@ class InputPass {
   // (asked between chunks).
   template <class F>
   Status each(F&& visit) const {
-    errno = 0;
-    std::FILE* f = std::fopen(path_.c_str(), "rb");
-    if (!f) return io_error(path_, "cannot be read back");
-    std::vector<double> chunk(4 * kChunk);
-    bool ok = std::fseek(f, long(detail::InputWriter::header_bytes()), SEEK_SET) == 0;
-    for (std::uint64_t at = 0; ok && at < count_;) {
-      const double passes = std::min(double(passes_) + double(at) / double(count_), double(most_passes_));
-      if (!report(*progress_, kPassesStart + (kTilesStart - kPassesStart) * passes / double(most_passes_))) {
-        std::fclose(f);
-        return {StatusCode::Cancelled, "cancelled"};
+    detail::ArrayCursor cursor(path_, detail::InputWriter::header_bytes(), count_, 4 * sizeof(double), kChunk);
+    for (std::uint64_t at = 0; at < count_; ++at) {
+      if (at % kChunk == 0) {
+        const double passes = std::min(double(passes_) + double(at) / double(count_), double(most_passes_));
+        if (!report(*progress_, kPassesStart + (kTilesStart - kPassesStart) * passes / double(most_passes_)))
+          return {StatusCode::Cancelled, "cancelled"};
       }
-      const std::size_t want = std::size_t(std::min<std::uint64_t>(kChunk, count_ - at));
-      if (std::fread(chunk.data(), 4 * sizeof(double), want, f) != want) {
-        ok = false;
-        break;
-      }
-      for (std::size_t x = 0; x < want; ++x) {
-        const double* b = &chunk[4 * x];
-        Ball ball{Vec3(b[0], b[1], b[2]), b[3]};
-        ball.c -= origin_;
-        visit(std::uint32_t(at + x), ball);
-      }
-      at += want;
+      const unsigned char* bytes = cursor.next();
+      if (!bytes) return {StatusCode::IoError, cursor.error()};
+      double b[4];
+      std::memcpy(b, bytes, sizeof b);
+      Ball ball{Vec3(b[0], b[1], b[2]), b[3]};
+      ball.c -= origin_;
+      visit(std::uint32_t(at), ball);
     }
-    std::fclose(f);
     ++passes_;
-    return ok ? Status::success() : io_error(path_, "could not be read back whole");
+    return Status::success();
   }
 
  private:
@@ -201,13 +192,7 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
       if (n + got > 0xFFFFFFFEull) return {StatusCode::InvalidArgument, "a plan holds at most 2^32 - 2 balls"};
       for (std::size_t x = 0; x < got; ++x) {
         const double* b = &chunk[4 * x];
-        auto ball = [&] { return "ball " + std::to_string(n + x); };
-        if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]))
-          return {StatusCode::InvalidArgument, ball() + " has a coordinate that is not finite"};
-        if (!std::isfinite(b[3])) return {StatusCode::InvalidArgument, ball() + " has a radius that is not finite"};
-        if (!(b[3] > 0))
-          return {StatusCode::InvalidArgument,
-                  ball() + " has radius " + std::to_string(b[3]) + " (radii must be > 0)"};
+        if (Status st = detail::check_ball(b, n + x); !st.ok()) return st;
         const Vec3 c(b[0], b[1], b[2]);
         lo = glm::min(lo, c - b[3]);
         hi = glm::max(hi, c + b[3]);
@@ -349,29 +334,10 @@ Status plan_tiles_streaming(Context& context, const BallReader& reader, const Bu
     }
 
     // 6. tiles.bin from the tiles' parts, then input.bin into place.
-    detail::PlanHeader header;
-    header.tiles = tiles;
-    header.balls = n;
-    header.mode = options.mode;
-    header.max_triangles = options.max_triangles;
-    header.tolerance = meshing.tolerance;
-    header.merge = meshing.merge;
-    header.diagonal = diagonal;
-    header.origin = origin;
+    detail::PlanHeader header = detail::plan_header(options, tiles, n, meshing, origin);
     if (Status st = detail::write_plan_from_parts(directory, header, index, parts); !st.ok()) return st;
     if (Status st = input.commit(); !st.ok()) return st;
-    if (info) {
-      *info = TilePlanInfo{};
-      info->balls = std::uint32_t(n);
-      info->tiles = tiles;
-      info->mode = options.mode;
-      info->tolerance_used = header.tolerance;
-      info->diagonal = diagonal;
-      for (const detail::PlanTile& t : index) {
-        info->owned_balls.push_back(t.owned);
-        info->tile_balls.push_back(t.count);
-      }
-    }
+    if (info) detail::fill_info(header, index, *info);
     progress.report("tiles", 1, 1);
     return Status::success();
   });
