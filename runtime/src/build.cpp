@@ -30,6 +30,7 @@
 #include "detail/progress.h"
 #include "detail/scratch.h"
 #include "detail/working_frame.h"
+#include "detail/build_kept.h"
 #include "tiles/tile_plan.h"
 #include "tiles/tiled_build.h"
 
@@ -106,7 +107,7 @@ void hand_back_free_heap() {
 }
 
 Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
-             detail::Progress& progress, Mesh& out, BuildStats& stats) {
+             detail::Progress& progress, Mesh& out, BuildStats& stats, detail::KeptTriangulation* kept) {
   const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n = view.count;
   stats.balls = std::uint32_t(n);
@@ -128,6 +129,7 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
   detail::UnionMeshing meshing;
   if (Status st = detail::meshing_parameters(options, diagonal, meshing); !st.ok()) return st;
   stats.tolerance_used = meshing.tolerance;
+  meshing.kept = tiles > 1 ? nullptr : kept;
   if (tiles > 1) {
     bool built = false;
     Status st = build_in_tiles(s, meshing, tiles, owner, frame, progress, out, stats, built);
@@ -163,6 +165,13 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
 
 Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& options,
                   Mesh& out, BuildStats* stats) noexcept {
+  return detail::build_mesh_kept(context, balls, options, out, stats, nullptr);
+}
+
+namespace detail {
+
+Status build_mesh_kept(Context& context, const BallsView& balls, const BuildOptions& options, Mesh& out,
+                       BuildStats* stats, KeptTriangulation* kept) noexcept {
   try {
     out.clear();
     BuildStats local;
@@ -171,7 +180,7 @@ Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& 
     if (Status v = validate_balls(balls); !v.ok()) return v;
     if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
     detail::Progress progress(context.hooks());
-    Status result = build(*context.scratch(), balls, options, progress, out, st);
+    Status result = build(*context.scratch(), balls, options, progress, out, st, kept);
     if (!result.ok()) {
       out.clear();
       progress.log(LogLevel::Error, result.message.c_str());
@@ -188,6 +197,8 @@ Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& 
     return Status::failure(StatusCode::Internal, "unexpected error");
   }
 }
+
+}  // namespace detail
 
 Status union_topology(Context& context, const BallsView& balls, Topology& out,
                       std::uint32_t* hidden_balls) noexcept {

@@ -65,7 +65,7 @@ Status mesh_union(Context::Scratch& s, const UnionMeshing& in, Progress& progres
   // Dual complex: boundary vertices, arcs, isolated balls.
   const auto t_complex = std::chrono::steady_clock::now();
   DualComplex& complex = s.complex;
-  if (Status st = compute_dual_complex(s.balls, progress, complex, in.owned); !st.ok()) return st;
+  if (Status st = compute_dual_complex(s.balls, progress, complex, in.owned, in.kept); !st.ok()) return st;
   stats.seconds_complex = seconds_since(t_complex);
   stats.seconds_triangulation = complex.seconds_triangulation;
   stats.hidden_balls = complex.hidden_balls;

@@ -24,6 +24,7 @@
 #include "detail/parallel.h"
 #include "detail/parallel_sort.h"
 #include "detail/tbb_arena.h"
+#include "remesh/kept_triangulation_cgal.h"
 
 #include <tbb/scalable_allocator.h>
 #ifdef __GLIBC__
@@ -337,6 +338,35 @@ Status classify(Rt& rt, const std::vector<Ball>& balls, Progress& progress, Dual
   return Status::success();
 }
 
+// The vertex points of the complex's vertices, once the triangulation has been read.
+void place_complex_vertices(const std::vector<Ball>& balls, Progress& progress, DualComplex& out) {
+  canonicalize(progress.hooks(), out);
+  out.vertex_points.resize(out.vertices.size());
+  parallel_for(progress.hooks(), out.vertices.size(), 65536, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) out.vertex_points[v] = boundary_vertex_point(balls, out.vertices[v]);
+  });
+  progress.report("classification", 1, 1);
+}
+
+// Brings the kept triangulation to these balls; false when it is not three-dimensional
+// (coplanar centres, fewer than four balls), which only the phantoms of a fresh one make it.
+bool update_kept(KeptTriangulation& kept, const std::vector<Ball>& balls, const std::vector<std::uint8_t>& duplicate,
+                 DualComplex& out) {
+  kept.next.resize(balls.size());
+  for (std::size_t i = 0; i < balls.size(); ++i)
+    kept.next[i] = WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z), balls[i].r * balls[i].r);
+  try {
+    out.seconds_triangulation = update_kept_triangulation(kept, kept.next, duplicate);
+  } catch (...) {
+    t_insertion_interrupted = true;
+    clear_kept_triangulation(kept);
+    throw;
+  }
+  if (kept.rt.dimension() == 3) return true;
+  clear_kept_triangulation(kept);
+  return false;
+}
+
 }  // namespace
 
 std::size_t parallel_insertion_min() { return g_parallel_insertion_min.load(); }
@@ -344,7 +374,7 @@ std::size_t parallel_insertion_min() { return g_parallel_insertion_min.load(); }
 std::size_t set_parallel_insertion_min(std::size_t balls) { return g_parallel_insertion_min.exchange(balls); }
 
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
-                            DualComplex& out, const std::vector<std::uint8_t>* owned) {
+                            DualComplex& out, const std::vector<std::uint8_t>* owned, KeptTriangulation* kept) {
   out = DualComplex{};
   const std::size_t n = balls.size();
 
@@ -381,6 +411,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     });
     for (std::size_t k = 1; k < n; ++k) duplicate[keyed[k].ball] = same_ball(keyed[k], keyed[k - 1]);
   }
+
   std::vector<std::pair<WPoint, std::uint32_t>> points;
   points.reserve(n + 4);
   for (std::uint32_t i = 0; i < n; ++i)
@@ -403,7 +434,10 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
             "insertion tables inconsistent on any of TBB's threads; restart the process to build again"};
 
   Status st;
-  if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
+  if (kept && update_kept(*kept, balls, duplicate, out)) {
+    std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
+    st = classify(kept->rt, balls, progress, out, owned);
+  } else if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
     progress.log(LogLevel::Debug, "triangulation: CGAL's parallel insertion (TBB)");
     // Its cells come from tbbmalloc, which cannot use the memory glibc holds free (an earlier
     // build's, in a reused context): glibc hands it back first. A context's second build of
@@ -435,12 +469,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
   if (!st.ok()) return st;
   // Once the triangulation is freed: the sort's keys and buffer, and the vertices' points,
   // would add to its peak.
-  canonicalize(progress.hooks(), out);
-  out.vertex_points.resize(out.vertices.size());
-  parallel_for(progress.hooks(), out.vertices.size(), 65536, [&](std::size_t b, std::size_t e) {
-    for (std::size_t v = b; v < e; ++v) out.vertex_points[v] = boundary_vertex_point(balls, out.vertices[v]);
-  });
-  progress.report("classification", 1, 1);
+  place_complex_vertices(balls, progress, out);
   return Status::success();
 }
 

@@ -16,6 +16,8 @@
 
 namespace ballmesh::detail {
 
+struct KeptTriangulation;  // remesh/kept_triangulation.h
+
 // A point on the union's boundary where spheres ball[0..2] meet.
 struct BoundaryVertex {
   std::uint32_t ball[3];  // ascending
@@ -69,8 +71,12 @@ Vec3 boundary_vertex_point(const std::vector<Ball>& balls, const BoundaryVertex&
 // The triangulation is built with CGAL's parallel insertion when the context's parallel_for
 // is TBB's (tbb_arena_available) and there are at least parallel_insertion_min() balls;
 // otherwise sequentially. Both give the same complex; a Debug log line says which ran.
+// With `kept`, the triangulation is the one kept from the last call with it, brought to these
+// balls where its cells stay regular (remesh/kept_triangulation.h), or built afresh into it;
+// either way the one a fresh insertion gives, so the complex is the same.
 Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
-                            DualComplex& out, const std::vector<std::uint8_t>* owned = nullptr);
+                            DualComplex& out, const std::vector<std::uint8_t>* owned = nullptr,
+                            KeptTriangulation* kept = nullptr);
 
 // The smallest input CGAL's parallel insertion is used for, and a way for tests to lower it
 // (process-wide; returns the previous value).

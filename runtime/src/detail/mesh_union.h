@@ -17,6 +17,8 @@
 
 namespace ballmesh::detail {
 
+struct KeptTriangulation;  // remesh/kept_triangulation.h
+
 struct UnionMeshing {
   const BuildOptions* options = nullptr;
   double tolerance = 0;  // absolute; 0 in paper mode
@@ -31,6 +33,8 @@ struct UnionMeshing {
   // Whether s.complex is still wanted after mesh_union (a tile reads its arcs and simplices);
   // otherwise it is freed before the clean-up, whose peak it would be part of.
   bool keep_complex = false;
+  // The regular triangulation kept between builds of moving balls (the Remesher's), or null.
+  KeptTriangulation* kept = nullptr;
 };
 
 // The absolute tolerance and merge scale of `options` for a union whose box has this

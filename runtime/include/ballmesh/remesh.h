@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Remesher: the union's mesh of balls that move, frame after frame (DESIGN.md §8).
+//
+// Reads: each frame's balls (the same balls moved, or any others) and build options.
+// Returns: the mesh build_mesh returns for that frame's balls and options, bit for bit, with
+// the same status and BuildStats (the seconds aside). Every frame is the exact union's mesh;
+// nothing of an earlier frame's geometry is carried into it.
+// Reuses: the regular triangulation of the last frame. Its vertices move to the new
+// centres and weights in place; every cell is checked with the exact predicates (and the
+// symbolic perturbation) a fresh insertion uses; the balls of the cells that fail are taken
+// out at their old places and inserted at their new ones, until every cell passes. The result
+// is then the unique regular triangulation a fresh insertion gives. When more than an eighth
+// of the balls would be taken out, or the ball count changes, it is built afresh.
+// Not reused yet: the classification and the patches (every frame redoes them), and a tiled
+// build (BuildOptions::tiles > 1 builds as build_mesh does).
+// Threads: the context's parallel_for, as build_mesh. One Remesher per context, used by one
+// thread at a time; it keeps a pointer to the context, which must outlive it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <ballmesh/build.h>
+
+namespace ballmesh {
+
+// What an update reused, for benchmarks and logs.
+struct RemeshStats {
+  bool triangulation_reused = false;   // false: built afresh this frame
+  std::uint32_t moved_vertices = 0;    // vertices moved in place, their cells still regular
+  std::uint32_t reinserted_balls = 0;  // taken out where cells failed and inserted again
+  std::uint32_t retried_hidden_balls = 0;  // balls with no vertex before, inserted again
+  std::uint32_t repair_rounds = 0;     // rounds of taking balls out until every cell passed
+  double seconds_check = 0.0;          // the exact checks of the moved cells
+};
+
+class Remesher {
+ public:
+  explicit Remesher(Context& context) noexcept;
+  ~Remesher();
+  Remesher(const Remesher&) = delete;
+  Remesher& operator=(const Remesher&) = delete;
+
+  // The mesh of `balls` with `options`, as build_mesh(context, balls, options, out, stats)
+  // gives it. On failure `out` is empty, the status says why and the next update builds its
+  // triangulation afresh.
+  [[nodiscard]] Status update(const BallsView& balls, const BuildOptions& options, Mesh& out,
+                              BuildStats* stats = nullptr, RemeshStats* remesh = nullptr) noexcept;
+
+  // Forgets the kept triangulation and frees it (the next update builds afresh).
+  void reset() noexcept;
+
+ private:
+  struct State;
+  Context* context_;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace ballmesh

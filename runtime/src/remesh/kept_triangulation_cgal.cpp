@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Keeping a regular triangulation from one frame to the next (remesh/kept_triangulation_cgal.h).
+//
+// Why the kept triangulation is the fresh one: a triangulation whose finite cells are all
+// positively oriented, whose facets between them are all locally regular (the vertex across
+// each facet lies outside the cell's power sphere) and whose hull is locally convex is the
+// regular triangulation of its vertices (the lifting map: locally convex is convex). With
+// CGAL's symbolic perturbation as the tie-break of the local test, exactly the test its
+// insertion uses, that triangulation is unique, so it is the one a fresh insertion of the
+// same points builds. Balls without a vertex (hidden) are inserted again every frame: one
+// that shows now is found so, one still hidden leaves the triangulation as it is. A vertex
+// that ought to be hidden now fails some cell's test, so it is taken out and inserted again.
+//
+// The kept triangulation has no phantoms (dual_complex.cpp's fresh one has four): the dual
+// complex does not depend on them, since a phantom's power is positive on the union, where
+// the powers that decide K are <= 0. Without them a rigid motion keeps every cell; with them
+// every rotation would change the cells between the hull and the phantoms.
+#include "remesh/kept_triangulation_cgal.h"
+
+#include <chrono>
+#include <cstdint>
+
+namespace ballmesh::detail {
+namespace {
+
+using namespace cgal;
+using Rt = SequentialRt;
+using Cell_handle = Rt::Cell_handle;
+using Vertex_handle = Rt::Vertex_handle;
+
+// Past this share of the balls taken out, a fresh insertion is faster than removals (a 3D
+// removal costs several insertions).
+constexpr std::size_t kMostTakenOutPerBall = 8;  // at most n / 8
+// Past this many rounds the repair is spreading, not converging: taken out at their old
+// places, the balls of a joint between parts moving apart leave holes filled at the old
+// places too, whose cells fail again at the new ones, a layer further out each round (two
+// bones bending: about 100 of 3,000 balls a round). Built afresh then.
+constexpr std::uint32_t kMostRepairRounds = 4;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void refresh_vertices(KeptTriangulation& kept, std::size_t n) {
+  kept.vertex_of.assign(n, Vertex_handle());
+  for (auto v = kept.rt.finite_vertices_begin(); v != kept.rt.finite_vertices_end(); ++v)
+    kept.vertex_of[v->info()] = v;
+}
+
+void build_afresh(KeptTriangulation& kept, const std::vector<WPoint>& points, const std::vector<std::uint8_t>& skip) {
+  kept.valid = false;
+  kept.rt.clear();
+  kept.insert.clear();
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+    if (!skip[i]) kept.insert.emplace_back(points[i], i);
+  kept.rt.insert(kept.insert.begin(), kept.insert.end());
+  refresh_vertices(kept, points.size());
+  kept.points = points;
+  kept.valid = true;
+}
+
+// Every vertex at its place in `points`.
+void place_vertices(KeptTriangulation& kept, const std::vector<WPoint>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (kept.vertex_of[i] != Vertex_handle()) kept.vertex_of[i]->set_point(points[i]);
+}
+
+// Whether cell c fails: a finite cell must be positively oriented and regular against the
+// vertices across its facets, a hull cell (with the infinite vertex) must see the vertices
+// across its facets inside the hull (local convexity). Each facet between two finite cells,
+// or two hull cells, is tested from one side: for two valid cells the test is symmetric.
+bool cell_fails(const Rt& rt, Cell_handle c) {
+  const bool infinite = rt.is_infinite(c);
+  if (!infinite) {
+    const WPoint &p0 = c->vertex(0)->point(), &p1 = c->vertex(1)->point(), &p2 = c->vertex(2)->point(),
+                 &p3 = c->vertex(3)->point();
+    if (CGAL::orientation(p0.point(), p1.point(), p2.point(), p3.point()) != CGAL::POSITIVE) return true;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const Cell_handle nb = c->neighbor(k);
+    const bool nb_infinite = rt.is_infinite(nb);
+    if (nb_infinite && !infinite) continue;  // tested from the hull cell
+    if (nb_infinite == infinite && &*nb < &*c) continue;
+    const Vertex_handle w = nb->vertex(nb->index(c));
+    if (rt.is_infinite(w)) continue;
+    if (rt.side_of_power_sphere(c, w->point(), true) == CGAL::ON_BOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
+// Marks the balls of every failing cell in take_out; returns how many were newly marked.
+std::size_t mark_failing_cells(KeptTriangulation& kept) {
+  std::size_t newly = 0;
+  for (auto c = kept.rt.all_cells_begin(); c != kept.rt.all_cells_end(); ++c) {
+    if (!cell_fails(kept.rt, c)) continue;
+    for (int k = 0; k < 4; ++k) {
+      if (kept.rt.is_infinite(c->vertex(k))) continue;
+      const std::uint32_t id = c->vertex(k)->info();
+      if (!kept.take_out[id]) {
+        kept.take_out[id] = 1;
+        ++newly;
+      }
+    }
+  }
+  return newly;
+}
+
+}  // namespace
+
+void KeptTriangulationDeleter::operator()(KeptTriangulation* kept) const noexcept { delete kept; }
+
+KeptTriangulationPtr make_kept_triangulation() { return KeptTriangulationPtr(new KeptTriangulation); }
+
+TriangulationReuse last_reuse(const KeptTriangulation& kept) { return kept.last; }
+
+void clear_kept_triangulation(KeptTriangulation& kept) {
+  kept.rt.clear();
+  kept.valid = false;
+  kept.points.clear();
+  kept.vertex_of.clear();
+}
+
+double update_kept_triangulation(KeptTriangulation& kept, const std::vector<WPoint>& points,
+                                 const std::vector<std::uint8_t>& skip) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = points.size();
+  TriangulationReuse& r = kept.last;
+  r = TriangulationReuse{};
+  // Until it is done, the kept triangulation is not the one its points say.
+  const bool reusable = kept.valid && kept.points.size() == n && kept.rt.dimension() == 3;
+  kept.valid = false;
+  if (!reusable) {
+    build_afresh(kept, points, skip);
+    return seconds_since(t0);
+  }
+
+  // Balls that are now copies of lower-numbered ones leave; then every vertex moves.
+  kept.take_out.assign(n, 0);
+  std::size_t taken = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (skip[i] && kept.vertex_of[i] != Vertex_handle()) {
+      kept.take_out[i] = 1;
+      ++taken;
+    }
+  place_vertices(kept, points);
+  auto t_check = std::chrono::steady_clock::now();
+  std::size_t newly = mark_failing_cells(kept);
+  r.seconds_check += seconds_since(t_check);
+  bool afresh = false;
+  std::size_t pending = taken + newly;
+  while (pending != 0) {
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < n; ++i) marked += kept.take_out[i];
+    if (marked > n / kMostTakenOutPerBall || r.repair_rounds == kMostRepairRounds) {
+      afresh = true;
+      break;
+    }
+    ++r.repair_rounds;
+    // Back at the old places the triangulation is the old points' regular one (less what
+    // earlier rounds took out): removals there are removals from a valid triangulation.
+    place_vertices(kept, kept.points);
+    for (std::size_t i = 0; i < n; ++i)
+      if (kept.take_out[i] && kept.vertex_of[i] != Vertex_handle()) {
+        kept.rt.remove(kept.vertex_of[i]);
+        kept.vertex_of[i] = Vertex_handle();
+      }
+    if (kept.rt.dimension() != 3) {
+      afresh = true;
+      break;
+    }
+    place_vertices(kept, points);
+    t_check = std::chrono::steady_clock::now();
+    pending = mark_failing_cells(kept);
+    r.seconds_check += seconds_since(t_check);
+  }
+  if (afresh) {
+    build_afresh(kept, points, skip);
+    return seconds_since(t0);
+  }
+
+  // Every remaining cell is regular at the new places: insert the balls taken out and those
+  // that had no vertex.
+  kept.insert.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (skip[i] || kept.vertex_of[i] != Vertex_handle()) continue;
+    kept.insert.emplace_back(points[i], i);
+    if (kept.take_out[i]) ++r.reinserted;
+    else ++r.retried_hidden;
+  }
+  for (std::size_t i = 0; i < n; ++i) r.moved += kept.vertex_of[i] != Vertex_handle();
+  if (!kept.insert.empty()) {
+    kept.rt.insert(kept.insert.begin(), kept.insert.end());
+    refresh_vertices(kept, n);  // an insertion may hide (delete) other vertices
+  }
+  kept.points = points;
+  kept.valid = true;
+  r.reused = true;
+  return seconds_since(t0);
+}
+
+}  // namespace ballmesh::detail
