@@ -61,6 +61,11 @@ target_include_directories(test_tiles PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 target_compile_definitions(test_tiles PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 catch_discover_tests(test_tiles PROPERTIES TIMEOUT 600)
 
+# Remeshing moving balls (issue 19): build_mesh's mesh on every frame.
+add_executable(test_remesh main.cpp runtime/test_remesh.cpp)
+target_link_libraries(test_remesh PRIVATE ballmesh_test_support Catch2::Catch2)
+catch_discover_tests(test_remesh PROPERTIES TIMEOUT 600)
+
 # Real data: ../shared/data beside the checkout.
 add_executable(test_data main.cpp importers/test_real_data.cpp)
 target_link_libraries(test_data PRIVATE ballmesh::importers ballmesh::runtime Catch2::Catch2)
