@@ -77,3 +77,9 @@ target_link_libraries(bench_tiles PRIVATE ballmesh::runtime ballmesh::exporters)
 target_compile_definitions(bench_tiles PRIVATE BALLMESH_TOOL="$<TARGET_FILE:ballmesh>")
 add_dependencies(bench_tiles ballmesh)
 ballmesh_set_warnings(bench_tiles)
+
+# Remeshing moving balls (issue 19): the Remesher against fresh builds, frame after frame.
+add_executable(bench_remesh bench_remesh.cpp)
+target_link_libraries(bench_remesh PRIVATE ballmesh::runtime)
+target_include_directories(bench_remesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+ballmesh_set_warnings(bench_remesh)

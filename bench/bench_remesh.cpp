@@ -1,0 +1,376 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Remeshing moving balls (issue 19): a Remesher against a fresh build_mesh on a reused
+// context, frame after frame, in the same run.
+//
+//   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd] [--json FILE]
+//
+// Sequences (all built here, seeded):
+//   rig    2,000 balls on 20 bones (a pelvis, a spine of 3, neck and head, two arms of 3 and
+//          two legs of 4), each bone a capsule of 25 rings of 4 balls, moving rigidly with
+//          its bone through a walk-like cycle while the root walks forward
+//   blob   10,000 balls (random_blob), each displaced by 5% of its radius in a random
+//          direction every frame
+//   crowd  100 copies of a 500-ball proxy (random_blob(500)), each turning and moving on
+//          its own path about a 10 x 10 grid whose spacing makes neighbours touch and part
+// Modes: paper, and tolerance 1e-2 of the diagonal (relative_tolerance = 0.01).
+// Per sequence and mode: the remesher's milliseconds per frame (median and p95 over the
+// frames after the first), the fresh build's median, the heap allocations per remesher
+// frame (median after the first 3 frames; counted by this binary's operator new), how often
+// the triangulation was reused, and whether every frame's mesh equalled the fresh one.
+// Both run through the same TBB threads (T, 0 = all cores).
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <ballmesh/build.h>
+#include <ballmesh/parallel.h>
+#include <ballmesh/remesh.h>
+
+#include "random_blob.h"
+
+// Every heap allocation of the process, counted (the library allocates through these).
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+}
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = std::size_t(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace ballmesh;
+
+struct Settings {
+  int frames = 40;
+  int threads = 0;
+  std::string only;
+  std::string json;
+};
+
+// A sequence: frame f's balls as x y z r.
+using Sequence = std::function<std::vector<double>(int frame)>;
+
+struct Mat3 {
+  double m[3][3];
+  static Mat3 identity() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
+  static Mat3 about(int axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    Mat3 r = identity();
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    r.m[a][a] = c;
+    r.m[a][b] = -s;
+    r.m[b][a] = s;
+    r.m[b][b] = c;
+    return r;
+  }
+  Mat3 operator*(const Mat3& o) const {
+    Mat3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) r.m[i][j] += m[i][k] * o.m[k][j];
+    return r;
+  }
+  void apply(const double in[3], double out[3]) const {
+    for (int i = 0; i < 3; ++i) out[i] = m[i][0] * in[0] + m[i][1] * in[1] + m[i][2] * in[2];
+  }
+};
+
+// The rig: bones as (parent, offset from the parent's joint in the parent's frame at rest,
+// direction and length of the bone, thickness, swing axis, swing amplitude, phase).
+struct Bone {
+  int parent;
+  double offset[3];
+  double dir[3];
+  double length, width;
+  int axis;
+  double amplitude, phase;
+};
+
+std::vector<Bone> walker_bones() {
+  const double pi = 3.14159265358979;
+  std::vector<Bone> b;
+  b.push_back({-1, {0, 0, 0}, {0, 0, 1}, 0.25, 0.16, 2, 0.10, 0.0});        // 0 pelvis
+  b.push_back({0, {0, 0, 0.25}, {0, 0, 1}, 0.2, 0.14, 1, 0.05, pi / 2});    // 1-3 spine
+  b.push_back({1, {0, 0, 0.2}, {0, 0, 1}, 0.2, 0.14, 1, 0.05, pi / 2});
+  b.push_back({2, {0, 0, 0.2}, {0, 0, 1}, 0.2, 0.15, 2, 0.08, pi});
+  b.push_back({3, {0, 0, 0.2}, {0, 0, 1}, 0.1, 0.05, 1, 0.1, 0.0});         // 4 neck
+  b.push_back({4, {0, 0, 0.1}, {0, 0, 1}, 0.22, 0.10, 2, 0.2, 0.3});        // 5 head
+  for (int side = -1; side <= 1; side += 2) {
+    const double phase = side < 0 ? 0.0 : pi;
+    const int shoulder = int(b.size());
+    b.push_back({3, {0.2 * side, 0, 0.18}, {0, 0, -1}, 0.3, 0.06, 0, 0.6, phase});   // upper arm
+    b.push_back({shoulder, {0, 0, -0.3}, {0, 0, -1}, 0.27, 0.05, 0, 0.4, phase + 0.5});  // forearm
+    b.push_back({shoulder + 1, {0, 0, -0.27}, {0, 0, -1}, 0.1, 0.04, 0, 0.3, phase + 1});  // hand
+    const int hip = int(b.size());
+    b.push_back({0, {0.1 * side, 0, 0}, {0, 0, -1}, 0.45, 0.08, 0, 0.5, phase + pi});    // thigh
+    b.push_back({hip, {0, 0, -0.45}, {0, 0, -1}, 0.42, 0.06, 0, 0.45, phase + pi + 1});  // shin
+    b.push_back({hip + 1, {0, 0, -0.42}, {0, 0.6, -0.8}, 0.16, 0.045, 0, 0.3, phase});   // foot
+    b.push_back({hip + 2, {0, 0.096, -0.128}, {0, 1, 0}, 0.06, 0.035, 0, 0.3, phase});   // toe
+  }
+  return b;  // 6 + 2 * 7 = 20 bones
+}
+
+std::vector<double> rig_frame(const std::vector<Bone>& bones, int frame) {
+  const double t = 2 * 3.14159265358979 * frame / 40.0;  // a step cycle every 40 frames
+  std::vector<Mat3> rot(bones.size());
+  std::vector<std::array<double, 3>> at(bones.size());
+  std::vector<double> out;
+  out.reserve(2000 * 4);
+  for (std::size_t k = 0; k < bones.size(); ++k) {
+    const Bone& b = bones[k];
+    const Mat3 local = Mat3::about(b.axis, b.amplitude * std::sin(t + b.phase));
+    if (b.parent < 0) {
+      rot[k] = local;
+      at[k] = {0.0, 0.02 * frame, 1.0 + 0.02 * std::sin(2 * t)};  // walking along y, bobbing
+    } else {
+      rot[k] = rot[std::size_t(b.parent)] * local;
+      double off[3];
+      rot[std::size_t(b.parent)].apply(b.offset, off);
+      at[k] = {at[std::size_t(b.parent)][0] + off[0], at[std::size_t(b.parent)][1] + off[1],
+               at[std::size_t(b.parent)][2] + off[2]};
+    }
+    // 25 rings of 4 balls along the bone, in its frame.
+    for (int ring = 0; ring < 25; ++ring) {
+      const double s = b.length * (ring + 0.5) / 25.0;
+      for (int q = 0; q < 4; ++q) {
+        const double ang = 1.5707963 * q + 0.3 * ring;
+        // A frame around dir: any two unit vectors orthogonal to it.
+        const double* d = b.dir;
+        const double helper[3] = {std::fabs(d[0]) < 0.9 ? 1.0 : 0.0, std::fabs(d[0]) < 0.9 ? 0.0 : 1.0, 0.0};
+        double u[3] = {d[1] * helper[2] - d[2] * helper[1], d[2] * helper[0] - d[0] * helper[2],
+                       d[0] * helper[1] - d[1] * helper[0]};
+        const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        for (double& x : u) x /= ul;
+        const double v[3] = {d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]};
+        const double rr = 0.5 * b.width;
+        double p[3], w[3];
+        for (int i = 0; i < 3; ++i) p[i] = d[i] * s + rr * (std::cos(ang) * u[i] + std::sin(ang) * v[i]);
+        rot[k].apply(p, w);
+        out.insert(out.end(), {at[k][0] + w[0], at[k][1] + w[1], at[k][2] + w[2], 0.75 * b.width});
+      }
+    }
+  }
+  return out;
+}
+
+Sequence rig_sequence() {
+  const std::vector<Bone> bones = walker_bones();
+  return [bones](int frame) { return rig_frame(bones, frame); };
+}
+
+Sequence blob_sequence() {
+  auto state = std::make_shared<std::vector<double>>(test::random_blob(10000, 10000));
+  auto rng = std::make_shared<std::mt19937_64>(19);
+  auto last = std::make_shared<int>(0);
+  return [state, rng, last](int frame) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (; *last < frame; ++*last)
+      for (std::size_t i = 0; i < state->size(); i += 4) {
+        double d[3] = {normal(*rng), normal(*rng), normal(*rng)};
+        const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int k = 0; k < 3; ++k) (*state)[i + k] += 0.05 * (*state)[i + 3] * d[k] / len;
+      }
+    return *state;
+  };
+}
+
+Sequence crowd_sequence() {
+  const std::vector<double> proxy = test::random_blob(500, 500);
+  // The proxy's centre and reach.
+  double c[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < proxy.size(); i += 4)
+    for (int k = 0; k < 3; ++k) c[k] += proxy[i + k] / 500.0;
+  double reach = 0;
+  for (std::size_t i = 0; i < proxy.size(); i += 4) {
+    const double dx = proxy[i] - c[0], dy = proxy[i + 1] - c[1], dz = proxy[i + 2] - c[2];
+    reach = std::max(reach, std::sqrt(dx * dx + dy * dy + dz * dz) + proxy[i + 3]);
+  }
+  return [proxy, c0 = c[0], c1 = c[1], c2 = c[2], reach](int frame) {
+    std::vector<double> out;
+    out.reserve(100 * proxy.size());
+    const double spacing = 1.9 * reach;  // neighbours overlap when they swing towards each other
+    for (int copy = 0; copy < 100; ++copy) {
+      const double t = 0.08 * frame + 0.7 * copy;
+      const Mat3 r = Mat3::about(2, t * (copy % 2 ? 1.0 : -1.0)) * Mat3::about(0, 0.3 * std::sin(t));
+      const double gx = spacing * (copy % 10) + 0.15 * reach * std::sin(t),
+                   gy = spacing * (copy / 10) + 0.15 * reach * std::cos(1.3 * t), gz = 0.1 * reach * std::sin(0.7 * t);
+      for (std::size_t i = 0; i < proxy.size(); i += 4) {
+        const double p[3] = {proxy[i] - c0, proxy[i + 1] - c1, proxy[i + 2] - c2};
+        double w[3];
+        r.apply(p, w);
+        out.insert(out.end(), {gx + w[0], gy + w[1], gz + w[2], proxy[i + 3]});
+      }
+    }
+    return out;
+  };
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+double p95(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, std::size_t(std::ceil(0.95 * double(v.size())) - 1))];
+}
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool same_mesh(const Mesh& a, const Mesh& b) {
+  return a.positions == b.positions && a.triangles == b.triangles && a.triangle_ball == b.triangle_ball &&
+         a.vertex_balls == b.vertex_balls;
+}
+
+struct Row {
+  std::string sequence, mode;
+  std::size_t balls = 0;
+  double median_ms = 0, p95_ms = 0, fresh_median_ms = 0, allocations_per_frame = 0, triangles = 0;
+  int reused = 0, frames = 0;
+  bool same = true;
+};
+
+Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const Settings& settings) {
+  TbbParallel parallel{settings.threads};
+  ContextHooks hooks;
+  use_tbb(hooks, parallel);
+  Context context(hooks), fresh_context(hooks);
+  Remesher remesher(context);
+  BuildOptions options;
+  options.mode = mode;
+  options.relative_tolerance = 1e-2;
+  Row row;
+  row.sequence = name;
+  row.mode = mode == MeshMode::Paper ? "paper" : "tolerance";
+  std::vector<double> remesh_ms, fresh_ms, allocations, triangles;
+  Mesh mesh, fresh;
+  for (int f = 0; f < settings.frames; ++f) {
+    const std::vector<double> balls = sequence(f);
+    row.balls = balls.size() / 4;
+    const BallsView view = BallsView::from_doubles(balls.data(), balls.size() / 4);
+    RemeshStats rs;
+    const std::uint64_t a0 = g_allocations.load();
+    auto t0 = std::chrono::steady_clock::now();
+    const Status st = remesher.update(view, options, mesh, nullptr, &rs);
+    const double t_remesh = ms_since(t0);
+    const std::uint64_t a1 = g_allocations.load();
+    t0 = std::chrono::steady_clock::now();
+    const Status fst = build_mesh(fresh_context, view, options, fresh);
+    const double t_fresh = ms_since(t0);
+    if (!st.ok() || !fst.ok()) {
+      std::fprintf(stderr, "%s frame %d: %s / %s\n", name.c_str(), f, st.message.c_str(), fst.message.c_str());
+      std::exit(1);
+    }
+    row.same = row.same && same_mesh(mesh, fresh);
+    if (f > 0) {
+      remesh_ms.push_back(t_remesh);
+      fresh_ms.push_back(t_fresh);
+      row.reused += rs.triangulation_reused;
+    }
+    if (f >= 3) allocations.push_back(double(a1 - a0));
+    triangles.push_back(double(mesh.triangle_count()));
+  }
+  row.frames = settings.frames - 1;
+  row.median_ms = median(remesh_ms);
+  row.p95_ms = p95(remesh_ms);
+  row.fresh_median_ms = median(fresh_ms);
+  row.allocations_per_frame = median(allocations);
+  row.triangles = median(triangles);
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings settings;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_remesh: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--frames") settings.frames = std::max(2, std::atoi(value().c_str()));
+    else if (a == "--threads") settings.threads = std::atoi(value().c_str());
+    else if (a == "--only") settings.only = value();
+    else if (a == "--json") settings.json = value();
+    else {
+      std::fprintf(stderr, "bench_remesh: unknown argument %s (see the comment at the top of bench_remesh.cpp)\n",
+                   a.c_str());
+      return 2;
+    }
+  }
+  const std::pair<std::string, Sequence> sequences[] = {
+      {"rig", rig_sequence()}, {"blob", blob_sequence()}, {"crowd", crowd_sequence()}};
+  std::vector<Row> rows;
+  std::printf("# frames %d, threads %d (0 = all cores); ms per frame over frames 1..%d; x_fresh = fresh median / remesh median\n",
+              settings.frames, settings.threads, settings.frames - 1);
+  std::printf("%-6s %-9s %6s %10s %9s %9s %9s %8s %12s %7s %5s\n", "seq", "mode", "balls", "triangles", "median_ms",
+              "p95_ms", "fresh_ms", "x_fresh", "allocs/frame", "reused", "same");
+  for (const auto& [name, sequence] : sequences) {
+    if (!settings.only.empty() && settings.only != name) continue;
+    for (const MeshMode mode : {MeshMode::Paper, MeshMode::Tolerance}) {
+      // Each mode from frame 0 of its own copy of the sequence (the blob's state walks).
+      const Sequence fresh_sequence = name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : crowd_sequence();
+      const Row r = run(name, fresh_sequence, mode, settings);
+      std::printf("%-6s %-9s %6zu %10.0f %9.2f %9.2f %9.2f %8.2f %12.0f %3d/%-3d %5s\n", r.sequence.c_str(), r.mode.c_str(),
+                  r.balls, r.triangles, r.median_ms, r.p95_ms, r.fresh_median_ms, r.fresh_median_ms / r.median_ms,
+                  r.allocations_per_frame, r.reused, r.frames, r.same ? "yes" : "NO");
+      std::fflush(stdout);
+      rows.push_back(r);
+    }
+  }
+  if (!settings.json.empty()) {
+    std::FILE* f = std::fopen(settings.json.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "bench_remesh: cannot write %s\n", settings.json.c_str());
+      return 4;
+    }
+    std::fprintf(f, "{\n  \"frames\": %d,\n  \"threads\": %d,\n  \"results\": [\n", settings.frames, settings.threads);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const Row& r = rows[k];
+      std::fprintf(f,
+                   "    {\"sequence\": \"%s\", \"mode\": \"%s\", \"balls\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
+                   "\"fresh_median_ms\": %.3f, \"allocations_per_frame\": %.0f, \"triangulation_reused_frames\": %d, "
+                   "\"frames\": %d, \"same_as_fresh\": %s}%s\n",
+                   r.sequence.c_str(), r.mode.c_str(), r.balls, r.median_ms, r.p95_ms, r.fresh_median_ms,
+                   r.allocations_per_frame, r.reused, r.frames, r.same ? "true" : "false", k + 1 < rows.size() ? "," : "");
+    }
+    std::fprintf(f, "  ]\n}\n");
+    std::fclose(f);
+  }
+  for (const Row& r : rows)
+    if (!r.same) return 1;
+  return 0;
+}
