@@ -68,13 +68,10 @@ Status trace_edge(const Rt& rt, typename Rt::Cell_handle c, int i, int j, std::v
     arc.j = bj;
     arcs.push_back(arc);
   } else {
-    // The circulation turns a -> b about the axis vi -> vj, where the first finite cell is
-    // (vi, vj, a, b) and b is on the facet shared with the next cell: every cell of the ring
-    // turns the same way. (Only a kept triangulation, without phantoms, has infinite ones.)
-    std::size_t first_finite = 0;
-    while (rt.is_infinite(ring[first_finite].cell)) ++first_finite;
-    const Cell_handle c0 = ring[first_finite].cell;
-    const Vertex_handle a = c0->vertex(ring[first_finite].to_next);
+    // The circulation turns a -> b about the axis vi -> vj, where the first cell is
+    // (vi, vj, a, b) and b is on the facet shared with the second cell.
+    const Cell_handle c0 = ring[0].cell;
+    const Vertex_handle a = c0->vertex(ring[0].to_next);
     Vertex_handle b;
     for (int k = 0; k < 4; ++k) {
       const Vertex_handle v = c0->vertex(k);

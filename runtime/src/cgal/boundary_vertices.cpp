@@ -34,10 +34,7 @@ void add_boundary_vertices(const Rt& rt, typename Rt::Cell_handle c, int k, std:
   const bool c_out = !c->info().in_complex, c2_out = !c2->info().in_complex;
   if (!c_out && !c2_out) return;
   // The vertex facing c's apex, and the one facing c2's; placed later (boundary_vertex_point).
-  // A kept triangulation (remesh/) has no phantoms: an apex may be the infinite vertex,
-  // whose point means nothing; the other side's apex then says it.
-  const std::uint8_t side_of_c =
-      rt.is_infinite(c->vertex(k)) ? std::uint8_t(1 - side_of_apex(c2, k2)) : side_of_apex(c, k);
+  const std::uint8_t side_of_c = side_of_apex(c, k);
   BoundaryVertex base{{c->vertex((k + 1) & 3)->info(), c->vertex((k + 2) & 3)->info(),
                        c->vertex((k + 3) & 3)->info()},
                       0};
