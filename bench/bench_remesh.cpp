@@ -2,12 +2,15 @@
 // Remeshing moving balls (issue 19): a Remesher against a fresh build_mesh on a reused
 // context, frame after frame, in the same run.
 //
-//   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd] [--json FILE]
+//   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd] [--json FILE] [--dump DIR]
+//
+// --dump DIR writes frames 0 and 1 of each sequence as DIR/<sequence>-<frame>.xyzr and exits.
 //
 // Sequences (all built here, seeded):
 //   rig    2,000 balls on 20 bones (a pelvis, a spine of 3, neck and head, two arms of 3 and
-//          two legs of 4), each bone a capsule of 25 rings of 4 balls, moving rigidly with
-//          its bone through a walk-like cycle while the root walks forward
+//          two legs of 4), each bone a capsule of 25 rings of 4 balls (placed and sized a
+//          little unevenly, seeded), moving rigidly with its bone through a walk-like cycle
+//          (40 frames a step) while the root walks forward
 //   blob   10,000 balls (random_blob), each displaced by 5% of its radius in a random
 //          direction every frame
 //   crowd  100 copies of a 500-ball proxy (random_blob(500)), each turning and moving on
@@ -74,6 +77,7 @@ struct Settings {
   int threads = 0;
   std::string only;
   std::string json;
+  std::string dump;
 };
 
 // A sequence: frame f's balls as x y z r.
@@ -158,11 +162,16 @@ std::vector<double> rig_frame(const std::vector<Bone>& bones, int frame) {
       at[k] = {at[std::size_t(b.parent)][0] + off[0], at[std::size_t(b.parent)][1] + off[1],
                at[std::size_t(b.parent)][2] + off[2]};
     }
-    // 25 rings of 4 balls along the bone, in its frame.
+    // 25 rings of 4 balls along the bone, in its frame, each ball a little off its ring's
+    // even spacing and size (seeded per bone): exact rings would make every four balls
+    // cospherical, which no fitted proxy is and which slows the exact predicates.
+    std::mt19937_64 jitter(1000 + k);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (int ring = 0; ring < 25; ++ring) {
-      const double s = b.length * (ring + 0.5) / 25.0;
+      const double s = b.length * (ring + 0.5 + 0.2 * unit(jitter)) / 25.0;
       for (int q = 0; q < 4; ++q) {
-        const double ang = 1.5707963 * q + 0.3 * ring;
+        const double ang = 1.5707963 * q + 0.3 * ring + 0.2 * unit(jitter);
+        const double size = 0.75 * b.width * (1.0 + 0.1 * unit(jitter));
         // A frame around dir: any two unit vectors orthogonal to it.
         const double* d = b.dir;
         const double helper[3] = {std::fabs(d[0]) < 0.9 ? 1.0 : 0.0, std::fabs(d[0]) < 0.9 ? 0.0 : 1.0, 0.0};
@@ -175,7 +184,7 @@ std::vector<double> rig_frame(const std::vector<Bone>& bones, int frame) {
         double p[3], w[3];
         for (int i = 0; i < 3; ++i) p[i] = d[i] * s + rr * (std::cos(ang) * u[i] + std::sin(ang) * v[i]);
         rot[k].apply(p, w);
-        out.insert(out.end(), {at[k][0] + w[0], at[k][1] + w[1], at[k][2] + w[2], 0.75 * b.width});
+        out.insert(out.end(), {at[k][0] + w[0], at[k][1] + w[1], at[k][2] + w[2], size});
       }
     }
   }
@@ -325,6 +334,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") settings.threads = std::atoi(value().c_str());
     else if (a == "--only") settings.only = value();
     else if (a == "--json") settings.json = value();
+    else if (a == "--dump") settings.dump = value();
     else {
       std::fprintf(stderr, "bench_remesh: unknown argument %s (see the comment at the top of bench_remesh.cpp)\n",
                    a.c_str());
@@ -333,6 +343,22 @@ int main(int argc, char** argv) {
   }
   const std::pair<std::string, Sequence> sequences[] = {
       {"rig", rig_sequence()}, {"blob", blob_sequence()}, {"crowd", crowd_sequence()}};
+  if (!settings.dump.empty()) {
+    for (const auto& [name, sequence] : sequences)
+      for (int f = 0; f < 2; ++f) {
+        const std::string path = settings.dump + "/" + name + "-" + std::to_string(f) + ".xyzr";
+        std::FILE* out = std::fopen(path.c_str(), "w");
+        if (!out) {
+          std::fprintf(stderr, "bench_remesh: cannot write %s\n", path.c_str());
+          return 4;
+        }
+        const std::vector<double> balls = sequence(f);
+        for (std::size_t i = 0; i < balls.size(); i += 4)
+          std::fprintf(out, "%.17g %.17g %.17g %.17g\n", balls[i], balls[i + 1], balls[i + 2], balls[i + 3]);
+        std::fclose(out);
+      }
+    return 0;
+  }
   std::vector<Row> rows;
   std::printf("# frames %d, threads %d (0 = all cores); ms per frame over frames 1..%d; x_fresh = fresh median / remesh median\n",
               settings.frames, settings.threads, settings.frames - 1);

@@ -26,6 +26,7 @@ add_library(ballmesh_runtime
   src/cgal/dual_complex.cpp
   src/remesh/remesher.cpp
   src/remesh/kept_triangulation_cgal.cpp
+  src/remesh/local_repair_cgal.cpp
   src/cgal/boundary_vertices.cpp
   src/cgal/boundary_arcs.cpp
   src/cgal/patch_tessellation.cpp
@@ -59,7 +60,7 @@ target_link_libraries(ballmesh_runtime PRIVATE CGAL::CGAL glm::glm embree TBB::t
 # Kd_tree, under the AABB tree's distance queries), which must stay the same in every file
 # that instantiates them, the tests' and the importers' included.
 set_source_files_properties(src/cgal/dual_complex.cpp src/cgal/boundary_arcs.cpp src/cgal/boundary_vertices.cpp
-  src/remesh/kept_triangulation_cgal.cpp
+  src/remesh/kept_triangulation_cgal.cpp src/remesh/local_repair_cgal.cpp
   PROPERTIES COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB)
 target_compile_definitions(ballmesh_runtime PRIVATE BALLMESH_VERSION_STRING="${PROJECT_VERSION}")
 ballmesh_set_warnings(ballmesh_runtime)

@@ -99,8 +99,7 @@ std::vector<std::vector<double>> jittered_blob(std::size_t n, double step, int f
 }  // namespace
 
 TEST_CASE("A remesher keeps every cell of balls moving rigidly together", "[remesh]") {
-  // The whole figure turns and walks: in exact arithmetic no cell changes, and the rounding
-  // of the moved centres flips none here.
+  // The whole figure turns and walks: in exact arithmetic no cell among the balls changes.
   std::vector<std::vector<double>> frames;
   const std::vector<double> base = test::random_blob(4000, 21);
   for (int f = 0; f < 5; ++f) {
@@ -120,26 +119,36 @@ TEST_CASE("A remesher keeps every cell of balls moving rigidly together", "[reme
     for (std::size_t f = 1; f < stats.size(); ++f) {
       INFO("frame " << f);
       CHECK(stats[f].triangulation_reused);
-      CHECK(stats[f].reinserted_balls == 0);
-      CHECK(stats[f].moved_vertices + stats[f].retried_hidden_balls == 4000);
+      // Only the cells between the hull's balls and the phantoms (which stay where they are)
+      // change: a few dozen hull balls are taken out and put back.
+      CHECK(stats[f].reinserted_balls < 80);
+      CHECK(stats[f].moved_vertices + stats[f].reinserted_balls + stats[f].retried_hidden_balls == 4000);
     }
   }
 }
 
 TEST_CASE("A remesher gives build_mesh's mesh on every frame of two bones bending", "[remesh]") {
-  // The cells across the joint change every frame; whether they are repaired or built
-  // afresh (today: afresh, the repair's rounds spreading past an eighth of the balls), the
-  // mesh is build_mesh's.
+  // The cells across the joint change every frame: they are cut out and filled anew at the
+  // new places, and the mesh is build_mesh's.
   const auto frames = two_bones(1500, 6);
-  for (const MeshMode mode : {MeshMode::Paper, MeshMode::Tolerance}) check_frames(frames, mode);
+  for (const MeshMode mode : {MeshMode::Paper, MeshMode::Tolerance}) {
+    const std::vector<RemeshStats> stats = check_frames(frames, mode);
+    for (std::size_t f = 1; f < stats.size(); ++f) {
+      INFO("frame " << f);
+      CHECK(stats[f].triangulation_reused);
+      CHECK(stats[f].repaired_region_cells > 0);
+      CHECK(stats[f].moved_vertices > 4 * stats[f].reinserted_balls);
+    }
+  }
 }
 
 TEST_CASE("A remesher gives build_mesh's mesh on every frame of a jittering blob", "[remesh]") {
   SECTION("small steps: cells repaired in place") {
     const std::vector<RemeshStats> stats = check_frames(jittered_blob(3000, 0.0005, 5), MeshMode::Paper);
-    std::uint32_t rounds = 0;
-    for (std::size_t f = 1; f < stats.size(); ++f) rounds += stats[f].repair_rounds;
-    CHECK(rounds > 0);
+    for (std::size_t f = 1; f < stats.size(); ++f) {
+      CHECK(stats[f].triangulation_reused);
+      CHECK(stats[f].repaired_region_cells > 0);
+    }
   }
   SECTION("large steps: built afresh when too much changed") {
     const std::vector<RemeshStats> stats = check_frames(jittered_blob(3000, 0.05, 4), MeshMode::Tolerance);

@@ -30,7 +30,8 @@ struct RemeshStats {
   std::uint32_t moved_vertices = 0;    // vertices moved in place, their cells still regular
   std::uint32_t reinserted_balls = 0;  // taken out where cells failed and inserted again
   std::uint32_t retried_hidden_balls = 0;  // balls with no vertex before, inserted again
-  std::uint32_t repair_rounds = 0;     // rounds of taking balls out until every cell passed
+  std::uint32_t repaired_region_cells = 0;  // cells around failing ones cut out and filled anew
+  std::uint32_t repair_rounds = 0;     // rounds of taking balls out at their old places
   double seconds_check = 0.0;          // the exact checks of the moved cells
 };
 

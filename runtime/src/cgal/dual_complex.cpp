@@ -348,15 +348,24 @@ void place_complex_vertices(const std::vector<Ball>& balls, Progress& progress, 
   progress.report("classification", 1, 1);
 }
 
-// Brings the kept triangulation to these balls; false when it is not three-dimensional
-// (coplanar centres, fewer than four balls), which only the phantoms of a fresh one make it.
+// Brings the kept triangulation to these balls (in the box [lo, hi], whose fresh phantoms
+// are `phantom`); false when it is not three-dimensional, which its phantoms should prevent.
 bool update_kept(KeptTriangulation& kept, const std::vector<Ball>& balls, const std::vector<std::uint8_t>& duplicate,
+                 const Vec3& lo, const Vec3& hi, const Vec3& mid, double extent, const Vec3 (&phantom)[4],
                  DualComplex& out) {
   kept.next.resize(balls.size());
   for (std::size_t i = 0; i < balls.size(); ++i)
     kept.next[i] = WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z), balls[i].r * balls[i].r);
+  FrameBalls frame;
+  frame.points = &kept.next;
+  frame.skip = &duplicate;
+  frame.lo = lo;
+  frame.hi = hi;
+  frame.mid = mid;
+  frame.extent = extent;
+  for (int k = 0; k < 4; ++k) frame.fresh_phantoms[k] = WPoint(Point(phantom[k].x, phantom[k].y, phantom[k].z), 0.0);
   try {
-    out.seconds_triangulation = update_kept_triangulation(kept, kept.next, duplicate);
+    out.seconds_triangulation = update_kept_triangulation(kept, frame);
   } catch (...) {
     t_insertion_interrupted = true;
     clear_kept_triangulation(kept);
@@ -434,7 +443,7 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
             "insertion tables inconsistent on any of TBB's threads; restart the process to build again"};
 
   Status st;
-  if (kept && update_kept(*kept, balls, duplicate, out)) {
+  if (kept && update_kept(*kept, balls, duplicate, lo, hi, mid, extent, phantom, out)) {
     std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
     st = classify(kept->rt, balls, progress, out, owned);
   } else if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {

@@ -11,10 +11,9 @@
 // that shows now is found so, one still hidden leaves the triangulation as it is. A vertex
 // that ought to be hidden now fails some cell's test, so it is taken out and inserted again.
 //
-// The kept triangulation has no phantoms (dual_complex.cpp's fresh one has four): the dual
-// complex does not depend on them, since a phantom's power is positive on the union, where
-// the powers that decide K are <= 0. Without them a rigid motion keeps every cell; with them
-// every rotation would change the cells between the hull and the phantoms.
+// Phantoms: the kept triangulation has a fresh build's four, but kept in place from frame to
+// frame (kept_triangulation_cgal.h says why the complex is the same). Cells between them and
+// the hull's balls change as the union turns; the repair at the new places handles those.
 #include "remesh/kept_triangulation_cgal.h"
 
 #include <chrono>
@@ -44,19 +43,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void refresh_vertices(KeptTriangulation& kept, std::size_t n) {
   kept.vertex_of.assign(n, Vertex_handle());
   for (auto v = kept.rt.finite_vertices_begin(); v != kept.rt.finite_vertices_end(); ++v)
-    kept.vertex_of[v->info()] = v;
+    if (v->info() < kPhantom) kept.vertex_of[v->info()] = v;
 }
 
-void build_afresh(KeptTriangulation& kept, const std::vector<WPoint>& points, const std::vector<std::uint8_t>& skip) {
+void build_afresh(KeptTriangulation& kept, const FrameBalls& frame) {
+  const std::vector<WPoint>& points = *frame.points;
   kept.valid = false;
   kept.rt.clear();
   kept.insert.clear();
   for (std::uint32_t i = 0; i < points.size(); ++i)
-    if (!skip[i]) kept.insert.emplace_back(points[i], i);
+    if (!(*frame.skip)[i]) kept.insert.emplace_back(points[i], i);
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    kept.phantoms[k] = frame.fresh_phantoms[k];
+    kept.insert.emplace_back(kept.phantoms[k], kPhantom + k);
+  }
+  kept.phantom_mid = frame.mid;
+  kept.phantom_extent = frame.extent;
   kept.rt.insert(kept.insert.begin(), kept.insert.end());
   refresh_vertices(kept, points.size());
   kept.points = points;
   kept.valid = true;
+}
+
+// Whether the frame's box lies within 2 diagonals of the kept phantoms' centre.
+bool within_phantoms(const KeptTriangulation& kept, const FrameBalls& frame) {
+  const double reach = 2.0 * kept.phantom_extent;
+  for (int k = 0; k < 3; ++k)
+    if (!(frame.lo[k] >= kept.phantom_mid[k] - reach && frame.hi[k] <= kept.phantom_mid[k] + reach)) return false;
+  return true;
 }
 
 // Every vertex at its place in `points`.
@@ -88,19 +102,24 @@ bool cell_fails(const Rt& rt, Cell_handle c) {
   return false;
 }
 
-// Marks the balls of every failing cell in take_out; returns how many were newly marked.
+// Marks the balls of every failing cell in take_out; returns how many were newly marked, or
+// kUnrepairable when a failing cell has no ball (phantoms and the infinite vertex only).
+constexpr std::size_t kUnrepairable = ~std::size_t(0);
 std::size_t mark_failing_cells(KeptTriangulation& kept) {
   std::size_t newly = 0;
   for (auto c = kept.rt.all_cells_begin(); c != kept.rt.all_cells_end(); ++c) {
     if (!cell_fails(kept.rt, c)) continue;
+    bool any = false;
     for (int k = 0; k < 4; ++k) {
-      if (kept.rt.is_infinite(c->vertex(k))) continue;
+      if (!is_real(kept.rt, c->vertex(k))) continue;
+      any = true;
       const std::uint32_t id = c->vertex(k)->info();
       if (!kept.take_out[id]) {
         kept.take_out[id] = 1;
         ++newly;
       }
     }
+    if (!any) return kUnrepairable;
   }
   return newly;
 }
@@ -120,17 +139,19 @@ void clear_kept_triangulation(KeptTriangulation& kept) {
   kept.vertex_of.clear();
 }
 
-double update_kept_triangulation(KeptTriangulation& kept, const std::vector<WPoint>& points,
-                                 const std::vector<std::uint8_t>& skip) {
+double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& frame) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<WPoint>& points = *frame.points;
+  const std::vector<std::uint8_t>& skip = *frame.skip;
   const std::size_t n = points.size();
   TriangulationReuse& r = kept.last;
   r = TriangulationReuse{};
   // Until it is done, the kept triangulation is not the one its points say.
-  const bool reusable = kept.valid && kept.points.size() == n && kept.rt.dimension() == 3;
+  const bool reusable =
+      kept.valid && kept.points.size() == n && kept.rt.dimension() == 3 && within_phantoms(kept, frame);
   kept.valid = false;
   if (!reusable) {
-    build_afresh(kept, points, skip);
+    build_afresh(kept, frame);
     return seconds_since(t0);
   }
 
@@ -146,8 +167,16 @@ double update_kept_triangulation(KeptTriangulation& kept, const std::vector<WPoi
   auto t_check = std::chrono::steady_clock::now();
   std::size_t newly = mark_failing_cells(kept);
   r.seconds_check += seconds_since(t_check);
-  bool afresh = false;
-  std::size_t pending = taken + newly;
+  // Too much changed (parts moving apart across empty space, every ball on its own): a
+  // fresh insertion is faster than any repair.
+  bool afresh = newly == kUnrepairable || taken + newly > n / kMostTakenOutPerBall;
+  std::size_t pending = afresh ? 0 : taken + newly;
+  // First at the new places: the hole around the failing cells filled there.
+  std::uint32_t region_cells = 0;
+  if (pending != 0 && repair_at_new_places(kept, region_cells)) {
+    r.repaired_region_cells = region_cells;
+    pending = 0;
+  }
   while (pending != 0) {
     std::size_t marked = 0;
     for (std::size_t i = 0; i < n; ++i) marked += kept.take_out[i];
@@ -172,9 +201,13 @@ double update_kept_triangulation(KeptTriangulation& kept, const std::vector<WPoi
     t_check = std::chrono::steady_clock::now();
     pending = mark_failing_cells(kept);
     r.seconds_check += seconds_since(t_check);
+    if (pending == kUnrepairable) {
+      afresh = true;
+      break;
+    }
   }
   if (afresh) {
-    build_afresh(kept, points, skip);
+    build_afresh(kept, frame);
     return seconds_since(t0);
   }
 
@@ -191,6 +224,20 @@ double update_kept_triangulation(KeptTriangulation& kept, const std::vector<WPoi
   if (!kept.insert.empty()) {
     kept.rt.insert(kept.insert.begin(), kept.insert.end());
     refresh_vertices(kept, n);  // an insertion may hide (delete) other vertices
+  }
+  // A fill made by hand is checked whole again: every cell passing proves the result is the
+  // regular triangulation whatever the fill did. (CGAL's removals and insertions keep it so.)
+  kept.take_out.assign(n, 0);
+  std::size_t failing = 0;
+  if (r.repaired_region_cells != 0) {
+    t_check = std::chrono::steady_clock::now();
+    failing = mark_failing_cells(kept);
+    r.seconds_check += seconds_since(t_check);
+  }
+  if (failing != 0) {
+    build_afresh(kept, frame);
+    r.repair_failed = true;
+    return seconds_since(t0);
   }
   kept.points = points;
   kept.valid = true;

@@ -18,6 +18,15 @@ struct KeptTriangulation {
   std::vector<cgal::WPoint> points;
   // Per ball its vertex, or none (hidden, or left out as a copy of a lower-numbered ball).
   std::vector<cgal::SequentialRt::Vertex_handle> vertex_of;
+  // Four phantoms of weight 0 (info kPhantom + k), placed as a fresh build places them for
+  // the box of the frame that built the triangulation, and kept while every later frame's
+  // box lies within 2 of that box's diagonals of its centre: then they stay far outside the
+  // union (at least 13 diagonals from any ball), their tetrahedron holds every ball, and
+  // the complex, which does not depend on where they are (a phantom's power is positive on
+  // the union, where the powers that decide K are <= 0), is the fresh build's.
+  cgal::WPoint phantoms[4];
+  Vec3 phantom_mid = Vec3(0.0);
+  double phantom_extent = 0;
   TriangulationReuse last;
   // Scratch of the update, kept so that a steady state allocates nothing.
   std::vector<cgal::WPoint> next;
@@ -25,17 +34,34 @@ struct KeptTriangulation {
   std::vector<std::pair<cgal::WPoint, std::uint32_t>> insert;
 };
 
-// Brings kept.rt to the regular triangulation of `points` (per ball; `skip[i]` leaves ball i
-// out), the triangulation a fresh insertion of the same points gives (CGAL's symbolic
-// perturbation makes it unique). Unlike a fresh build's it has no phantoms: its hull is the
-// balls' own convex hull, which a rigid motion keeps (a phantom's cells would change with
-// every rotation). It moves every vertex in place, checks each cell with the exact
-// (perturbed) predicates insertion uses, takes out the balls of the cells that fail at their
-// old places and inserts them at their new ones, until every cell passes; it builds afresh
-// when there is nothing to reuse or when more than an eighth of the balls would be taken out.
-// Returns the seconds it took; kept.rt may then have a dimension below 3 (coplanar centres,
-// fewer than four balls), which the caller must not classify.
-double update_kept_triangulation(KeptTriangulation& kept, const std::vector<cgal::WPoint>& points,
-                                 const std::vector<std::uint8_t>& skip);
+// The balls of one frame for update_kept_triangulation: per ball its weighted point (working
+// frame, squared radius) and whether it is left out (a copy of a lower-numbered ball), the
+// box of the balls, and the phantoms a fresh build would place for it.
+struct FrameBalls {
+  const std::vector<cgal::WPoint>* points = nullptr;
+  const std::vector<std::uint8_t>* skip = nullptr;
+  Vec3 lo, hi, mid;
+  double extent = 0;
+  cgal::WPoint fresh_phantoms[4];
+};
+
+// Brings kept.rt to the regular triangulation of the frame's points and the kept phantoms,
+// the triangulation a fresh insertion of the same points gives (CGAL's symbolic perturbation
+// makes it unique; the phantoms change only cells no ball's complex reads). It moves every
+// vertex in place, checks each cell with the exact (perturbed) predicates insertion uses,
+// and repairs where cells fail: the hole around them filled at the new places
+// (repair_at_new_places), or else their balls taken out at their old places and inserted at
+// their new ones, round after round. It builds afresh when there is nothing to reuse, when
+// the box leaves the phantoms' reach, or when the repair takes too much. Returns the seconds
+// it took.
+double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& frame);
+
+// With every vertex at its new place and the balls of the failing cells marked in
+// take_out: cuts out the cells around them and fills the hole with the regular triangulation
+// of its other vertices at their new places, grown until it fits (local_repair_cgal.cpp).
+// The marked balls, and any the fill hides, then have no vertex (vertex_of null, take_out
+// set). False, with nothing changed, when it cannot (the region reaches the hull or grows
+// past a quarter of the cells). `region_cells` receives the cells cut out.
+bool repair_at_new_places(KeptTriangulation& kept, std::uint32_t& region_cells);
 
 }  // namespace ballmesh::detail

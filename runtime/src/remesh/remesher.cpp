@@ -40,6 +40,7 @@ Status Remesher::update(const BallsView& balls, const BuildOptions& options, Mes
     remesh->reinserted_balls = r.reinserted;
     remesh->retried_hidden_balls = r.retried_hidden;
     remesh->repair_rounds = r.repair_rounds;
+    remesh->repaired_region_cells = r.repaired_region_cells;
     remesh->seconds_check = r.seconds_check;
   }
   return st;
