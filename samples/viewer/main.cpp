@@ -3,7 +3,10 @@
 // the mesh as GLB. GLFW, OpenGL 3.3 core and Dear ImGui.
 //
 //   ballmesh_viewer [BALLS] [--screenshot OUT.png [--size WxH] [--no-ui] [--show balls|mesh|both]]
-//                   [--animation N --time T]
+//                   [--animation N --time T [--remesh-poses]] [--frame K]
+//
+// BALLS may be a folder of ball files, one a frame in name order: the frames play remeshed
+// (the Remesher: every frame the exact union's mesh) with the milliseconds each takes.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -46,6 +49,11 @@ struct App {
   bool playing = false;
   int animation = -1;  // -1: the rest pose
   float time = 0;
+  // A folder of frames: the one shown (-1: frame 0 as opened), playback at 30 frames a
+  // second of wall clock (or slower, when remeshing takes longer).
+  int frame = -1;
+  bool playing_frames = false;
+  double frame_clock = 0;
 };
 
 void frame_camera(App& app) {
@@ -119,7 +127,7 @@ void panel(App& app) {
   ImGui::RadioButton("smooth normals", &n, 1);
   app.draw.smooth_normals = n == 1;
   ImGui::Checkbox("colour by deviation from the union", &app.draw.deviation_colours);
-  if (app.draw.deviation_colours && (st.validated() || st.animation() >= 0)) colour_bar(app.draw.deviation_scale);
+  if (app.draw.deviation_colours && (st.validated() || st.posed())) colour_bar(app.draw.deviation_scale);
 
   if (st.animated()) {
     section("Animation (skinned mesh, posed balls)");
@@ -138,7 +146,25 @@ void panel(App& app) {
     } else {
       app.playing = false;
     }
+    pose |= ImGui::Checkbox("remesh each pose exactly (Remesher)", &st.remesh_poses);
+    if (st.remesh_poses && app.animation >= 0) ImGui::Text("remeshed in %.1f ms", 1e3 * st.remesh_seconds());
     if (pose) st.set_pose(app.animation, app.time);
+  }
+
+  if (st.frame_count() > 1) {
+    section("Frames (remeshed exactly, Remesher)");
+    int k = std::max(app.frame, 0);
+    if (ImGui::SliderInt("frame", &k, 0, int(st.frame_count()) - 1)) {
+      app.frame = k;
+      st.set_frame(k);
+    }
+    ImGui::Checkbox("play frames", &app.playing_frames);
+    ImGui::SameLine();
+    ImGui::Text("%s", st.frame_name(std::size_t(k)).c_str());
+    if (st.frame() >= 0)
+      ImGui::Text("frame in %.1f ms (remesh %.1f ms)", 1e3 * st.pose_seconds(), 1e3 * st.remesh_seconds());
+  } else {
+    app.playing_frames = false;
   }
 
   section("Mesher");
@@ -234,6 +260,11 @@ int main(int argc, char** argv) {
   cli.add_option("--animation", start_animation, "balls on an animated skeleton: pose this animation (0 = the first)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--time", start_time, "with --animation: at this time, in seconds");
+  bool remesh_poses = false;
+  cli.add_flag("--remesh-poses", remesh_poses, "with --animation: show the posed balls' exact mesh, not the skinned one");
+  int start_frame = -1;
+  cli.add_option("--frame", start_frame, "BALLS a folder of frames: show this frame (0 = the first), remeshed")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(cli, argc, argv);
   int width = 1280, height = 800;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64 || width > 8192 || height > 8192) {
@@ -276,6 +307,14 @@ int main(int argc, char** argv) {
     if (!input.empty()) {
       if (app.state.open(input)) frame_camera(app);
       else std::fprintf(stderr, "ballmesh_viewer: error: %s\n", app.state.message().c_str());
+      app.state.remesh_poses = remesh_poses;
+      if (start_frame >= 0) {
+        app.frame = start_frame;
+        if (!app.state.set_frame(start_frame)) {
+          std::fprintf(stderr, "ballmesh_viewer: error: %s\n", app.state.message().c_str());
+          code = 2;
+        }
+      }
       if (start_animation >= 0) {
         app.animation = start_animation;
         app.time = float(start_time);
@@ -353,7 +392,18 @@ int main(int argc, char** argv) {
         handle_mouse(app, window, last_x, last_y);
         if (scroll_steps != 0 && !ImGui::GetIO().WantCaptureMouse) app.camera.zoom(scroll_steps);
         scroll_steps = 0;
-        if (app.state.poll()) app.animation = -1;
+        if (app.state.poll()) {
+          app.animation = -1;
+          app.frame = -1;
+        }
+        if (app.playing_frames && app.state.frame_count() > 1) {
+          app.frame_clock += ImGui::GetIO().DeltaTime;
+          if (app.frame_clock >= 1.0 / 30.0 || app.frame < 0) {
+            app.frame_clock = 0;
+            app.frame = (app.frame + 1) % int(app.state.frame_count());
+            app.state.set_frame(app.frame);
+          }
+        }
         if (app.playing && app.animation >= 0 && app.state.animated()) {
           // Wall-clock playback, looping over the animation's keys.
           const auto& a = app.state.rig().animations[std::size_t(app.animation)];

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viewer_state.h"
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <system_error>
 
 #include <ballmesh/importers/import.h>
 #include <ballmesh/exporters/skinned_gltf.h>
@@ -31,12 +34,17 @@ bool ViewerState::fail(const std::string& message) {
 
 bool ViewerState::open(const std::string& path) {
   stop_worker();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return open_frames(path);
   Balls balls;
   importers::Rig rig;
   importers::ImportReport report;
   if (Status st = importers::import_rigged_balls_file(path, {}, balls, rig, &report); !st.ok()) return fail(st.message);
   balls_ = std::move(balls);
   rig_ = std::move(rig);
+  frames_.clear();
+  frame_names_.clear();
+  frame_ = -1;
   animation_ = -1;
   time_ = 0;
   path_ = path;
@@ -46,6 +54,82 @@ bool ViewerState::open(const std::string& path) {
   if (!rebuild()) return false;
   message_ = "opened " + path + ": " + std::to_string(report.balls) + " balls (" + importers::format_name(report.format) +
              (report.skipped ? ", " + std::to_string(report.skipped) + " records skipped" : std::string()) + ")";
+  return true;
+}
+
+bool ViewerState::open_frames(const std::string& folder) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    if (entry.is_regular_file(ec)) files.push_back(entry.path());
+  if (ec) return fail(folder + ": " + ec.message());
+  if (files.empty()) return fail(folder + ": no frames (a folder of ball files, one a frame)");
+  std::sort(files.begin(), files.end());
+  std::vector<Balls> frames(files.size());
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    if (Status st = importers::import_balls_file(files[k].string(), {}, frames[k]); !st.ok())
+      return fail("frame " + files[k].filename().string() + ": " + st.message);
+    names.push_back(files[k].filename().string());
+  }
+  frames_ = std::move(frames);
+  frame_names_ = std::move(names);
+  balls_ = frames_[0];
+  rig_ = importers::Rig{};
+  frame_ = -1;
+  animation_ = -1;
+  time_ = 0;
+  path_ = folder;
+  mesh_.clear();
+  validated_ = false;
+  ++generation_;
+  if (!rebuild()) return false;
+  message_ = "opened " + folder + ": " + std::to_string(frames_.size()) + " frames";
+  return true;
+}
+
+Status ViewerState::remesh_posed() {
+  if (!remesher_) {
+    remesh_context_ = std::make_unique<Context>(hooks_);
+    remesher_ = std::make_unique<Remesher>(*remesh_context_);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Status st = remesher_->update(posed_balls_.view(), build, posed_mesh_);
+  remesh_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+// Each triangle's deviation from the posed union; none of the validator's sampled checks.
+Status ViewerState::posed_deviation() {
+  ValidationOptions vo;
+  vo.rays = vo.parity_lines = vo.inside_points = vo.surface_samples = vo.probes_per_ball = 0;
+  vo.volume_samples = 0;
+  vo.per_triangle = true;
+  ValidationReport r;
+  Context context(hooks_);
+  Status st = validate_mesh(context, posed_balls_.view(), posed_mesh_, vo, r);
+  if (st.ok()) posed_deviation_ = std::move(r.triangle_deviation);
+  return st;
+}
+
+bool ViewerState::set_frame(int k) {
+  if (frames_.empty()) return fail("no frames: open a folder of ball files");
+  if (k < 0 || std::size_t(k) >= frames_.size()) return fail("no frame " + std::to_string(k));
+  stop_worker();
+  const auto t0 = std::chrono::steady_clock::now();
+  posed_balls_ = frames_[std::size_t(k)];
+  Status st = remesh_posed();
+  if (!st.ok()) st.message = "remesh: " + st.message;
+  if (st.ok()) st = posed_deviation();
+  if (!st.ok()) {
+    frame_ = -1;
+    ++generation_;
+    return fail("frame " + frame_names_[std::size_t(k)] + ": " + st.message);
+  }
+  frame_ = k;
+  animation_ = -1;
+  pose_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++generation_;
   return true;
 }
 
@@ -79,6 +163,7 @@ void ViewerState::take(Result& r) {
       weights_ = SkinWeights{};
   }
   animation_ = -1;
+  frame_ = -1;
   mesh_ = std::move(r.mesh);
   stats_ = r.stats;
   report_ = std::move(r.report);
@@ -142,24 +227,21 @@ bool ViewerState::set_pose(int animation, double time) {
   if (st.ok()) st = importers::pose_nodes(rig_, animation, time, world);
   if (st.ok()) st = importers::pose_balls(rig_, world, posed_balls_);
   if (st.ok()) st = importers::joint_matrices(rig_, rest, world, joints);
-  posed_mesh_.triangles = mesh_.triangles;
-  posed_mesh_.triangle_ball = mesh_.triangle_ball;
-  posed_mesh_.vertex_balls = mesh_.vertex_balls;
-  if (st.ok()) st = skin_positions(mesh_.positions, weights_, joints.data(), joints.size() / 16, posed_mesh_.positions);
-  // Each triangle's deviation from the posed union; none of the validator's sampled checks.
-  ValidationOptions vo;
-  vo.rays = vo.parity_lines = vo.inside_points = vo.surface_samples = vo.probes_per_ball = 0;
-  vo.volume_samples = 0;
-  vo.per_triangle = true;
-  ValidationReport r;
-  Context context(hooks_);
-  if (st.ok()) st = validate_mesh(context, posed_balls_.view(), posed_mesh_, vo, r);
+  if (st.ok() && remesh_poses) {
+    st = remesh_posed();  // the exact mesh of the posed balls
+  } else if (st.ok()) {
+    posed_mesh_.triangles = mesh_.triangles;
+    posed_mesh_.triangle_ball = mesh_.triangle_ball;
+    posed_mesh_.vertex_balls = mesh_.vertex_balls;
+    st = skin_positions(mesh_.positions, weights_, joints.data(), joints.size() / 16, posed_mesh_.positions);
+  }
+  if (st.ok()) st = posed_deviation();
   if (!st.ok()) {
     animation_ = -1;
     ++generation_;
     return fail("pose: " + st.message);
   }
-  posed_deviation_ = std::move(r.triangle_deviation);
+  frame_ = -1;
   animation_ = animation;
   time_ = time;
   pose_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

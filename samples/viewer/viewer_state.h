@@ -4,8 +4,10 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <ballmesh/balls.h>
 #include <ballmesh/build.h>
@@ -14,6 +16,7 @@
 #include <ballmesh/mesh.h>
 #include <ballmesh/skinning.h>
 #include <ballmesh/parallel.h>
+#include <ballmesh/remesh.h>
 #include <ballmesh/validate.h>
 
 namespace ballmesh::viewer {
@@ -27,7 +30,8 @@ class ViewerState {
 
   // Reads a ball file (any format importers::import_balls_file reads), then meshes it. A file
   // that cannot be read leaves the previous scene; balls that cannot be meshed are kept
-  // without a mesh. The message says why.
+  // without a mesh. The message says why. A folder is a sequence of frames: every file in
+  // it, in name order, a frame's balls (set_frame shows them).
   bool open(const std::string& path);
   // Meshes the current balls with `build` and validates the result, on this thread.
   bool rebuild();
@@ -62,6 +66,9 @@ class ViewerState {
   // Balls on a skeleton with animations: the mesh is skinned (compute_skin_weights) and can
   // be posed at a time of an animation, showing the posed balls, the skinned mesh and each
   // triangle's deviation from the posed union at that frame.
+  // Whether a pose is shown as the skinned mesh (false, the default) or remeshed: the exact
+  // union's mesh of the posed balls, from a Remesher kept from pose to pose.
+  bool remesh_poses = false;
   bool animated() const { return !rig_.animations.empty() && weights_.vertex_count() == mesh_.vertex_count() && mesh_.vertex_count(); }
   const importers::Rig& rig() const { return rig_; }
   // Poses animation `animation` (-1: the rest pose) at `time` seconds; false with a message
@@ -72,14 +79,27 @@ class ViewerState {
   double pose_seconds() const { return pose_seconds_; }  // posing, skinning and deviation
   // What to draw: the posed balls, skinned mesh and their deviation when posed, else the
   // balls, mesh and validation's deviation.
-  const Balls& shown_balls() const { return animation_ >= 0 ? posed_balls_ : balls_; }
-  const Mesh& shown_mesh() const { return animation_ >= 0 ? posed_mesh_ : mesh_; }
-  const std::vector<float>& shown_deviation() const {
-    return animation_ >= 0 ? posed_deviation_ : report_.triangle_deviation;
-  }
+  const Balls& shown_balls() const { return posed() ? posed_balls_ : balls_; }
+  const Mesh& shown_mesh() const { return posed() ? posed_mesh_ : mesh_; }
+  const std::vector<float>& shown_deviation() const { return posed() ? posed_deviation_ : report_.triangle_deviation; }
+  bool posed() const { return animation_ >= 0 || frame_ >= 0; }
+
+  // A folder of frames (open): how many, and the one shown (-1: frame 0 as opened, with its
+  // validation). set_frame remeshes frame k with the Remesher (every frame build_mesh's mesh)
+  // and measures each triangle's deviation from that frame's union; false with a message
+  // when it cannot.
+  std::size_t frame_count() const { return frames_.size(); }
+  const std::string& frame_name(std::size_t k) const { return frame_names_[k]; }
+  bool set_frame(int k);
+  int frame() const { return frame_; }
+  double remesh_seconds() const { return remesh_seconds_; }  // of the last pose or frame remeshed
 
  private:
   bool fail(const std::string& message);
+  bool open_frames(const std::string& folder);
+  // The posed balls' mesh by the Remesher into posed_mesh_, and its per-triangle deviation.
+  Status remesh_posed();
+  Status posed_deviation();
   struct Result {
     Status status;
     Mesh mesh;
@@ -116,6 +136,12 @@ class ViewerState {
   Balls posed_balls_;
   Mesh posed_mesh_;
   std::vector<float> posed_deviation_;
+  std::vector<Balls> frames_;
+  std::vector<std::string> frame_names_;
+  int frame_ = -1;
+  double remesh_seconds_ = 0;
+  std::unique_ptr<Context> remesh_context_;  // made with remesher_, which points to it
+  std::unique_ptr<Remesher> remesher_;
 };
 
 }  // namespace ballmesh::viewer

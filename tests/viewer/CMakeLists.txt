@@ -35,6 +35,18 @@ if(BALLMESH_XVFB_RUN)
     PASS_REGULAR_EXPRESSION "screenshot: ok" TIMEOUT 300)
 endif()
 
+# A folder of frames shown at its second frame, remeshed; and the rig's pose remeshed.
+if(BALLMESH_XVFB_RUN)
+  add_test(NAME "viewer screenshot under Xvfb shows the second frame of a folder remeshed"
+    COMMAND sh -c "rm -rf ${out}/frames && mkdir -p ${out}/frames && cp ${PROJECT_SOURCE_DIR}/../shared/data/sph/bunny-1500.sph ${out}/frames/a.sph && cp ${PROJECT_SOURCE_DIR}/../shared/data/sph/bunny-1500.sph ${out}/frames/b.sph && ${BALLMESH_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:ballmesh_viewer> ${out}/frames --frame 1 --no-ui --screenshot ${out}/shot-frame.png --size 640x480 && $<TARGET_FILE:check_screenshot> ${out}/shot-frame.png 0.05 0.8")
+  set_tests_properties("viewer screenshot under Xvfb shows the second frame of a folder remeshed" PROPERTIES
+    PASS_REGULAR_EXPRESSION "screenshot: ok" TIMEOUT 300)
+  add_test(NAME "viewer screenshot under Xvfb shows the humanoid rig's pose remeshed exactly"
+    COMMAND sh -c "mkdir -p ${out}/rigs && $<TARGET_FILE:make_test_rigs> ${out}/rigs && ${BALLMESH_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:ballmesh_viewer> ${out}/rigs/humanoid.glb --no-ui --animation 0 --time 0.5 --remesh-poses --screenshot ${out}/shot-walk-remeshed.png --size 640x480 && $<TARGET_FILE:check_screenshot> ${out}/shot-walk-remeshed.png 0.03 0.8")
+  set_tests_properties("viewer screenshot under Xvfb shows the humanoid rig's pose remeshed exactly" PROPERTIES
+    PASS_REGULAR_EXPRESSION "screenshot: ok" TIMEOUT 300)
+endif()
+
 # The interactive loop runs (events, panel, drawing) until stopped.
 if(BALLMESH_XVFB_RUN)
   add_test(NAME "viewer window loop runs under Xvfb until stopped"

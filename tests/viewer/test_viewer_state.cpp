@@ -10,6 +10,9 @@
 #include <string>
 #include <thread>
 
+#include <filesystem>
+
+#include "random_blob.h"
 #include "test_rigs.h"
 #include "viewer_state.h"
 
@@ -113,4 +116,103 @@ TEST_CASE("the viewer poses an animated rig: posed balls, the skinned mesh and i
   CHECK(bytes.find("JOINTS_0") != std::string::npos);
   CHECK(bytes.find("\"bend\"") != std::string::npos);
   CHECK_FALSE(state.set_pose(3, 0.0));
+}
+
+namespace {
+
+bool same_mesh(const Mesh& a, const Mesh& b) {
+  return a.positions == b.positions && a.triangles == b.triangles && a.triangle_ball == b.triangle_ball &&
+         a.vertex_balls == b.vertex_balls;
+}
+
+float worst_of(const std::vector<float>& v) {
+  float worst = 0;
+  for (const float d : v) worst = std::max(worst, d);
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("the viewer plays a folder of frames each remeshed to build_mesh's mesh of that frame", "[viewer][remesh]") {
+  const std::filesystem::path folder = std::filesystem::path(BALLMESH_TEST_OUTPUT) / "viewer-frames";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  // Three frames of a blob drifting and swelling; their names sort in frame order.
+  std::vector<std::vector<double>> frames;
+  std::vector<double> balls = test::random_blob(600, 3);
+  for (int f = 0; f < 3; ++f) {
+    std::ofstream out(folder / ("frame-" + std::to_string(f) + ".xyzr"));
+    out.precision(17);
+    for (std::size_t i = 0; i < balls.size(); i += 4)
+      out << balls[i] << ' ' << balls[i + 1] << ' ' << balls[i + 2] << ' ' << balls[i + 3] << '\n';
+    frames.push_back(balls);
+    for (std::size_t i = 0; i < balls.size(); i += 4) {
+      balls[i] += 0.05 * std::sin(double(i));
+      balls[i + 3] *= 1.01;
+    }
+  }
+  viewer::ViewerState state;
+  REQUIRE(state.open(folder.string()));
+  REQUIRE(state.frame_count() == 3);
+  CHECK(state.frame_name(2) == "frame-2.xyzr");
+  CHECK(state.balls().size() == 600);
+  CHECK(state.validated());  // frame 0 as opened, validated as any file
+  for (const int k : {2, 1, 2}) {
+    INFO("frame " << k);
+    REQUIRE(state.set_frame(k));
+    CHECK(state.frame() == k);
+    CHECK(state.posed());
+    Context context;
+    Mesh fresh;
+    REQUIRE(build_mesh(context, BallsView::from_doubles(frames[std::size_t(k)].data(), 600), state.build, fresh).ok());
+    CHECK(same_mesh(state.shown_mesh(), fresh));
+    CHECK(state.shown_balls().xyzr == frames[std::size_t(k)]);
+    REQUIRE(state.shown_deviation().size() == fresh.triangle_count());
+    CHECK(worst_of(state.shown_deviation()) <= 1.5 * state.stats().tolerance_used);
+    CHECK(state.pose_seconds() >= state.remesh_seconds());
+  }
+  CHECK_FALSE(state.set_frame(3));
+  CHECK(state.message_is_error());
+  // A rebuild (other settings) shows frame 0 again.
+  state.build.mode = MeshMode::Paper;
+  REQUIRE(state.rebuild());
+  CHECK(state.frame() == -1);
+  CHECK_FALSE(state.posed());
+
+  // A frame that cannot be read names its file and keeps the scene; so does an empty folder.
+  {
+    std::ofstream bad(folder / "frame-3.xyzr");
+    bad << "1 2 3\n";
+  }
+  CHECK_FALSE(state.open(folder.string()));
+  CHECK(state.message().find("frame-3.xyzr") != std::string::npos);
+  CHECK(state.frame_count() == 3);
+  const std::filesystem::path empty = std::filesystem::path(BALLMESH_TEST_OUTPUT) / "viewer-no-frames";
+  std::filesystem::create_directories(empty);
+  CHECK_FALSE(state.open(empty.string()));
+  CHECK(state.message().find("no frames") != std::string::npos);
+}
+
+TEST_CASE("the viewer remeshes a posed rig exactly where skinning departs from the union", "[viewer][remesh]") {
+  const std::string path = std::string(BALLMESH_TEST_OUTPUT) + "/viewer-limb-remesh.glb";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << test::rig_glb(test::two_bone_limb(90));
+  }
+  viewer::ViewerState state;
+  REQUIRE(state.open(path));
+  REQUIRE(state.animated());
+  state.remesh_poses = true;
+  REQUIRE(state.set_pose(0, 1.0));
+  Context context;
+  Mesh fresh;
+  REQUIRE(build_mesh(context, state.shown_balls().view(), state.build, fresh).ok());
+  CHECK(same_mesh(state.shown_mesh(), fresh));
+  REQUIRE(state.shown_deviation().size() == fresh.triangle_count());
+  // The skinned mesh's bent elbow departs by more than the tolerance (the test above); the
+  // remeshed one is the posed union's.
+  CHECK(worst_of(state.shown_deviation()) <= 1.5 * state.stats().tolerance_used);
+  REQUIRE(state.set_pose(0, 0.5));
+  REQUIRE(build_mesh(context, state.shown_balls().view(), state.build, fresh).ok());
+  CHECK(same_mesh(state.shown_mesh(), fresh));
 }
