@@ -41,6 +41,7 @@
 #include <ballmesh/remesh.h>
 
 #include "random_blob.h"
+#include "same_mesh.h"
 
 // Every heap allocation of the process, counted (the library allocates through these).
 namespace {
@@ -255,10 +256,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool same_mesh(const Mesh& a, const Mesh& b) {
-  return a.positions == b.positions && a.triangles == b.triangles && a.triangle_ball == b.triangle_ball &&
-         a.vertex_balls == b.vertex_balls;
-}
 
 struct Row {
   std::string sequence, mode;
@@ -299,7 +296,7 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
       std::fprintf(stderr, "%s frame %d: %s / %s\n", name.c_str(), f, st.message.c_str(), fst.message.c_str());
       std::exit(1);
     }
-    row.same = row.same && same_mesh(mesh, fresh);
+    row.same = row.same && test::same_mesh(mesh, fresh);
     if (f > 0) {
       remesh_ms.push_back(t_remesh);
       fresh_ms.push_back(t_fresh);

@@ -12,15 +12,11 @@
 #include <vector>
 
 #include "random_blob.h"
+#include "same_mesh.h"
 
 using namespace ballmesh;
 
 namespace {
-
-bool same_mesh(const Mesh& a, const Mesh& b) {
-  return a.positions == b.positions && a.triangles == b.triangles && a.triangle_ball == b.triangle_ball &&
-         a.vertex_balls == b.vertex_balls;
-}
 
 // Runs `frames` through one Remesher and compares each frame with a fresh build_mesh on a
 // context of its own; returns the remesh statistics of every frame.
@@ -44,7 +40,7 @@ std::vector<RemeshStats> check_frames(const std::vector<std::vector<double>>& fr
     INFO("frame " << f << ": " << st.message << " / " << fresh_st.message);
     REQUIRE(st.code == fresh_st.code);
     CHECK(st.message == fresh_st.message);
-    CHECK(same_mesh(mesh, fresh));
+    CHECK(test::same_mesh(mesh, fresh));
     CHECK(stats.topology.components == fresh_stats.topology.components);
     CHECK(stats.topology.tunnels == fresh_stats.topology.tunnels);
     CHECK(stats.topology.voids == fresh_stats.topology.voids);
@@ -167,7 +163,7 @@ TEST_CASE("A remesher gives build_mesh's mesh on every frame of a jittering blob
       Mesh m1, m2;
       REQUIRE(r1.update(view, options, m1).ok());
       REQUIRE(r2.update(view, options, m2).ok());
-      CHECK(same_mesh(m1, m2));
+      CHECK(test::same_mesh(m1, m2));
     }
   }
 }
@@ -222,9 +218,9 @@ TEST_CASE("A remesher reports bad balls as build_mesh does and starts afresh aft
   Mesh fresh;
   Context other;
   REQUIRE(build_mesh(other, BallsView::from_doubles(balls.data(), 300), options, fresh).ok());
-  CHECK(same_mesh(mesh, fresh));
+  CHECK(test::same_mesh(mesh, fresh));
   remesher.reset();
   REQUIRE(remesher.update(BallsView::from_doubles(balls.data(), 300), options, mesh, nullptr, &remesh).ok());
   CHECK_FALSE(remesh.triangulation_reused);
-  CHECK(same_mesh(mesh, fresh));
+  CHECK(test::same_mesh(mesh, fresh));
 }

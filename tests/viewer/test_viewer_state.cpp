@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "random_blob.h"
+#include "same_mesh.h"
 #include "test_rigs.h"
 #include "viewer_state.h"
 
@@ -120,11 +121,6 @@ TEST_CASE("the viewer poses an animated rig: posed balls, the skinned mesh and i
 
 namespace {
 
-bool same_mesh(const Mesh& a, const Mesh& b) {
-  return a.positions == b.positions && a.triangles == b.triangles && a.triangle_ball == b.triangle_ball &&
-         a.vertex_balls == b.vertex_balls;
-}
-
 float worst_of(const std::vector<float>& v) {
   float worst = 0;
   for (const float d : v) worst = std::max(worst, d);
@@ -165,7 +161,7 @@ TEST_CASE("the viewer plays a folder of frames each remeshed to build_mesh's mes
     Context context;
     Mesh fresh;
     REQUIRE(build_mesh(context, BallsView::from_doubles(frames[std::size_t(k)].data(), 600), state.build, fresh).ok());
-    CHECK(same_mesh(state.shown_mesh(), fresh));
+    CHECK(test::same_mesh(state.shown_mesh(), fresh));
     CHECK(state.shown_balls().xyzr == frames[std::size_t(k)]);
     REQUIRE(state.shown_deviation().size() == fresh.triangle_count());
     CHECK(worst_of(state.shown_deviation()) <= 1.5 * state.stats().tolerance_used);
@@ -207,12 +203,12 @@ TEST_CASE("the viewer remeshes a posed rig exactly where skinning departs from t
   Context context;
   Mesh fresh;
   REQUIRE(build_mesh(context, state.shown_balls().view(), state.build, fresh).ok());
-  CHECK(same_mesh(state.shown_mesh(), fresh));
+  CHECK(test::same_mesh(state.shown_mesh(), fresh));
   REQUIRE(state.shown_deviation().size() == fresh.triangle_count());
   // The skinned mesh's bent elbow departs by more than the tolerance (the test above); the
   // remeshed one is the posed union's.
   CHECK(worst_of(state.shown_deviation()) <= 1.5 * state.stats().tolerance_used);
   REQUIRE(state.set_pose(0, 0.5));
   REQUIRE(build_mesh(context, state.shown_balls().view(), state.build, fresh).ok());
-  CHECK(same_mesh(state.shown_mesh(), fresh));
+  CHECK(test::same_mesh(state.shown_mesh(), fresh));
 }
