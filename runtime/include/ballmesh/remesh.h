@@ -6,13 +6,20 @@
 // the same status and BuildStats (the seconds aside). Every frame is the exact union's mesh;
 // nothing of an earlier frame's geometry is carried into it.
 // Reuses: the regular triangulation of the last frame. Its vertices move to the new
-// centres and weights in place; every cell is checked with the exact predicates (and the
-// symbolic perturbation) a fresh insertion uses; the balls of the cells that fail are taken
-// out at their old places and inserted at their new ones, until every cell passes. The result
-// is then the unique regular triangulation a fresh insertion gives. When more than an eighth
-// of the balls would be taken out, or the ball count changes, it is built afresh.
+// centres and weights in place and every cell is checked with the exact predicates (and the
+// symbolic perturbation) a fresh insertion uses. Where cells fail, the cells around them are
+// cut out and filled with the regular triangulation of their other vertices at the new
+// places (grown until it fits, then the whole checked again), and the balls of the failing
+// cells are inserted at their new places. The result is then the unique regular
+// triangulation a fresh insertion gives. It is built afresh on the first frame, when the
+// ball count changes, after a failure, and when more than an eighth of the balls are in
+// failing cells.
 // Not reused yet: the classification and the patches (every frame redoes them), and a tiled
 // build (BuildOptions::tiles > 1 builds as build_mesh does).
+// Costs: the kept triangulation stays allocated between frames (as big as the one a fresh
+// build makes and frees), and
+// it is built and repaired sequentially (from 500k balls a fresh build_mesh uses CGAL's
+// parallel insertion, about 25% faster at 1M on two cores).
 // Threads: the context's parallel_for, as build_mesh. One Remesher per context, used by one
 // thread at a time; it keeps a pointer to the context, which must outlive it.
 #pragma once

@@ -420,17 +420,16 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
     });
     for (std::size_t k = 1; k < n; ++k) duplicate[keyed[k].ball] = same_ball(keyed[k], keyed[k - 1]);
   }
-
+  // The points a fresh triangulation inserts (a kept one has its own).
   std::vector<std::pair<WPoint, std::uint32_t>> points;
-  points.reserve(n + 4);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (!duplicate[i])
-      points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z),
-                               balls[i].r * balls[i].r),
-                        i);
-  for (std::uint32_t k = 0; k < 4; ++k)
-    points.emplace_back(WPoint(Point(phantom[k].x, phantom[k].y, phantom[k].z), 0.0),
-                        kPhantom + k);
+  auto fresh_points = [&] {
+    points.reserve(n + 4);
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (!duplicate[i])
+        points.emplace_back(WPoint(Point(balls[i].c.x, balls[i].c.y, balls[i].c.z), balls[i].r * balls[i].r), i);
+    for (std::uint32_t k = 0; k < 4; ++k)
+      points.emplace_back(WPoint(Point(phantom[k].x, phantom[k].y, phantom[k].z), 0.0), kPhantom + k);
+  };
 
   if (!progress.report("triangulation", 0, 1)) return {StatusCode::Cancelled, "cancelled"};
   if (t_insertion_interrupted)
@@ -443,8 +442,9 @@ Status compute_dual_complex(const std::vector<Ball>& balls, Progress& progress,
             "insertion tables inconsistent on any of TBB's threads; restart the process to build again"};
 
   Status st;
-  if (kept && update_kept(*kept, balls, duplicate, lo, hi, mid, extent, phantom, out)) {
-    std::vector<std::pair<WPoint, std::uint32_t>>().swap(points);
+  const bool kept_ready = kept && update_kept(*kept, balls, duplicate, lo, hi, mid, extent, phantom, out);
+  if (!kept_ready) fresh_points();
+  if (kept_ready) {
     st = classify(kept->rt, balls, progress, out, owned);
   } else if (n >= g_parallel_insertion_min.load() && tbb_arena_available(progress.hooks())) {
     progress.log(LogLevel::Debug, "triangulation: CGAL's parallel insertion (TBB)");
