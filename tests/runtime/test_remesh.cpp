@@ -59,7 +59,7 @@ std::vector<std::vector<double>> two_bones(std::size_t per_bone, int frames) {
   for (std::size_t i = 0; i < a.size(); i += 4) extent = std::max(extent, std::fabs(a[i]) + a[i + 3]);
   std::vector<std::vector<double>> out;
   for (int f = 0; f < frames; ++f) {
-    const double angle = 0.05 * f, c = std::cos(angle), s = std::sin(angle);
+    const double angle = 0.02 * f, c = std::cos(angle), s = std::sin(angle);
     std::vector<double> balls = a;
     for (std::size_t i = 0; i < b.size(); i += 4) {
       // Bone two sits beside bone one, overlapping it by a twentieth, and turns about z there.
@@ -140,7 +140,7 @@ TEST_CASE("A remesher gives build_mesh's mesh on every frame of two bones bendin
 
 TEST_CASE("A remesher gives build_mesh's mesh on every frame of a jittering blob", "[remesh]") {
   SECTION("small steps: cells repaired in place") {
-    const std::vector<RemeshStats> stats = check_frames(jittered_blob(3000, 0.0005, 5), MeshMode::Paper);
+    const std::vector<RemeshStats> stats = check_frames(jittered_blob(3000, 0.0003, 5), MeshMode::Paper);
     for (std::size_t f = 1; f < stats.size(); ++f) {
       CHECK(stats[f].triangulation_reused);
       CHECK(stats[f].repaired_region_cells > 0);
@@ -169,20 +169,23 @@ TEST_CASE("A remesher gives build_mesh's mesh on every frame of a jittering blob
 }
 
 TEST_CASE("A remesher follows balls that hide, show, copy and change in number", "[remesh]") {
+  // A blob and three balls of their own beside it, which are surely vertices: A, B and C.
   std::vector<double> base = test::random_blob(400, 9);
+  const std::size_t a = 400, b = 401, c = 402;
+  base.insert(base.end(), {20.0, 0.0, 0.0, 1.0, 20.0, 4.0, 0.0, 0.5, 20.0, 8.0, 0.0, 0.7});
   std::vector<std::vector<double>> frames;
   frames.push_back(base);
-  // Ball 3 moves into ball 0, smaller (hidden); ball 5 onto ball 1 exactly (a copy).
+  // B moves into A, smaller (hidden), and C onto A exactly (a copy, left out).
   std::vector<double> f1 = base;
-  for (int k = 0; k < 3; ++k) f1[4 * 3 + k] = f1[k];
-  f1[4 * 3 + 3] = 0.5 * f1[3];
-  for (int k = 0; k < 4; ++k) f1[4 * 5 + k] = f1[4 + k];
+  f1[4 * b] = 20.2;
+  f1[4 * b + 1] = 0.0;
+  for (int k = 0; k < 4; ++k) f1[4 * c + k] = f1[4 * a + k];
   frames.push_back(f1);
   // They move out again, everything shifted and grown a little.
   std::vector<double> f2 = base;
   for (std::size_t i = 0; i < f2.size(); i += 4) {
     f2[i] += 0.01;
-    f2[i + 3] *= 1.001;
+    f2[i + 3] *= 1.00001;
   }
   frames.push_back(f2);
   // Fewer balls, then as many again.
@@ -195,7 +198,9 @@ TEST_CASE("A remesher follows balls that hide, show, copy and change in number",
   frames.push_back(base);
   const std::vector<RemeshStats> stats = check_frames(frames, MeshMode::Tolerance);
   CHECK(stats[1].triangulation_reused);
+  CHECK(stats[1].reinserted_balls >= 2);  // B hidden and C a copy: both taken out, B put back
   CHECK(stats[2].triangulation_reused);
+  CHECK(stats[2].retried_hidden_balls > 0);  // B and C come back as hidden balls tried again
   CHECK_FALSE(stats[3].triangulation_reused);  // another count
 }
 

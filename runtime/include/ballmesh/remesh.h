@@ -12,7 +12,7 @@
 // places (grown until it fits, then the whole checked again), and the balls of the failing
 // cells are inserted at their new places. The result is then the unique regular
 // triangulation a fresh insertion gives. It is built afresh on the first frame, when the
-// ball count changes, after a failure, and when more than an eighth of the balls are in
+// ball count changes, after a failure, and when more than 1/32 of the balls are in
 // failing cells.
 // Not reused yet: the classification and the patches (every frame redoes them), and a tiled
 // build (BuildOptions::tiles > 1 builds as build_mesh does).

@@ -16,6 +16,7 @@
 // the hull's balls change as the union turns; the repair at the new places handles those.
 #include "remesh/kept_triangulation_cgal.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 
@@ -27,9 +28,11 @@ using Rt = SequentialRt;
 using Cell_handle = Rt::Cell_handle;
 using Vertex_handle = Rt::Vertex_handle;
 
-// Past this share of the balls taken out, a fresh insertion is faster than removals (a 3D
-// removal costs several insertions).
-constexpr std::size_t kMostTakenOutPerBall = 8;  // at most n / 8
+// Past this share of the balls in failing cells, a fresh insertion is faster than a repair:
+// a 10k blob whose balls each moved by 0.05% of a radius (2% of the balls in failing cells)
+// was repaired in 26 ms against 38 ms for a fresh insertion, by 0.1% (5%) in 43 ms.
+constexpr std::size_t kMostTakenOutPerBall = 32;  // at most n / 32
+constexpr std::size_t kTakenOutAlways = 32;       // but always this many (small inputs are cheap)
 // Past this many rounds the repair is spreading, not converging: taken out at their old
 // places, the balls of a joint between parts moving apart leave holes filled at the old
 // places too, whose cells fail again at the new ones, a layer further out each round (two
@@ -168,8 +171,8 @@ double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& fram
   std::size_t newly = mark_failing_cells(kept);
   r.seconds_check += seconds_since(t_check);
   // Too much changed (parts moving apart across empty space, every ball on its own): a
-  // fresh insertion is faster than any repair.
-  bool afresh = newly == kUnrepairable || taken + newly > n / kMostTakenOutPerBall;
+  // fresh insertion is faster than a repair.
+  bool afresh = newly == kUnrepairable || taken + newly > std::max(n / kMostTakenOutPerBall, kTakenOutAlways);
   std::size_t pending = afresh ? 0 : taken + newly;
   // First at the new places: the hole around the failing cells filled there.
   std::uint32_t region_cells = 0;
@@ -180,7 +183,7 @@ double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& fram
   while (pending != 0) {
     std::size_t marked = 0;
     for (std::size_t i = 0; i < n; ++i) marked += kept.take_out[i];
-    if (marked > n / kMostTakenOutPerBall || r.repair_rounds == kMostRepairRounds) {
+    if (marked > std::max(n / kMostTakenOutPerBall, kTakenOutAlways) || r.repair_rounds == kMostRepairRounds) {
       afresh = true;
       break;
     }
