@@ -113,7 +113,12 @@ void panel(App& app) {
   ImGui::Begin("ballmesh");
   ImGui::InputText("##file", &app.open_path);
   ImGui::SameLine();
-  if (ImGui::Button("Open") && st.open(app.open_path)) frame_camera(app);
+  if (ImGui::Button("Open") && st.open(app.open_path)) {
+    frame_camera(app);
+    app.animation = -1;  // a new scene starts at its rest pose and first frame
+    app.frame = -1;
+    app.playing = app.playing_frames = false;
+  }
 
   section("Show");
   ImGui::Checkbox("mesh", &app.draw.show_mesh);
@@ -153,7 +158,7 @@ void panel(App& app) {
 
   if (st.frame_count() > 1) {
     section("Frames (remeshed exactly, Remesher)");
-    int k = std::max(app.frame, 0);
+    int k = std::clamp(app.frame, 0, int(st.frame_count()) - 1);
     if (ImGui::SliderInt("frame", &k, 0, int(st.frame_count()) - 1)) {
       app.frame = k;
       st.set_frame(k);
