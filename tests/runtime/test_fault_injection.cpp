@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
@@ -21,6 +22,7 @@
 #include <ballmesh/importers/import.h>
 #include <ballmesh/importers/mesh_import.h>
 #include <ballmesh/mesh_topology.h>
+#include <ballmesh/remesh.h>
 #include <ballmesh/simplify.h>
 #include <ballmesh/validate.h>
 
@@ -130,6 +132,32 @@ TEST_CASE("build_mesh returns OutOfMemory, never throws, when any allocation fai
       return union_topology(context, balls, topology);
     }, [&](const Status& s) { CHECK((s.ok() || s.code == StatusCode::OutOfMemory)); });
   }
+}
+
+TEST_CASE("Remesher::update returns OutOfMemory, never throws, when any allocation fails", "[runtime][faults][remesh]") {
+  // Two frames on one Remesher: the first builds its triangulation, the second moves it (a
+  // blob jittered by 0.02% of a radius: cells repaired at the new places). An allocation that
+  // fails in either gives OutOfMemory and an empty mesh; the call stops at the first failure
+  // (a failure inside CGAL's insertion leaves the thread refusing triangulations).
+  std::vector<double> first = test::random_blob(1000, 8), second = first;
+  for (std::size_t i = 0; i < second.size(); i += 4) second[i] += 1e-4 * second[i + 3] * std::sin(double(i));
+  Mesh mesh;
+  RemeshStats reused;
+  auto two_frames = [&] {
+    Context context;
+    Remesher remesher(context);
+    const Status s = remesher.update(BallsView::from_doubles(first.data(), 1000), {}, mesh);
+    if (!s.ok()) return s;
+    return remesher.update(BallsView::from_doubles(second.data(), 1000), {}, mesh, nullptr, &reused);
+  };
+  inject("Remesher::update", two_frames, [&](const Status& s) {
+    if (s.ok()) CHECK(analyze_mesh_topology(mesh).closed_manifold());
+    else CHECK((s.code == StatusCode::OutOfMemory && mesh.triangle_count() == 0));
+  });
+  // Unarmed, the second frame keeps the triangulation: the failures above hit that path.
+  REQUIRE(on_new_thread(two_frames, -1).ok());
+  CHECK(reused.triangulation_reused);
+  CHECK(reused.repaired_region_cells > 0);
 }
 
 // The patch stage works in buffers its context keeps (issue 18: scratch reused from patch to
