@@ -40,10 +40,18 @@ bool ViewerState::open(const std::string& path) {
   importers::Rig rig;
   importers::ImportReport report;
   if (Status st = importers::import_rigged_balls_file(path, {}, balls, rig, &report); !st.ok()) return fail(st.message);
+  if (!start_scene(path, std::move(balls), std::move(rig), {}, {})) return false;
+  message_ = "opened " + path + ": " + std::to_string(report.balls) + " balls (" + importers::format_name(report.format) +
+             (report.skipped ? ", " + std::to_string(report.skipped) + " records skipped" : std::string()) + ")";
+  return true;
+}
+
+bool ViewerState::start_scene(const std::string& path, Balls balls, importers::Rig rig, std::vector<Balls> frames,
+                              std::vector<std::string> frame_names) {
   balls_ = std::move(balls);
   rig_ = std::move(rig);
-  frames_.clear();
-  frame_names_.clear();
+  frames_ = std::move(frames);
+  frame_names_ = std::move(frame_names);
   frame_ = -1;
   animation_ = -1;
   time_ = 0;
@@ -51,10 +59,7 @@ bool ViewerState::open(const std::string& path) {
   mesh_.clear();
   validated_ = false;
   ++generation_;
-  if (!rebuild()) return false;
-  message_ = "opened " + path + ": " + std::to_string(report.balls) + " balls (" + importers::format_name(report.format) +
-             (report.skipped ? ", " + std::to_string(report.skipped) + " records skipped" : std::string()) + ")";
-  return true;
+  return rebuild();
 }
 
 bool ViewerState::open_frames(const std::string& folder) {
@@ -72,18 +77,8 @@ bool ViewerState::open_frames(const std::string& folder) {
       return fail("frame " + files[k].filename().string() + ": " + st.message);
     names.push_back(files[k].filename().string());
   }
-  frames_ = std::move(frames);
-  frame_names_ = std::move(names);
-  balls_ = frames_[0];
-  rig_ = importers::Rig{};
-  frame_ = -1;
-  animation_ = -1;
-  time_ = 0;
-  path_ = folder;
-  mesh_.clear();
-  validated_ = false;
-  ++generation_;
-  if (!rebuild()) return false;
+  Balls first = frames[0];
+  if (!start_scene(folder, std::move(first), importers::Rig{}, std::move(frames), std::move(names))) return false;
   message_ = "opened " + folder + ": " + std::to_string(frames_.size()) + " frames";
   return true;
 }

@@ -97,6 +97,9 @@ class ViewerState {
  private:
   bool fail(const std::string& message);
   bool open_frames(const std::string& folder);
+  // The scene opened (a file's balls and rig, or a folder's frames, the first shown), meshed.
+  bool start_scene(const std::string& path, Balls balls, importers::Rig rig, std::vector<Balls> frames,
+                   std::vector<std::string> frame_names);
   // The posed balls' mesh by the Remesher into posed_mesh_, and its per-triangle deviation.
   Status remesh_posed();
   Status posed_deviation();
