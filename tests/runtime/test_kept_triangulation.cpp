@@ -37,7 +37,8 @@ std::vector<Cell> cells_of(const SequentialRt& rt) {
 // Updates `kept` to the balls of one frame (x y z r) the way compute_dual_complex does (no
 // copies among them), and checks it against a fresh triangulation of the same points and
 // phantoms. Returns what the update did.
-TriangulationReuse update_and_compare(KeptTriangulation& kept, const std::vector<double>& xyzr) {
+TriangulationReuse update_and_compare(KeptTriangulation& kept, const std::vector<double>& xyzr,
+                                      bool seed_failing_cells_only = false) {
   const std::size_t n = xyzr.size() / 4;
   std::vector<WPoint> points(n);
   std::vector<std::uint8_t> skip(n, 0);
@@ -58,6 +59,7 @@ TriangulationReuse update_and_compare(KeptTriangulation& kept, const std::vector
   frame.hi = hi;
   frame.mid = 0.5 * (lo + hi);
   frame.extent = std::max(glm::length(hi - lo), rmax);
+  frame.seed_failing_cells_only = seed_failing_cells_only;
   const double s = 10.0 * frame.extent;
   const Vec3 corner[4] = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
   for (int k = 0; k < 4; ++k) {
@@ -139,4 +141,25 @@ TEST_CASE("The kept triangulation has a fresh insertion's cells as parts turn ag
     repaired += r.repaired_region_cells > 0;
   }
   CHECK(repaired >= 6);
+}
+
+TEST_CASE("The kept triangulation's fill grows from the failing cells alone to the same cells", "[remesh][triangulation]") {
+  // Seeded with the failing cells only, the fill's region must grow (past every facet of a
+  // ball taken out, and any the fill lacks or is not regular across) before it fits; the
+  // result is still a fresh insertion's cells, on small and on bigger steps.
+  for (const double step : {2e-4, 4e-4}) {
+    INFO("steps of " << step << " radii");
+    KeptTriangulationPtr kept = make_kept_triangulation();
+    std::mt19937_64 rng(std::uint64_t(step * 1e7));
+    std::vector<double> balls = test::random_blob(2000, 78);
+    int repaired = 0;
+    for (int f = 0; f < 6; ++f) {
+      INFO("frame " << f);
+      const TriangulationReuse r = update_and_compare(*kept, balls, true);
+      if (f > 0) CHECK(r.reused);
+      repaired += r.repaired_region_cells > 0;  // a frame may have no failing cell at all
+      balls = jittered(balls, step, rng);
+    }
+    CHECK(repaired >= 3);
+  }
 }

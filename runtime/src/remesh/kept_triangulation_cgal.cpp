@@ -110,8 +110,10 @@ bool cell_fails(const Rt& rt, Cell_handle c) {
 constexpr std::size_t kUnrepairable = ~std::size_t(0);
 std::size_t mark_failing_cells(KeptTriangulation& kept) {
   std::size_t newly = 0;
+  kept.failing.clear();
   for (auto c = kept.rt.all_cells_begin(); c != kept.rt.all_cells_end(); ++c) {
     if (!cell_fails(kept.rt, c)) continue;
+    kept.failing.push_back(c);
     bool any = false;
     for (int k = 0; k < 4; ++k) {
       if (!is_real(kept.rt, c->vertex(k))) continue;
@@ -176,7 +178,7 @@ double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& fram
   std::size_t pending = afresh ? 0 : taken + newly;
   // First at the new places: the hole around the failing cells filled there.
   std::uint32_t region_cells = 0;
-  if (pending != 0 && repair_at_new_places(kept, region_cells)) {
+  if (pending != 0 && repair_at_new_places(kept, frame.seed_failing_cells_only, region_cells)) {
     r.repaired_region_cells = region_cells;
     pending = 0;
   }

@@ -32,6 +32,7 @@ struct KeptTriangulation {
   std::vector<cgal::WPoint> next;
   std::vector<std::uint8_t> take_out;
   std::vector<std::pair<cgal::WPoint, std::uint32_t>> insert;
+  std::vector<cgal::SequentialRt::Cell_handle> failing;  // the cells the last check failed
 };
 
 // The balls of one frame for update_kept_triangulation: per ball its weighted point (working
@@ -43,6 +44,9 @@ struct FrameBalls {
   Vec3 lo, hi, mid;
   double extent = 0;
   cgal::WPoint fresh_phantoms[4];
+  // For tests of the fill's growth: start its region from the failing cells alone instead
+  // of every cell incident to their balls, so that it must grow (the result is the same).
+  bool seed_failing_cells_only = false;
 };
 
 // Brings kept.rt to the regular triangulation of the frame's points and the kept phantoms,
@@ -62,6 +66,7 @@ double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& fram
 // The marked balls, and any the fill hides, then have no vertex (vertex_of null, take_out
 // set). False, with nothing changed, when it cannot (the region reaches the hull or grows
 // past a quarter of the cells). `region_cells` receives the cells cut out.
-bool repair_at_new_places(KeptTriangulation& kept, std::uint32_t& region_cells);
+// `seed_failing_cells_only`: FrameBalls says.
+bool repair_at_new_places(KeptTriangulation& kept, bool seed_failing_cells_only, std::uint32_t& region_cells);
 
 }  // namespace ballmesh::detail

@@ -54,18 +54,21 @@ CGAL::Orientation side(const WPoint& a, const WPoint& b, const WPoint& c, const 
 
 }  // namespace
 
-bool repair_at_new_places(KeptTriangulation& kept, std::uint32_t& region_cells) {
+bool repair_at_new_places(KeptTriangulation& kept, bool seed_failing_cells_only, std::uint32_t& region_cells) {
   Rt& rt = kept.rt;
   const std::size_t n = kept.vertex_of.size();
   region_cells = 0;
-  // The region: every cell incident to a ball taken out.
+  // The region: every cell incident to a ball taken out (or, for tests, the failing cells
+  // alone: the growth below then adds the rest, since a ball taken out is not the fill's).
   std::unordered_set<const void*> in_region;
   std::vector<Cell_handle> region;
   auto add = [&](Cell_handle c) {
     if (in_region.insert(&*c).second) region.push_back(c);
   };
   std::vector<Cell_handle> incident;
-  for (std::size_t i = 0; i < n; ++i) {
+  if (seed_failing_cells_only)
+    for (const Cell_handle c : kept.failing) add(c);
+  for (std::size_t i = 0; i < n && !seed_failing_cells_only; ++i) {
     if (!kept.take_out[i] || kept.vertex_of[i] == Vertex_handle()) continue;
     incident.clear();
     rt.incident_cells(kept.vertex_of[i], std::back_inserter(incident));
@@ -99,7 +102,13 @@ bool repair_at_new_places(KeptTriangulation& kept, std::uint32_t& region_cells) 
       }
     fill.clear();
     fill.insert(points.begin(), points.end());
-    if (fill.dimension() != 3) return false;
+    if (fill.dimension() != 3) {
+      // Too few vertices left to fill anything: take in every neighbour and try again.
+      const std::size_t cells = region.size();
+      for (std::size_t x = 0; x < cells; ++x)
+        for (int k = 0; k < 4; ++k) add(region[x]->neighbor(k));
+      continue;
+    }
     local_vertex.assign(vertices.size(), LocalRt::Vertex_handle());
     for (auto v = fill.finite_vertices_begin(); v != fill.finite_vertices_end(); ++v) local_vertex[v->info()] = v;
     // Each boundary facet must be the fill's, with the fill regular across it.
@@ -163,6 +172,14 @@ bool repair_at_new_places(KeptTriangulation& kept, std::uint32_t& region_cells) 
         fill_of.push_back(inner);
         fill_index.push_back(inner_index);
       }
+    // Every ball taken out leaves with its whole star.
+    for (std::size_t i = 0; i < n && grow.empty(); ++i) {
+      if (!kept.take_out[i] || kept.vertex_of[i] == Vertex_handle()) continue;
+      incident.clear();
+      rt.incident_cells(kept.vertex_of[i], std::back_inserter(incident));
+      for (const Cell_handle c : incident)
+        if (!in_region.count(&*c)) grow.push_back(c);
+    }
     if (!grow.empty()) {
       for (const Cell_handle c : grow) add(c);
       continue;
