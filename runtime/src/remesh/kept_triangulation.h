@@ -24,7 +24,6 @@ struct TriangulationReuse {
   std::uint32_t retried_hidden = 0;  // balls without a vertex before, inserted again (hidden ones may show)
   std::uint32_t repair_rounds = 0;   // rounds of taking vertices out at their old places
   std::uint32_t repaired_region_cells = 0;  // cells cut out and filled at the new places
-  bool repair_failed = false;  // the repaired triangulation failed the final check: built afresh
   double seconds_check = 0;      // the exact checks of the moved cells
 };
 TriangulationReuse last_reuse(const KeptTriangulation& kept);

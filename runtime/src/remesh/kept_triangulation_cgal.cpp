@@ -241,7 +241,6 @@ double update_kept_triangulation(KeptTriangulation& kept, const FrameBalls& fram
   }
   if (failing != 0) {
     build_afresh(kept, frame);
-    r.repair_failed = true;
     return seconds_since(t0);
   }
   kept.points = points;
