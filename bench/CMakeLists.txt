@@ -23,7 +23,8 @@ target_include_directories(bench_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/su
 ballmesh_set_warnings(bench_validate)
 
 # ballmesh against its peers (bench_peers.cpp says what and how). OpenVDB is optional: without
-# it that peer is reported as skipped. CGAL's parallel insertion needs TBB and tbbmalloc.
+# it that peer is reported as skipped (by bench_peers and bench_remesh). CGAL's parallel
+# insertion needs TBB and tbbmalloc.
 include(CGAL_TBB_support)
 # Debian ships FindOpenVDB.cmake in its own folder; it needs Boost.Iostreams as well
 # (scripts/install-bench-deps.sh installs both).
@@ -33,19 +34,20 @@ if(EXISTS ${openvdb_module_dir}/FindOpenVDB.cmake AND boost_iostreams_FOUND)
   list(APPEND CMAKE_MODULE_PATH ${openvdb_module_dir})
   find_package(OpenVDB QUIET)
 endif()
-set(peer_sources peers/cgal_floor.cpp peers/cgal_union_of_balls.cpp)
+# The voxel peer in a library of its own, compiled once for both benchmarks (its OpenVDB
+# headers are slow to compile).
 if(OpenVDB_FOUND)
-  list(APPEND peer_sources peers/openvdb_particles.cpp)
+  add_library(bench_openvdb_peer STATIC peers/openvdb_particles.cpp)
+  target_link_libraries(bench_openvdb_peer PUBLIC ballmesh::runtime PRIVATE OpenVDB::openvdb)
 else()
-  message(STATUS "OpenVDB not found: bench_peers will skip it (install libopenvdb-dev)")
-  list(APPEND peer_sources peers/openvdb_missing.cpp)
+  message(STATUS "OpenVDB not found: bench_peers and bench_remesh will skip it (install libopenvdb-dev)")
+  add_library(bench_openvdb_peer STATIC peers/openvdb_missing.cpp)
+  target_link_libraries(bench_openvdb_peer PUBLIC ballmesh::runtime)
 endif()
-add_executable(bench_peers bench_peers.cpp ${peer_sources})
-target_link_libraries(bench_peers PRIVATE ballmesh::runtime ballmesh::importers CGAL::CGAL CGAL::TBB_support
-                      TBB::tbb TBB::tbbmalloc)
-if(OpenVDB_FOUND)
-  target_link_libraries(bench_peers PRIVATE OpenVDB::openvdb)
-endif()
+ballmesh_set_warnings(bench_openvdb_peer)
+add_executable(bench_peers bench_peers.cpp peers/cgal_floor.cpp peers/cgal_union_of_balls.cpp)
+target_link_libraries(bench_peers PRIVATE ballmesh::runtime ballmesh::importers bench_openvdb_peer CGAL::CGAL
+                      CGAL::TBB_support TBB::tbb TBB::tbbmalloc)
 target_include_directories(bench_peers PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_peers PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 ballmesh_set_warnings(bench_peers)
@@ -80,6 +82,6 @@ ballmesh_set_warnings(bench_tiles)
 
 # Remeshing moving balls (issue 19): the Remesher against fresh builds, frame after frame.
 add_executable(bench_remesh bench_remesh.cpp)
-target_link_libraries(bench_remesh PRIVATE ballmesh::runtime)
-target_include_directories(bench_remesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_remesh PRIVATE ballmesh::runtime bench_openvdb_peer TBB::tbb)
+target_include_directories(bench_remesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
 ballmesh_set_warnings(bench_remesh)

@@ -21,6 +21,12 @@
 // frame (median after the first 3 frames; counted by this binary's operator new), how often
 // the triangulation was reused, and whether every frame's mesh equalled the fresh one.
 // Both run through the same TBB threads (T, 0 = all cores).
+// Against OpenVDB (when bench_remesh was built with it: scripts/bench-remesh.sh installs it),
+// per sequence and mode: ParticlesToLevelSet + volumeToMesh of every frame from scratch (the
+// voxel pipeline has no update), at the coarsest voxel (the remesher's frame-1 mesh->union
+// error times 2^(k/2)) whose own frame-1 mesh->union error is at most the remesher's, both
+// measured by validate_mesh. Its union->mesh error and topology are reported as they come:
+// a voxel grid loses small voids and tunnels.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -39,7 +45,10 @@
 #include <ballmesh/build.h>
 #include <ballmesh/parallel.h>
 #include <ballmesh/remesh.h>
+#include <ballmesh/validate.h>
+#include <tbb/task_arena.h>
 
+#include "peers/peers.h"
 #include "random_blob.h"
 #include "same_mesh.h"
 
@@ -257,13 +266,92 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 
+// OpenVDB at the remesher's error, on the same frames.
+struct VoxelRow {
+  bool ran = false;
+  std::string skipped;  // why not, when it did not run
+  double voxel = 0, median_ms = 0, p95_ms = 0, triangles = 0;
+  double mesh_to_union = 0, union_to_mesh = 0;  // frame 1's
+  bool topology_ok = false;                     // frame 1's, as validate_mesh judges it
+};
+
 struct Row {
   std::string sequence, mode;
   std::size_t balls = 0;
   double median_ms = 0, p95_ms = 0, fresh_median_ms = 0, allocations_per_frame = 0, triangles = 0;
+  double mesh_to_union = 0, union_to_mesh = 0;  // the remesher's frame 1, by validate_mesh
   int reused = 0, frames = 0;
   bool same = true;
+  VoxelRow vdb;
 };
+
+// A closed manifold with the union's shells (less voids small enough to be filled) and genus.
+bool same_topology(const ValidationReport& r) {
+  const std::uint32_t shells = r.union_topology.components + r.union_topology.voids;
+  return r.closed_manifold && r.mesh_shells <= shells && r.mesh_shells + r.fillable_voids >= shells &&
+         r.mesh_genus == r.union_topology.tunnels;
+}
+
+// Frame 1's mesh measured against its balls.
+ValidationReport measure_mesh(Context& context, const std::vector<double>& balls, const Mesh& mesh) {
+  ValidationOptions vo;
+  ValidationReport report;
+  const Status st = validate_mesh(context, BallsView::from_doubles(balls.data(), balls.size() / 4), mesh, vo, report);
+  if (!st.ok()) {
+    std::fprintf(stderr, "bench_remesh: validate_mesh: %s\n", st.message.c_str());
+    std::exit(1);
+  }
+  return report;
+}
+
+// OpenVDB on frames 1..frames-1 of `sequence` (a copy from frame 0) at the coarsest voxel
+// whose frame-1 mesh is as close to the union as the remesher's (`error`).
+VoxelRow run_openvdb(const Sequence& sequence, double error, Context& context, const Settings& settings) {
+  VoxelRow row;
+  if (!bench::have_openvdb()) {
+    row.skipped = "not installed (libopenvdb-dev; scripts/bench-remesh.sh installs it)";
+    return row;
+  }
+  // OpenVDB runs on TBB's own scheduler: held to the same thread count as the remesher.
+  tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
+  std::vector<std::vector<double>> frames;
+  for (int f = 0; f < settings.frames; ++f) frames.push_back(sequence(f));
+  const std::vector<double>& first = frames[1];
+  try {
+    for (int k = 6; k >= -6 && row.voxel == 0; --k) {
+      const double voxel = error * std::pow(2.0, 0.5 * k);
+      std::size_t ignored = 0;
+      Mesh mesh;
+      arena.execute([&] { mesh = bench::openvdb_particles(first, voxel, ignored); });
+      const ValidationReport r = measure_mesh(context, first, mesh);
+      if (r.mesh_to_union_max <= error) {
+        row.voxel = voxel;
+        row.mesh_to_union = r.mesh_to_union_max;
+        row.union_to_mesh = r.union_to_mesh_max;
+        row.topology_ok = same_topology(r);
+        row.triangles = double(mesh.triangle_count());
+      }
+    }
+    if (row.voxel == 0) {
+      row.skipped = "no voxel down to 1/8 of the remesher's error reached it";
+      return row;
+    }
+    std::vector<double> ms;
+    for (int f = 1; f < settings.frames; ++f) {
+      std::size_t ignored = 0;
+      Mesh mesh;
+      const auto t0 = std::chrono::steady_clock::now();
+      arena.execute([&] { mesh = bench::openvdb_particles(frames[std::size_t(f)], row.voxel, ignored); });
+      ms.push_back(ms_since(t0));
+    }
+    row.median_ms = median(ms);
+    row.p95_ms = p95(ms);
+    row.ran = true;
+  } catch (const std::exception& e) {
+    row.skipped = std::string("failed: ") + e.what();
+  }
+  return row;
+}
 
 Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const Settings& settings) {
   TbbParallel parallel{settings.threads};
@@ -297,6 +385,11 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
       std::exit(1);
     }
     row.same = row.same && test::same_mesh(mesh, fresh);
+    if (f == 1) {
+      const ValidationReport r = measure_mesh(fresh_context, balls, mesh);
+      row.mesh_to_union = r.mesh_to_union_max;
+      row.union_to_mesh = r.union_to_mesh_max;
+    }
     if (f > 0) {
       remesh_ms.push_back(t_remesh);
       fresh_ms.push_back(t_fresh);
@@ -366,32 +459,65 @@ int main(int argc, char** argv) {
     for (const MeshMode mode : {MeshMode::Paper, MeshMode::Tolerance}) {
       // Each mode from frame 0 of its own copy of the sequence (the blob's state walks).
       const Sequence fresh_sequence = name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : crowd_sequence();
-      const Row r = run(name, fresh_sequence, mode, settings);
+      Row r = run(name, fresh_sequence, mode, settings);
+      {
+        TbbParallel parallel{settings.threads};
+        ContextHooks hooks;
+        use_tbb(hooks, parallel);
+        Context context(hooks);
+        const Sequence vdb_sequence = name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : crowd_sequence();
+        r.vdb = run_openvdb(vdb_sequence, r.mesh_to_union, context, settings);
+      }
       std::printf("%-6s %-9s %6zu %10.0f %9.2f %9.2f %9.2f %8.2f %12.0f %3d/%-3d %5s\n", r.sequence.c_str(), r.mode.c_str(),
                   r.balls, r.triangles, r.median_ms, r.p95_ms, r.fresh_median_ms, r.fresh_median_ms / r.median_ms,
                   r.allocations_per_frame, r.reused, r.frames, r.same ? "yes" : "NO");
+      std::printf("#        remesher frame 1: mesh->union %.3g, union->mesh %.3g\n", r.mesh_to_union, r.union_to_mesh);
+      if (r.vdb.ran)
+        std::printf("#        openvdb voxel %.4g: median %.2f ms, p95 %.2f ms (x_remesh %.2f), %.0f triangles, "
+                    "mesh->union %.3g, union->mesh %.3g, topology %s\n",
+                    r.vdb.voxel, r.vdb.median_ms, r.vdb.p95_ms, r.vdb.median_ms / r.median_ms, r.vdb.triangles,
+                    r.vdb.mesh_to_union, r.vdb.union_to_mesh, r.vdb.topology_ok ? "ok" : "differs");
+      else
+        std::printf("#        openvdb: %s\n", r.vdb.skipped.c_str());
       std::fflush(stdout);
       rows.push_back(r);
     }
   }
   if (!settings.json.empty()) {
-    std::FILE* f = std::fopen(settings.json.c_str(), "w");
+    // Written beside the file and renamed into place: never a half-written JSON.
+    const std::string tmp = settings.json + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (!f) {
-      std::fprintf(stderr, "bench_remesh: cannot write %s\n", settings.json.c_str());
+      std::fprintf(stderr, "bench_remesh: cannot write %s\n", tmp.c_str());
       return 4;
     }
     std::fprintf(f, "{\n  \"frames\": %d,\n  \"threads\": %d,\n  \"results\": [\n", settings.frames, settings.threads);
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const Row& r = rows[k];
+      std::string vdb = "\"openvdb\": null";
+      if (r.vdb.ran) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "\"openvdb\": {\"voxel\": %.6g, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"triangles\": %.0f, "
+                      "\"mesh_to_union\": %.6g, \"union_to_mesh\": %.6g, \"topology_ok\": %s}",
+                      r.vdb.voxel, r.vdb.median_ms, r.vdb.p95_ms, r.vdb.triangles, r.vdb.mesh_to_union,
+                      r.vdb.union_to_mesh, r.vdb.topology_ok ? "true" : "false");
+        vdb = buf;
+      }
       std::fprintf(f,
                    "    {\"sequence\": \"%s\", \"mode\": \"%s\", \"balls\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
                    "\"fresh_median_ms\": %.3f, \"allocations_per_frame\": %.0f, \"triangulation_reused_frames\": %d, "
-                   "\"frames\": %d, \"same_as_fresh\": %s}%s\n",
+                   "\"frames\": %d, \"same_as_fresh\": %s, \"mesh_to_union\": %.6g, \"union_to_mesh\": %.6g, %s}%s\n",
                    r.sequence.c_str(), r.mode.c_str(), r.balls, r.median_ms, r.p95_ms, r.fresh_median_ms,
-                   r.allocations_per_frame, r.reused, r.frames, r.same ? "true" : "false", k + 1 < rows.size() ? "," : "");
+                   r.allocations_per_frame, r.reused, r.frames, r.same ? "true" : "false", r.mesh_to_union,
+                   r.union_to_mesh, vdb.c_str(), k + 1 < rows.size() ? "," : "");
     }
     std::fprintf(f, "  ]\n}\n");
-    std::fclose(f);
+    if (std::fclose(f) != 0 || std::rename(tmp.c_str(), settings.json.c_str()) != 0) {
+      std::fprintf(stderr, "bench_remesh: cannot write %s\n", settings.json.c_str());
+      std::remove(tmp.c_str());
+      return 4;
+    }
   }
   for (const Row& r : rows)
     if (!r.same) return 1;

@@ -8,23 +8,7 @@
 # seed's Table 1 on polar balls) to stdout and out/bench_polar.json.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-bench_packages=(
-  libopenvdb-dev          # the voxel peer: ParticlesToLevelSet and volumeToMesh
-  libboost-iostreams-dev  # Debian's FindOpenVDB.cmake asks for it
-)
-missing=()
-for p in "${bench_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq --no-install-recommends "${missing[@]}"
-  else
-    echo "bench: ${missing[*]} missing (run as root to install); OpenVDB will be skipped" >&2
-  fi
-fi
+bash "$here/scripts/install-bench-deps.sh"
 bash "$here/scripts/build.sh"
 mkdir -p "$here/out"
 "$here/build/bench/bench_peers" --json "$here/out/bench_peers.json" "$@"
