@@ -264,7 +264,7 @@ Status trace_boundary_arcs(Rt& rt, Progress& progress, std::size_t progress_base
   // union) came where the classification peaks, the triangulation still held; room not used
   // is never touched.
   out.arcs.reserve(out.arcs.size() + 3 * out.vertices.size() / 2 + ball_in_complex.size() / 2);
-  constexpr std::size_t kBlock = 2048, kWave = 64;
+  constexpr std::size_t kBlock = 256, kWave = 64;
   const std::size_t blocks = (vertices.size() + kBlock - 1) / kBlock;
   std::vector<EdgeBlock> wave(std::min(kWave, blocks));
   for (std::size_t first = 0; first < blocks; first += kWave) {
