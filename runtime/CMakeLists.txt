@@ -25,6 +25,9 @@ add_library(ballmesh_runtime
   src/icosphere.cpp
   src/cgal/dual_complex.cpp
   src/remesh/remesher.cpp
+  src/remesh/ball_groups.cpp
+  src/remesh/mesh_groups.cpp
+  src/remesh/rigid_motion.cpp
   src/remesh/kept_triangulation_cgal.cpp
   src/remesh/local_repair_cgal.cpp
   src/cgal/boundary_vertices.cpp

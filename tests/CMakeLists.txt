@@ -62,7 +62,7 @@ target_compile_definitions(test_tiles PRIVATE BALLMESH_SHARED_DATA="${PROJECT_SO
 catch_discover_tests(test_tiles PROPERTIES TIMEOUT 600)
 
 # Remeshing moving balls (issue 19): build_mesh's mesh on every frame.
-add_executable(test_remesh main.cpp runtime/test_remesh.cpp runtime/test_kept_triangulation.cpp)
+add_executable(test_remesh main.cpp runtime/test_remesh.cpp runtime/test_remesh_groups.cpp runtime/test_kept_triangulation.cpp)
 target_link_libraries(test_remesh PRIVATE ballmesh_test_support Catch2::Catch2)
 # The kept triangulation's test reads runtime/src/remesh/ and, like the library's regular
 # triangulation files, needs CGAL_LINKED_WITH_TBB for the same class layouts.

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <new>
+#include <optional>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -106,6 +107,35 @@ void hand_back_free_heap() {
 #endif
 }
 
+// The untiled build of s.balls (in their working frame, the contact rule applied) with
+// `meshing`'s parameters: the complex, the patches, the clean-up, the check, the canonical
+// order, and the mesh written back in input coordinates.
+Status build_untiled(Context::Scratch& s, const detail::UnionMeshing& meshing, const detail::WorkingFrame& frame,
+                     detail::Progress& progress, Mesh& out, BuildStats& stats,
+                     std::chrono::steady_clock::time_point t_start) {
+  const Vec3 origin = frame.origin;
+  const double diagonal = frame.diagonal;
+  std::vector<std::uint32_t> vertex_balls;
+  if (Status st = detail::mesh_union(s, meshing, progress, stats, vertex_balls); !st.ok()) return st;
+  for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k) stats.filled_void_boxes[k] += origin[int(k % 3)];
+
+  // The mesh must be the union's boundary before it is returned (always on; linear).
+  hand_back_free_heap();
+  const auto t_check = std::chrono::steady_clock::now();
+  detail::SelfCheckInput check = check_input(s.positions, s.triangles, s.triangle_ball, s, diagonal);
+  check.topology = stats.topology;  // the complex's; mesh_union has let the complex go
+  check.topology.voids -= stats.filled_voids;
+  const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
+  stats.seconds_check = seconds_since(t_check);
+  if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
+  detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls);
+
+  detail::write_output_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
+  progress.report("cleanup", 1, 1);
+  stats.seconds_total = seconds_since(t_start);
+  return Status::success();
+}
+
 Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& options,
              detail::Progress& progress, Mesh& out, BuildStats& stats, detail::KeptTriangulation* kept) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -114,7 +144,6 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
 
   // Working frame and the union's bounding box.
   const detail::WorkingFrame frame = detail::read_working_frame(view, s.balls);
-  const Vec3 origin = frame.origin;
   const double diagonal = frame.diagonal;
   if (!std::isfinite(diagonal))
     return {StatusCode::InvalidArgument, "the balls' extent overflows double precision"};
@@ -140,25 +169,21 @@ Status build(Context::Scratch& s, const BallsView& view, const BuildOptions& opt
     }
   }
 
-  std::vector<std::uint32_t> vertex_balls;
-  if (Status st = detail::mesh_union(s, meshing, progress, stats, vertex_balls); !st.ok()) return st;
-  for (std::size_t k = 0; k < stats.filled_void_boxes.size(); ++k) stats.filled_void_boxes[k] += origin[int(k % 3)];
+  return build_untiled(s, meshing, frame, progress, out, stats, t_start);
+}
 
-  // The mesh must be the union's boundary before it is returned (always on; linear).
-  hand_back_free_heap();
-  const auto t_check = std::chrono::steady_clock::now();
-  detail::SelfCheckInput check = check_input(s.positions, s.triangles, s.triangle_ball, s, diagonal);
-  check.topology = stats.topology;  // the complex's; mesh_union has let the complex go
-  check.topology.voids -= stats.filled_voids;
-  const detail::SelfCheckResult verdict = detail::check_built_mesh(check, progress.hooks());
-  stats.seconds_check = seconds_since(t_check);
-  if (!verdict.ok) return {StatusCode::MeshCheckFailed, "mesh check failed: " + verdict.message};
-  detail::put_in_canonical_order(s.positions, s.triangles, s.triangle_ball, vertex_balls);
-
-  detail::write_output_mesh(s.positions, s.triangles, s.triangle_ball, vertex_balls, origin, out);
-  progress.report("cleanup", 1, 1);
-  stats.seconds_total = seconds_since(t_start);
-  return Status::success();
+// Some balls of a larger input, in its working frame: built untiled with its diagonal.
+Status build_in_frame(Context::Scratch& s, const std::vector<Ball>& working, const detail::WorkingFrame& frame,
+                      const BuildOptions& options, detail::Progress& progress, Mesh& out, BuildStats& stats) {
+  const auto t_start = std::chrono::steady_clock::now();
+  stats.balls = std::uint32_t(working.size());
+  s.balls = working;
+  detail::apply_contact_rule(s.balls);
+  stats.diagonal = frame.diagonal;
+  detail::UnionMeshing meshing;
+  if (Status st = detail::meshing_parameters(options, frame.diagonal, meshing); !st.ok()) return st;
+  stats.tolerance_used = meshing.tolerance;
+  return build_untiled(s, meshing, frame, progress, out, stats, t_start);
 }
 
 }  // namespace
@@ -185,6 +210,32 @@ Status build_mesh_kept(Context& context, const BallsView& balls, const BuildOpti
       out.clear();
       progress.log(LogLevel::Error, result.message.c_str());
     }
+    return result;
+  } catch (const std::bad_alloc&) {
+    out.clear();
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
+  } catch (const std::exception& e) {
+    out.clear();
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
+  } catch (...) {
+    out.clear();
+    return Status::failure(StatusCode::Internal, "unexpected error");
+  }
+}
+
+Status build_mesh_in_frame(Context& context, const std::vector<Ball>& working, const WorkingFrame& frame,
+                           const BuildOptions& options, Mesh& out, BuildStats& stats, Progress* parent,
+                           const std::atomic<std::size_t>* done, std::size_t total) noexcept {
+  try {
+    out.clear();
+    stats = BuildStats{};
+    if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
+    std::optional<detail::Progress> own, child;
+    if (parent) child.emplace(*parent, "groups", done, total);
+    else own.emplace(context.hooks());
+    detail::Progress& progress = parent ? *child : *own;
+    Status result = build_in_frame(*context.scratch(), working, frame, options, progress, out, stats);
+    if (!result.ok()) out.clear();
     return result;
   } catch (const std::bad_alloc&) {
     out.clear();

@@ -160,6 +160,34 @@ TEST_CASE("Remesher::update returns OutOfMemory, never throws, when any allocati
   CHECK(reused.repaired_region_cells > 0);
 }
 
+TEST_CASE("Remesher::update returns OutOfMemory with groups moved and built when any allocation fails",
+          "[runtime][faults][remesh]") {
+  // Two blobs far apart, two groups: in the second frame one has moved rigidly (its mesh is
+  // moved) and one ball of the other has moved on its own (that group is built).
+  std::vector<double> first = test::random_blob(300, 8), other = test::random_blob(300, 9);
+  for (std::size_t i = 0; i < other.size(); i += 4) other[i] += 100.0;
+  first.insert(first.end(), other.begin(), other.end());
+  std::vector<double> second = first;
+  for (std::size_t i = 0; i < 4 * 300; i += 4) second[i + 1] += 0.5;
+  second[4 * 450] += 0.01;
+  Mesh mesh;
+  RemeshStats reused;
+  auto two_frames = [&] {
+    Context context;
+    Remesher remesher(context);
+    const Status s = remesher.update(BallsView::from_doubles(first.data(), 600), {}, mesh);
+    if (!s.ok()) return s;
+    return remesher.update(BallsView::from_doubles(second.data(), 600), {}, mesh, nullptr, &reused);
+  };
+  inject("Remesher::update with groups", two_frames, [&](const Status& s) {
+    if (s.ok()) CHECK(analyze_mesh_topology(mesh).closed_manifold());
+    else CHECK((s.code == StatusCode::OutOfMemory && mesh.triangle_count() == 0));
+  });
+  REQUIRE(on_new_thread(two_frames, -1).ok());
+  CHECK(reused.moved_groups == 1);
+  CHECK(reused.built_groups == 1);
+}
+
 // The patch stage works in buffers its context keeps (issue 18: scratch reused from patch to
 // patch and from build to build): a build again on the same context allocates only what it
 // cannot keep. Most of that is CGAL's: each patch's constrained triangulation allocates its

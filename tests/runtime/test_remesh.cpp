@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Remesher (issue 19): every frame's mesh is build_mesh's for that frame's balls, bit for
-// bit, while the regular triangulation is kept and repaired between frames.
+// Remesher (issue 19), its kept regular triangulation: with groups not moved
+// (RemeshOptions::move_rigid_groups off) every frame's mesh is build_mesh's for that frame's
+// balls, bit for bit, while the triangulation is kept and repaired between frames. The moved
+// groups are test_remesh_groups.cpp's.
 #include <catch2/catch.hpp>
 
 #include <ballmesh/build.h>
@@ -18,15 +20,17 @@ using namespace ballmesh;
 
 namespace {
 
-// Runs `frames` through one Remesher and compares each frame with a fresh build_mesh on a
-// context of its own; returns the remesh statistics of every frame.
+// Runs `frames` through one Remesher that does not move groups and compares each frame with a
+// fresh build_mesh on a context of its own; returns the remesh statistics of every frame.
 std::vector<RemeshStats> check_frames(const std::vector<std::vector<double>>& frames, MeshMode mode,
                                       bool threads = true) {
   TbbParallel parallel;
   ContextHooks hooks;
   if (threads) use_tbb(hooks, parallel);
   Context context(hooks), fresh_context(hooks);
-  Remesher remesher(context);
+  RemeshOptions remesh_options;
+  remesh_options.move_rigid_groups = false;
+  Remesher remesher(context, remesh_options);
   BuildOptions options;
   options.mode = mode;
   std::vector<RemeshStats> all;
@@ -156,7 +160,9 @@ TEST_CASE("A remesher gives build_mesh's mesh on every frame of a jittering blob
     ContextHooks hooks;
     use_tbb(hooks, parallel);
     Context one, two(hooks);
-    Remesher r1(one), r2(two);
+    RemeshOptions kept_only;
+    kept_only.move_rigid_groups = false;
+    Remesher r1(one, kept_only), r2(two, kept_only);
     BuildOptions options;
     for (const auto& balls : frames) {
       const BallsView view = BallsView::from_doubles(balls.data(), balls.size() / 4);
