@@ -2,7 +2,7 @@
 // Remeshing moving balls (issue 19): a Remesher against a fresh build_mesh on a reused
 // context, frame after frame, in the same run.
 //
-//   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd] [--json FILE] [--dump DIR]
+//   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd|crowd-close] [--json FILE] [--dump DIR]
 //
 // --dump DIR writes frames 0 and 1 of each sequence as DIR/<sequence>-<frame>.xyzr and exits.
 //
@@ -14,18 +14,27 @@
 //   blob   10,000 balls (random_blob), each displaced by 5% of its radius in a random
 //          direction every frame
 //   crowd  100 copies of a 500-ball proxy (random_blob(500)), each turning and moving on
-//          its own path about a 10 x 10 grid whose spacing makes neighbours touch and part
-// Modes: paper, and tolerance 1e-2 of the diagonal (relative_tolerance = 0.01).
+//          its own path about a 10 x 10 grid whose spacing (1.9 times the proxy's reach from
+//          its centre) makes neighbours touch and part: over 40 frames up to 2 copies touch
+//          another at once (none in most frames), 20 times a pair meets or parts
+//   crowd-close  the same 1.6 reaches apart: 75 of the 100 copies touch another in a
+//          median frame, and pairs meet or part 278 times over 40 frames
+// Modes: paper, and the tolerance 1e-2 of frame 0's bounding-box diagonal, given as an absolute
+// tolerance for the whole sequence (as an engine fixes it: a relative one would follow the
+// box frame by frame, and a Remesher moves a group only while the tolerance is no finer than
+// the one it was built at).
 // Per sequence and mode: the remesher's milliseconds per frame (median and p95 over the
 // frames after the first), the fresh build's median, the heap allocations per remesher
 // frame (median after the first 3 frames; counted by this binary's operator new), how often
-// the triangulation was reused, and whether every frame's mesh equalled the fresh one.
+// the triangulation was reused, how many groups were moved, and whether every frame's mesh
+// equalled the fresh one ("bytes"), or had moved groups and otherwise build_mesh's counts and
+// topology ("moved"); frames 1 and last are measured by validate_mesh.
 // Both run through the same TBB threads (T, 0 = all cores).
 // Against OpenVDB (when bench_remesh was built with it: scripts/bench-remesh.sh installs it),
 // per sequence and mode: ParticlesToLevelSet + volumeToMesh of every frame from scratch (the
-// voxel pipeline has no update), at the coarsest voxel (the remesher's frame-1 mesh->union
-// error times 2^(k/2)) whose own frame-1 mesh->union error is at most the remesher's, both
-// measured by validate_mesh. Its union->mesh error and topology are reported as they come:
+// voxel pipeline has no update), at the coarsest voxel (the remesher's mesh->union error,
+// the larger of frames 1 and last, times 2^(k/2)) whose own frame-1 mesh->union error is at
+// most that, both measured by validate_mesh. Its union->mesh error and topology are reported as they come:
 // a voxel grid loses small voids and tunnels.
 #include <algorithm>
 #include <array>
@@ -222,7 +231,7 @@ Sequence blob_sequence() {
   };
 }
 
-Sequence crowd_sequence() {
+Sequence crowd_sequence(double spacing_in_reaches = 1.9) {
   const std::vector<double> proxy = test::random_blob(500, 500);
   // The proxy's centre and reach.
   double c[3] = {0, 0, 0};
@@ -233,10 +242,10 @@ Sequence crowd_sequence() {
     const double dx = proxy[i] - c[0], dy = proxy[i + 1] - c[1], dz = proxy[i + 2] - c[2];
     reach = std::max(reach, std::sqrt(dx * dx + dy * dy + dz * dz) + proxy[i + 3]);
   }
-  return [proxy, c0 = c[0], c1 = c[1], c2 = c[2], reach](int frame) {
+  return [proxy, c0 = c[0], c1 = c[1], c2 = c[2], reach, spacing_in_reaches](int frame) {
     std::vector<double> out;
     out.reserve(100 * proxy.size());
-    const double spacing = 1.9 * reach;  // neighbours overlap when they swing towards each other
+    const double spacing = spacing_in_reaches * reach;  // neighbours touch when they swing towards each other
     for (int copy = 0; copy < 100; ++copy) {
       const double t = 0.08 * frame + 0.7 * copy;
       const Mat3 r = Mat3::about(2, t * (copy % 2 ? 1.0 : -1.0)) * Mat3::about(0, 0.3 * std::sin(t));
@@ -279,9 +288,16 @@ struct Row {
   std::string sequence, mode;
   std::size_t balls = 0;
   double median_ms = 0, p95_ms = 0, fresh_median_ms = 0, allocations_per_frame = 0, triangles = 0;
-  double mesh_to_union = 0, union_to_mesh = 0;  // the remesher's frame 1, by validate_mesh
+  double mesh_to_union = 0, union_to_mesh = 0;  // the remesher's frames 1 and last, by validate_mesh
   int reused = 0, frames = 0;
+  // Every frame without a moved group is build_mesh's arrays bit for bit, and every frame
+  // with one has build_mesh's counts and the union's topology (BuildStats).
   bool same = true;
+  int identical_frames = 0;  // frames equal to build_mesh's bit for bit
+  double offset = 0;         // the largest vertex offset where only positions differ
+  bool topology_ok = true;   // frame 1's and the last frame's mesh, by validate_mesh
+  double moved_groups = 0, groups = 0, moved_share = 0;  // medians over frames after the first
+  double diagonal = 0;                                   // frame 1's
   VoxelRow vdb;
 };
 
@@ -361,11 +377,21 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
   Remesher remesher(context);
   BuildOptions options;
   options.mode = mode;
-  options.relative_tolerance = 1e-2;
+  {
+    const std::vector<double> first = sequence(0);
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (std::size_t i = 0; i < first.size(); i += 4)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], first[i + std::size_t(k)] - first[i + 3]);
+        hi[k] = std::max(hi[k], first[i + std::size_t(k)] + first[i + 3]);
+      }
+    options.tolerance = 1e-2 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  }
   Row row;
   row.sequence = name;
   row.mode = mode == MeshMode::Paper ? "paper" : "tolerance";
-  std::vector<double> remesh_ms, fresh_ms, allocations, triangles;
+  std::vector<double> remesh_ms, fresh_ms, allocations, triangles, moved_groups, groups, moved_share;
   Mesh mesh, fresh;
   for (int f = 0; f < settings.frames; ++f) {
     const std::vector<double> balls = sequence(f);
@@ -374,26 +400,41 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
     RemeshStats rs;
     const std::uint64_t a0 = g_allocations.load();
     auto t0 = std::chrono::steady_clock::now();
-    const Status st = remesher.update(view, options, mesh, nullptr, &rs);
+    BuildStats stats;
+    const Status st = remesher.update(view, options, mesh, &stats, &rs);
     const double t_remesh = ms_since(t0);
     const std::uint64_t a1 = g_allocations.load();
     t0 = std::chrono::steady_clock::now();
-    const Status fst = build_mesh(fresh_context, view, options, fresh);
+    BuildStats fresh_stats;
+    const Status fst = build_mesh(fresh_context, view, options, fresh, &fresh_stats);
     const double t_fresh = ms_since(t0);
     if (!st.ok() || !fst.ok()) {
       std::fprintf(stderr, "%s frame %d: %s / %s\n", name.c_str(), f, st.message.c_str(), fst.message.c_str());
       std::exit(1);
     }
-    row.same = row.same && test::same_mesh(mesh, fresh);
-    if (f == 1) {
+    double offset = 0;
+    const bool identical = test::same_mesh(mesh, fresh);
+    const bool counts = stats.topology.components == fresh_stats.topology.components &&
+                        stats.topology.tunnels == fresh_stats.topology.tunnels &&
+                        stats.topology.voids == fresh_stats.topology.voids && stats.patches == fresh_stats.patches &&
+                        stats.arcs == fresh_stats.arcs && stats.hidden_balls == fresh_stats.hidden_balls;
+    row.same = row.same && (identical || (rs.moved_groups > 0 && counts));
+    row.identical_frames += identical;
+    if (!identical && test::same_but_positions(mesh, fresh, offset)) row.offset = std::max(row.offset, offset);
+    if (f == 1 || f + 1 == settings.frames) {
+      row.diagonal = fresh_stats.diagonal;
       const ValidationReport r = measure_mesh(fresh_context, balls, mesh);
-      row.mesh_to_union = r.mesh_to_union_max;
-      row.union_to_mesh = r.union_to_mesh_max;
+      row.mesh_to_union = std::max(row.mesh_to_union, r.mesh_to_union_max);
+      row.union_to_mesh = std::max(row.union_to_mesh, r.union_to_mesh_max);
+      row.topology_ok = row.topology_ok && same_topology(r);
     }
     if (f > 0) {
       remesh_ms.push_back(t_remesh);
       fresh_ms.push_back(t_fresh);
       row.reused += rs.triangulation_reused;
+      moved_groups.push_back(rs.moved_groups);
+      groups.push_back(rs.groups);
+      moved_share.push_back(double(rs.moved_balls) / double(row.balls));
     }
     if (f >= 3) allocations.push_back(double(a1 - a0));
     triangles.push_back(double(mesh.triangle_count()));
@@ -404,6 +445,9 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
   row.fresh_median_ms = median(fresh_ms);
   row.allocations_per_frame = median(allocations);
   row.triangles = median(triangles);
+  row.moved_groups = median(moved_groups);
+  row.groups = median(groups);
+  row.moved_share = median(moved_share);
   return row;
 }
 
@@ -431,8 +475,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::pair<std::string, Sequence> sequences[] = {
-      {"rig", rig_sequence()}, {"blob", blob_sequence()}, {"crowd", crowd_sequence()}};
+  auto make_sequence = [](const std::string& name) {
+    return name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : name == "crowd" ? crowd_sequence()
+                                                                                                : crowd_sequence(1.6);
+  };
+  const std::pair<std::string, Sequence> sequences[] = {{"rig", rig_sequence()},
+                                                        {"blob", blob_sequence()},
+                                                        {"crowd", crowd_sequence()},
+                                                        {"crowd-close", crowd_sequence(1.6)}};
   if (!settings.dump.empty()) {
     for (const auto& [name, sequence] : sequences)
       for (int f = 0; f < 2; ++f) {
@@ -452,26 +502,35 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   std::printf("# frames %d, threads %d (0 = all cores); ms per frame over frames 1..%d; x_fresh = fresh median / remesh median\n",
               settings.frames, settings.threads, settings.frames - 1);
-  std::printf("%-6s %-9s %6s %10s %9s %9s %9s %8s %12s %7s %5s\n", "seq", "mode", "balls", "triangles", "median_ms",
-              "p95_ms", "fresh_ms", "x_fresh", "allocs/frame", "reused", "same");
+  std::printf("%-11s %-9s %6s %10s %9s %9s %9s %8s %12s %7s %9s %6s\n", "seq", "mode", "balls", "triangles", "median_ms",
+              "p95_ms", "fresh_ms", "x_fresh", "allocs/frame", "reused", "moved", "same");
   for (const auto& [name, sequence] : sequences) {
     if (!settings.only.empty() && settings.only != name) continue;
     for (const MeshMode mode : {MeshMode::Paper, MeshMode::Tolerance}) {
       // Each mode from frame 0 of its own copy of the sequence (the blob's state walks).
-      const Sequence fresh_sequence = name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : crowd_sequence();
+      const Sequence fresh_sequence = make_sequence(name);
       Row r = run(name, fresh_sequence, mode, settings);
       {
         TbbParallel parallel{settings.threads};
         ContextHooks hooks;
         use_tbb(hooks, parallel);
         Context context(hooks);
-        const Sequence vdb_sequence = name == "rig" ? rig_sequence() : name == "blob" ? blob_sequence() : crowd_sequence();
+        const Sequence vdb_sequence = make_sequence(name);
         r.vdb = run_openvdb(vdb_sequence, r.mesh_to_union, context, settings);
       }
-      std::printf("%-6s %-9s %6zu %10.0f %9.2f %9.2f %9.2f %8.2f %12.0f %3d/%-3d %5s\n", r.sequence.c_str(), r.mode.c_str(),
+      char moved[32];
+      std::snprintf(moved, sizeof moved, "%.0f/%.0f", r.moved_groups, r.groups);
+      std::printf("%-11s %-9s %6zu %10.0f %9.2f %9.2f %9.2f %8.2f %12.0f %3d/%-3d %9s %6s\n", r.sequence.c_str(), r.mode.c_str(),
                   r.balls, r.triangles, r.median_ms, r.p95_ms, r.fresh_median_ms, r.fresh_median_ms / r.median_ms,
-                  r.allocations_per_frame, r.reused, r.frames, r.same ? "yes" : "NO");
-      std::printf("#        remesher frame 1: mesh->union %.3g, union->mesh %.3g\n", r.mesh_to_union, r.union_to_mesh);
+                  r.allocations_per_frame, r.reused, r.frames, moved,
+                  !r.same ? "NO" : r.identical_frames == r.frames + 1 ? "bytes" : "moved");
+      if (r.identical_frames != r.frames + 1)
+        std::printf("#        %d of %d frames build_mesh's bytes, the others with moved groups (%.0f%% of the balls "
+                    "in a median frame) and build_mesh's counts and topology; where only positions differed, by at "
+                    "most %.3g (%.2g of the diagonal)\n",
+                    r.identical_frames, r.frames + 1, 100 * r.moved_share, r.offset, r.offset / r.diagonal);
+      std::printf("#        remesher's frames 1 and %d: mesh->union %.3g, union->mesh %.3g, topology %s\n", r.frames,
+                  r.mesh_to_union, r.union_to_mesh, r.topology_ok ? "the union's" : "DIFFERS");
       if (r.vdb.ran)
         std::printf("#        openvdb voxel %.4g: median %.2f ms, p95 %.2f ms (x_remesh %.2f), %.0f triangles, "
                     "mesh->union %.3g, union->mesh %.3g, topology %s\n",
@@ -507,10 +566,14 @@ int main(int argc, char** argv) {
       std::fprintf(f,
                    "    {\"sequence\": \"%s\", \"mode\": \"%s\", \"balls\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
                    "\"fresh_median_ms\": %.3f, \"allocations_per_frame\": %.0f, \"triangulation_reused_frames\": %d, "
-                   "\"frames\": %d, \"same_as_fresh\": %s, \"mesh_to_union\": %.6g, \"union_to_mesh\": %.6g, %s}%s\n",
+                   "\"frames\": %d, \"same_as_fresh\": %s, \"identical_frames\": %d, \"max_vertex_offset\": %.6g, "
+                   "\"groups\": %.0f, \"moved_groups\": %.0f, \"moved_ball_share\": %.4f, "
+                   "\"mesh_to_union\": %.6g, \"union_to_mesh\": %.6g, \"topology_ok\": %s, %s}%s\n",
                    r.sequence.c_str(), r.mode.c_str(), r.balls, r.median_ms, r.p95_ms, r.fresh_median_ms,
-                   r.allocations_per_frame, r.reused, r.frames, r.same ? "true" : "false", r.mesh_to_union,
-                   r.union_to_mesh, vdb.c_str(), k + 1 < rows.size() ? "," : "");
+                   r.allocations_per_frame, r.reused, r.frames, r.same ? "true" : "false", r.identical_frames, r.offset,
+                   r.groups, r.moved_groups, r.moved_share, r.mesh_to_union, r.union_to_mesh,
+                   r.topology_ok ? "true" : "false", vdb.c_str(),
+                   k + 1 < rows.size() ? "," : "");
     }
     std::fprintf(f, "  ]\n}\n");
     if (std::fclose(f) != 0 || std::rename(tmp.c_str(), settings.json.c_str()) != 0) {
@@ -520,6 +583,6 @@ int main(int argc, char** argv) {
     }
   }
   for (const Row& r : rows)
-    if (!r.same) return 1;
+    if (!r.same || !r.topology_ok) return 1;
   return 0;
 }
