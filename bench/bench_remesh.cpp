@@ -295,6 +295,7 @@ struct Row {
   bool same = true;
   int identical_frames = 0;  // frames equal to build_mesh's bit for bit
   double offset = 0;         // the largest vertex offset where only positions differ
+  int position_only_frames = 0;  // frames that differ from build_mesh's in positions alone
   bool topology_ok = true;   // frame 1's and the last frame's mesh, by validate_mesh
   double moved_groups = 0, groups = 0, moved_share = 0;  // medians over frames after the first
   double diagonal = 0;                                   // frame 1's
@@ -420,7 +421,10 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
                         stats.arcs == fresh_stats.arcs && stats.hidden_balls == fresh_stats.hidden_balls;
     row.same = row.same && (identical || (rs.moved_groups > 0 && counts));
     row.identical_frames += identical;
-    if (!identical && test::same_but_positions(mesh, fresh, offset)) row.offset = std::max(row.offset, offset);
+    if (!identical && test::same_but_positions(mesh, fresh, offset)) {
+      row.offset = std::max(row.offset, offset);
+      ++row.position_only_frames;
+    }
     if (f == 1 || f + 1 == settings.frames) {
       row.diagonal = fresh_stats.diagonal;
       const ValidationReport r = measure_mesh(fresh_context, balls, mesh);
@@ -526,9 +530,10 @@ int main(int argc, char** argv) {
                   !r.same ? "NO" : r.identical_frames == r.frames + 1 ? "bytes" : "moved");
       if (r.identical_frames != r.frames + 1)
         std::printf("#        %d of %d frames build_mesh's bytes, the others with moved groups (%.0f%% of the balls "
-                    "in a median frame) and build_mesh's counts and topology; where only positions differed, by at "
-                    "most %.3g (%.2g of the diagonal)\n",
-                    r.identical_frames, r.frames + 1, 100 * r.moved_share, r.offset, r.offset / r.diagonal);
+                    "in a median frame) and build_mesh's counts and topology; %d of them build_mesh's triangles "
+                    "with vertices at most %.3g (%.2g of the diagonal) off\n",
+                    r.identical_frames, r.frames + 1, 100 * r.moved_share, r.position_only_frames, r.offset,
+                    r.offset / r.diagonal);
       std::printf("#        remesher's frames 1 and %d: mesh->union %.3g, union->mesh %.3g, topology %s\n", r.frames,
                   r.mesh_to_union, r.union_to_mesh, r.topology_ok ? "the union's" : "DIFFERS");
       if (r.vdb.ran)
