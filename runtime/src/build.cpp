@@ -195,9 +195,30 @@ Status build_mesh(Context& context, const BallsView& balls, const BuildOptions& 
 
 namespace detail {
 
+namespace {
+
+// Runs `body` with no exception escaping: the mesh is emptied and the status says what failed.
+template <class Body>
+Status without_exceptions(Mesh& out, Body&& body) noexcept {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    out.clear();
+    return Status::failure(StatusCode::OutOfMemory, "out of memory");
+  } catch (const std::exception& e) {
+    out.clear();
+    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
+  } catch (...) {
+    out.clear();
+    return Status::failure(StatusCode::Internal, "unexpected error");
+  }
+}
+
+}  // namespace
+
 Status build_mesh_kept(Context& context, const BallsView& balls, const BuildOptions& options, Mesh& out,
                        BuildStats* stats, KeptTriangulation* kept) noexcept {
-  try {
+  return without_exceptions(out, [&]() -> Status {
     out.clear();
     BuildStats local;
     BuildStats& st = stats ? *stats : local;
@@ -211,22 +232,13 @@ Status build_mesh_kept(Context& context, const BallsView& balls, const BuildOpti
       progress.log(LogLevel::Error, result.message.c_str());
     }
     return result;
-  } catch (const std::bad_alloc&) {
-    out.clear();
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
+  });
 }
 
 Status build_mesh_in_frame(Context& context, const std::vector<Ball>& working, const WorkingFrame& frame,
                            const BuildOptions& options, Mesh& out, BuildStats& stats, Progress* parent,
                            const std::atomic<std::size_t>* done, std::size_t total) noexcept {
-  try {
+  return without_exceptions(out, [&]() -> Status {
     out.clear();
     stats = BuildStats{};
     if (!context.scratch()) return {StatusCode::OutOfMemory, "context has no scratch memory"};
@@ -237,16 +249,7 @@ Status build_mesh_in_frame(Context& context, const std::vector<Ball>& working, c
     Status result = build_in_frame(*context.scratch(), working, frame, options, progress, out, stats);
     if (!result.ok()) out.clear();
     return result;
-  } catch (const std::bad_alloc&) {
-    out.clear();
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
+  });
 }
 
 }  // namespace detail

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/build_counts.h"
 #include "detail/mesh_self_check.h"
 
 namespace ballmesh::detail {
@@ -114,16 +115,8 @@ void assemble_groups(std::vector<MeshGroup*>& groups, std::size_t balls, std::ve
 }
 
 void add_group_stats(const BuildStats& g, BuildStats& st) {
-  st.hidden_balls += g.hidden_balls;
-  st.exposed_balls += g.exposed_balls;
-  st.patches += g.patches;
-  st.loops += g.loops;
-  st.boundary_vertices += g.boundary_vertices;
-  st.arcs += g.arcs;
+  add_build_counts(g, st);
   st.merged_vertices += g.merged_vertices;
-  st.resampled_balls += g.resampled_balls;
-  st.filled_voids += g.filled_voids;
-  st.filled_void_boxes.insert(st.filled_void_boxes.end(), g.filled_void_boxes.begin(), g.filled_void_boxes.end());
   st.topology.components += g.topology.components;
   st.topology.tunnels += g.topology.tunnels;
   st.topology.voids += g.topology.voids;

@@ -26,6 +26,7 @@
 #include <cstring>
 #include <string>
 
+#include "detail/build_counts.h"
 #include "detail/canonical_order.h"
 #include "detail/union_find.h"
 #include "tiles/tile_plan.h"
@@ -250,15 +251,7 @@ std::uint32_t ComplexTally::components() {
 }
 
 void add_tile_stats(const BuildStats& p, BuildStats& st) {
-  st.hidden_balls += p.hidden_balls;
-  st.exposed_balls += p.exposed_balls;
-  st.patches += p.patches;
-  st.loops += p.loops;
-  st.boundary_vertices += p.boundary_vertices;
-  st.arcs += p.arcs;
-  st.resampled_balls += p.resampled_balls;
-  st.filled_voids += p.filled_voids;
-  st.filled_void_boxes.insert(st.filled_void_boxes.end(), p.filled_void_boxes.begin(), p.filled_void_boxes.end());
+  add_build_counts(p, st);
   st.seconds_complex += p.seconds_complex;
   st.seconds_triangulation += p.seconds_triangulation;
   st.seconds_patches += p.seconds_patches;
