@@ -10,6 +10,7 @@
 #include <ballmesh/validate.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "random_blob.h"
@@ -291,4 +292,35 @@ TEST_CASE("A remesher refuses a rigid tolerance that is not a finite number >= 0
     CHECK(st.message.find("rigid_tolerance") != std::string::npos);
     CHECK(mesh.triangle_count() == 0);
   }
+}
+
+TEST_CASE("A remesher cancelled while building its groups returns Cancelled and starts afresh after",
+          "[remesh][groups]") {
+  const Crowd crowd;
+  const std::vector<double> a = crowd.frame(0), b = crowd.frame(1);
+  struct Stop {
+    int calls = 0, stop_at = -1;
+  } stop;
+  ContextHooks hooks;
+  hooks.progress = [](void* user, const char* stage, double) {
+    Stop& s = *static_cast<Stop*>(user);
+    return !(std::string(stage) == "groups" && s.calls++ == s.stop_at);
+  };
+  hooks.progress_user = &stop;
+  Context context(hooks), fresh_context;
+  Remesher remesher(context);
+  Mesh mesh, fresh;
+  RemeshStats rs;
+  const BallsView va = BallsView::from_doubles(a.data(), a.size() / 4), vb = BallsView::from_doubles(b.data(), b.size() / 4);
+  REQUIRE(remesher.update(va, BuildOptions{}, mesh, nullptr, &rs).ok());
+  // Cancelled at the next report of the groups (every copy moved: none to build).
+  stop.stop_at = stop.calls;
+  const Status st = remesher.update(vb, BuildOptions{}, mesh, nullptr, &rs);
+  CHECK(st.code == StatusCode::Cancelled);
+  CHECK(mesh.triangle_count() == 0);
+  stop.stop_at = -1;
+  REQUIRE(remesher.update(vb, BuildOptions{}, mesh, nullptr, &rs).ok());
+  CHECK(rs.moved_groups == 0);  // nothing was kept from the cancelled frame
+  REQUIRE(build_mesh(fresh_context, vb, BuildOptions{}, fresh).ok());
+  CHECK(test::same_mesh(mesh, fresh));
 }

@@ -9,8 +9,9 @@ namespace ballmesh {
 
 enum class LogLevel { Debug, Info, Warning, Error };
 
-// Called with a stage name ("triangulation", "classification", "patches", "cleanup") and
-// the fraction of that stage done, in [0, 1]. Return false to cancel the build.
+// Called with a stage name ("triangulation", "classification", "patches", "cleanup"; a tiled
+// build's "tiles", a Remesher's groups built side by side "groups") and the fraction of that
+// stage done, in [0, 1]. Return false to cancel the build.
 using ProgressFn = bool (*)(void* user, const char* stage, double fraction);
 using LogFn = void (*)(void* user, LogLevel level, const char* message);
 

@@ -191,6 +191,7 @@ Status Remesher::update(const BallsView& balls, const BuildOptions& options, Mes
     auto unit_balls = [&](std::size_t u) -> const std::vector<std::uint32_t>& {
       return u < kept_units.size() ? s.groups[kept_units[u]].balls : loose_units[u - kept_units.size()];
     };
+    // 2. A sphere around each unit's balls where they are now.
     s.spheres.resize(units);
     for (std::size_t u = 0; u < units; ++u) {
       if (u < kept_units.size()) {
@@ -257,13 +258,6 @@ Status Remesher::update(const BallsView& balls, const BuildOptions& options, Mes
     }
 
     // 5. Each group to build, alone in the whole frame's working frame.
-    std::vector<detail::MeshGroup>& next = s.next;
-    next.clear();
-    next.resize(moved.size() + to_build.size());
-    for (std::size_t k = 0; k < moved.size(); ++k) {
-      next[k] = std::move(s.groups[moved[k]]);
-      rs.moved_balls += std::uint32_t(next[k].balls.size());
-    }
     rs.moved_groups = std::uint32_t(moved.size());
     rs.built_groups = std::uint32_t(to_build.size());
     // Side by side on the context's threads, largest first, each in a context of its own
@@ -277,14 +271,18 @@ Status Remesher::update(const BallsView& balls, const BuildOptions& options, Mes
     std::vector<Status> results(to_build.size());
     detail::Progress progress(context_->hooks());
     std::atomic<std::size_t> done{0};
-    if (!progress.report("groups", 0, to_build.size())) {
+    // A frame that stops here leaves nothing kept: the next one starts afresh.
+    auto stop = [&](const Status& st) {
+      s.groups.clear();
+      s.balls = 0;
       out.clear();
-      return Status::failure(StatusCode::Cancelled, "cancelled");
-    }
+      return st;
+    };
+    if (!progress.report("groups", 0, to_build.size())) return stop(Status::failure(StatusCode::Cancelled, "cancelled"));
     ContextHooks worker_hooks = context_->hooks();
     worker_hooks.progress = nullptr;  // callbacks come from the calling thread only
     worker_hooks.log = nullptr;
-    detail::parallel_for(context_->hooks(), to_build.size(), 1, [&](std::size_t begin, std::size_t end) {
+    if (!to_build.empty()) detail::parallel_for(context_->hooks(), to_build.size(), 1, [&](std::size_t begin, std::size_t end) {
       std::unique_ptr<Context> worker = s.take_worker(worker_hooks);
       for (std::size_t x = begin; x < end; ++x) {
         const std::size_t k = by_size[x];
@@ -300,18 +298,19 @@ Status Remesher::update(const BallsView& balls, const BuildOptions& options, Mes
     BuildStats built_seconds;
     for (std::size_t k = 0; k < to_build.size(); ++k) {
       const Status& st = results[k];
-      if (st.code == StatusCode::Cancelled || st.code == StatusCode::OutOfMemory) {
-        s.groups.clear();
-        s.balls = 0;
-        out.clear();
-        return st;
-      }
+      if (st.code == StatusCode::Cancelled || st.code == StatusCode::OutOfMemory) return stop(st);
       // Any other failure: build_mesh's own for the whole frame (its message names the ball).
       if (!st.ok()) return build_whole(false, 0);
     }
-    if (!progress.report("groups", to_build.size(), to_build.size())) {
-      out.clear();
-      return Status::failure(StatusCode::Cancelled, "cancelled");
+    if (!progress.report("groups", to_build.size(), to_build.size()))
+      return stop(Status::failure(StatusCode::Cancelled, "cancelled"));
+    // The frame's groups: the moved ones, then the built ones.
+    std::vector<detail::MeshGroup>& next = s.next;
+    next.clear();
+    next.resize(moved.size() + to_build.size());
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      next[k] = std::move(s.groups[moved[k]]);
+      rs.moved_balls += std::uint32_t(next[k].balls.size());
     }
     for (std::size_t k = 0; k < to_build.size(); ++k) {
       built_seconds.seconds_complex += piece_stats[k].seconds_complex;
