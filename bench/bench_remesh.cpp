@@ -3,6 +3,7 @@
 // context, frame after frame, in the same run.
 //
 //   bench_remesh [--frames N] [--threads T] [--only rig|blob|crowd|crowd-close] [--json FILE] [--dump DIR]
+//                [--validate-all]
 //
 // --dump DIR writes frames 0 and 1 of each sequence as DIR/<sequence>-<frame>.xyzr and exits.
 //
@@ -28,7 +29,8 @@
 // frame (median after the first 3 frames; counted by this binary's operator new), how often
 // the triangulation was reused, how many groups were moved, and whether every frame's mesh
 // equalled the fresh one ("bytes"), or had moved groups and otherwise build_mesh's counts and
-// topology ("moved"); frames 1 and last are measured by validate_mesh.
+// topology ("moved"); frames 1 and last (--validate-all: every frame) are measured by
+// validate_mesh.
 // Both run through the same TBB threads (T, 0 = all cores).
 // Against OpenVDB (when bench_remesh was built with it: scripts/bench-remesh.sh installs it),
 // per sequence and mode: ParticlesToLevelSet + volumeToMesh of every frame from scratch (the
@@ -93,6 +95,7 @@ using namespace ballmesh;
 
 struct Settings {
   int frames = 40;
+  bool validate_all = false;  // --validate-all: every frame through validate_mesh, not 1 and last
   int threads = 0;
   std::string only;
   std::string json;
@@ -425,7 +428,7 @@ Row run(const std::string& name, const Sequence& sequence, MeshMode mode, const 
       row.offset = std::max(row.offset, offset);
       ++row.position_only_frames;
     }
-    if (f == 1 || f + 1 == settings.frames) {
+    if (f == 1 || f + 1 == settings.frames || (settings.validate_all && f > 0)) {
       row.diagonal = fresh_stats.diagonal;
       const ValidationReport r = measure_mesh(fresh_context, balls, mesh);
       row.mesh_to_union = std::max(row.mesh_to_union, r.mesh_to_union_max);
@@ -473,6 +476,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") settings.only = value();
     else if (a == "--json") settings.json = value();
     else if (a == "--dump") settings.dump = value();
+    else if (a == "--validate-all") settings.validate_all = true;
     else {
       std::fprintf(stderr, "bench_remesh: unknown argument %s (see the comment at the top of bench_remesh.cpp)\n",
                    a.c_str());
@@ -534,8 +538,9 @@ int main(int argc, char** argv) {
                     "with vertices at most %.3g (%.2g of the diagonal) off\n",
                     r.identical_frames, r.frames + 1, 100 * r.moved_share, r.position_only_frames, r.offset,
                     r.offset / r.diagonal);
-      std::printf("#        remesher's frames 1 and %d: mesh->union %.3g, union->mesh %.3g, topology %s\n", r.frames,
-                  r.mesh_to_union, r.union_to_mesh, r.topology_ok ? "the union's" : "DIFFERS");
+      std::printf("#        remesher's frames %s %d: mesh->union %.3g, union->mesh %.3g, topology %s\n",
+                  settings.validate_all ? "1 to" : "1 and", r.frames, r.mesh_to_union, r.union_to_mesh,
+                  r.topology_ok ? "the union's" : "DIFFERS");
       if (r.vdb.ran)
         std::printf("#        openvdb voxel %.4g: median %.2f ms, p95 %.2f ms (x_remesh %.2f), %.0f triangles, "
                     "mesh->union %.3g, union->mesh %.3g, topology %s\n",

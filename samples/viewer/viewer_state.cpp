@@ -89,7 +89,7 @@ Status ViewerState::remesh_posed() {
     remesher_ = std::make_unique<Remesher>(*remesh_context_);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  Status st = remesher_->update(posed_balls_.view(), build, posed_mesh_);
+  Status st = remesher_->update(posed_balls_.view(), build, posed_mesh_, &posed_stats_);
   remesh_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }
@@ -247,18 +247,23 @@ bool ViewerState::set_pose(int animation, double time) {
 bool ViewerState::export_glb(const std::string& path) {
   if (busy()) return fail("still meshing: export when it is done");
   if (mesh_.triangle_count() == 0) return fail("nothing to export: open a file first");
+  // A folder's frame shown: that frame's mesh and balls. Otherwise the mesh as opened; balls
+  // on a skeleton export skinned, with the rig's animations (whatever pose is shown).
+  const bool frame_shown = frame_ >= 0;
+  const BuildStats& stats = frame_shown ? posed_stats_ : stats_;
   exporters::GltfOptions g = gltf;
   g.binary = true;
-  g.ball_count = stats_.balls;
+  g.ball_count = stats.balls;
   g.mode = build.mode == MeshMode::Paper ? "paper" : "tolerance";
-  g.tolerance = stats_.tolerance_used;
-  if (validated_) g.measured_error = report_.deviation_max;
+  g.tolerance = stats.tolerance_used;
+  if (validated_ && !frame_shown) g.measured_error = report_.deviation_max;
   if (g.max_position_error == 0)
-    g.max_position_error = stats_.tolerance_used > 0 ? 0.1 * stats_.tolerance_used : 1e-4 * stats_.diagonal;
+    g.max_position_error = stats.tolerance_used > 0 ? 0.1 * stats.tolerance_used : 1e-4 * stats.diagonal;
   exporters::GltfReport written;
-  // Balls on a skeleton export skinned, with the rig's animations.
-  const Status st = animated() ? exporters::write_skinned_gltf(path, mesh_, balls_.view(), weights_, rig_, g, false, &written)
-                               : exporters::write_gltf(path, mesh_, balls_.view(), g, &written);
+  const Status st =
+      frame_shown  ? exporters::write_gltf(path, posed_mesh_, posed_balls_.view(), g, &written)
+      : animated() ? exporters::write_skinned_gltf(path, mesh_, balls_.view(), weights_, rig_, g, false, &written)
+                   : exporters::write_gltf(path, mesh_, balls_.view(), g, &written);
   if (!st.ok()) return fail("export: " + st.message);
   message_ = "wrote " + path + " (" + std::to_string(written.bytes) + " bytes)";
   error_ = false;

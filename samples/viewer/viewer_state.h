@@ -85,9 +85,10 @@ class ViewerState {
   bool posed() const { return animation_ >= 0 || frame_ >= 0; }
 
   // A folder of frames (open): how many, and the one shown (-1: frame 0 as opened, with its
-  // validation). set_frame remeshes frame k with the Remesher (every frame build_mesh's mesh)
+  // validation). set_frame remeshes frame k with the Remesher (the union's mesh of that frame:
+  // build_mesh's, or groups of balls that moved rigidly moved with them, ballmesh/remesh.h)
   // and measures each triangle's deviation from that frame's union; false with a message
-  // when it cannot.
+  // when it cannot. export_glb then writes the frame shown.
   std::size_t frame_count() const { return frames_.size(); }
   const std::string& frame_name(std::size_t k) const { return frame_names_[k]; }
   bool set_frame(int k);
@@ -138,6 +139,7 @@ class ViewerState {
   double time_ = 0, pose_seconds_ = 0;
   Balls posed_balls_;
   Mesh posed_mesh_;
+  BuildStats posed_stats_;  // of the last pose or frame remeshed
   std::vector<float> posed_deviation_;
   std::vector<Balls> frames_;
   std::vector<std::string> frame_names_;

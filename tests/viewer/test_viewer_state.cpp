@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
 
 #include <filesystem>
+
+#include <ballmesh/importers/mesh_import.h>
 
 #include "random_blob.h"
 #include "same_mesh.h"
@@ -166,6 +169,32 @@ TEST_CASE("the viewer plays a folder of frames each remeshed to build_mesh's mes
     REQUIRE(state.shown_deviation().size() == fresh.triangle_count());
     CHECK(worst_of(state.shown_deviation()) <= 1.5 * state.stats().tolerance_used);
     CHECK(state.pose_seconds() >= state.remesh_seconds());
+  }
+  // The export writes the frame shown (frame 2 here), not frame 0.
+  {
+    const std::string glb = (folder.parent_path() / "viewer-frame-2.glb").string();
+    REQUIRE(state.export_glb(glb));
+    Mesh back;
+    REQUIRE(importers::import_mesh_file(glb, back).ok());
+    CHECK(back.triangle_count() == state.shown_mesh().triangle_count());
+    // Its box is the frame's, within the encoding's error, and not frame 0's.
+    auto box = [](const Mesh& m) {
+      std::vector<double> b{HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for (std::size_t v = 0; v < m.positions.size(); v += 3)
+        for (int k = 0; k < 3; ++k) {
+          b[std::size_t(k)] = std::min(b[std::size_t(k)], m.positions[v + std::size_t(k)]);
+          b[std::size_t(k) + 3] = std::max(b[std::size_t(k) + 3], m.positions[v + std::size_t(k)]);
+        }
+      return b;
+    };
+    const std::vector<double> got = box(back), shown = box(state.shown_mesh()), first = box(state.mesh());
+    double off_shown = 0, off_first = 0;
+    for (int k = 0; k < 6; ++k) {
+      off_shown = std::max(off_shown, std::fabs(got[std::size_t(k)] - shown[std::size_t(k)]));
+      off_first = std::max(off_first, std::fabs(got[std::size_t(k)] - first[std::size_t(k)]));
+    }
+    CHECK(off_shown <= 1e-4 * state.stats().diagonal);
+    CHECK(off_first > 1e-3 * state.stats().diagonal);
   }
   CHECK_FALSE(state.set_frame(3));
   CHECK(state.message_is_error());
