@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "random_blob.h"
+#include "remesh/ball_groups.h"
 #include "same_mesh.h"
 
 using namespace ballmesh;
@@ -323,4 +324,26 @@ TEST_CASE("A remesher cancelled while building its groups returns Cancelled and 
   CHECK(rs.moved_groups == 0);  // nothing was kept from the cancelled frame
   REQUIRE(build_mesh(fresh_context, vb, BuildOptions{}, fresh).ok());
   CHECK(test::same_mesh(mesh, fresh));
+}
+
+TEST_CASE("Balls within the grouping margin of touching are one group and their groups are found to overlap",
+          "[remesh][groups]") {
+  // may_meet joins balls whose centres are closer than (r_a + r_b)(1 + 1e-6): two unit balls
+  // 2 + 1e-6 apart are joined, 2 + 4e-6 apart are not; so are their groups' spheres.
+  for (const double gap : {1e-6, 4e-6}) {
+    INFO("gap " << gap);
+    const std::vector<double> xyzr = {0.0, 0.0, 0.0, 1.0, 2.0 + gap, 0.0, 0.0, 1.0};
+    const bool joined = gap < 2e-6;
+    detail::GroupingScratch scratch;
+    std::vector<std::uint32_t> label;
+    CHECK(detail::group_meeting_balls(xyzr, {0, 1}, scratch, label) == (joined ? 1u : 2u));
+    std::vector<detail::BallSphere> spheres(2);
+    spheres[0].reach = spheres[1].reach = 1.0;
+    spheres[1].centre[0] = 2.0 + gap;
+    std::vector<std::uint32_t> order;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    detail::overlapping_spheres(spheres, order, pairs);
+    CHECK(pairs.size() == (joined ? 1u : 0u));
+    CHECK(detail::groups_may_meet(xyzr, {0}, spheres[0], {1}, spheres[1], scratch) == joined);
+  }
 }

@@ -144,14 +144,16 @@ void overlapping_spheres(const std::vector<BallSphere>& spheres, std::vector<std
   const std::size_t m = spheres.size();
   order.resize(m);
   for (std::uint32_t k = 0; k < m; ++k) order[k] = k;
-  // Swept along x: a sphere can overlap only those starting before it ends.
-  auto start = [&](std::uint32_t k) { return spheres[k].centre[0] - spheres[k].reach; };
+  // Swept along x: a sphere can overlap only those starting before it ends. The intervals
+  // carry the same margin as the test below (balls that may_meet lie in spheres within it).
+  auto padded = [&](std::uint32_t k) { return spheres[k].reach * (1.0 + 1e-6); };
+  auto start = [&](std::uint32_t k) { return spheres[k].centre[0] - padded(k); };
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return start(a) != start(b) ? start(a) < start(b) : a < b;
   });
   for (std::size_t x = 0; x < m; ++x) {
     const BallSphere& s = spheres[order[x]];
-    const double end = s.centre[0] + s.reach;
+    const double end = s.centre[0] + padded(order[x]);
     for (std::size_t y = x + 1; y < m && start(order[y]) <= end; ++y) {
       const BallSphere& t = spheres[order[y]];
       const double dx = s.centre[0] - t.centre[0], dy = s.centre[1] - t.centre[1], dz = s.centre[2] - t.centre[2];
