@@ -8,17 +8,20 @@
 // - Built this frame: the triangles build_mesh returns for that frame's balls, bit for bit.
 // - Moved (RemeshOptions::move_rigid_groups): a group that was built in an earlier frame and
 //   whose balls have since moved rigidly (every radius the same, every centre within
-//   rigid_tolerance of the diagonal of where one rigid motion takes it), and that meets no
-//   other group, keeps the triangles of that build moved by that motion: the same triangles,
-//   each vertex where the motion takes the vertex build_mesh placed then. Its topology is the
-//   union's; it can differ from this frame's build_mesh only where the balls are within
-//   rigid_tolerance of a degenerate configuration (a tangency, four spheres through a point).
-//   A group with a filled void (BuildStats::filled_voids) is always built.
+//   rigid_tolerance of the diagonal of where one rigid motion takes it), that meets no other
+//   group, and whose build is as fine as this frame asks (the same mode, a tolerance no
+//   coarser than this frame's, no triangle below this frame's sliver bound), keeps the
+//   triangles of that build moved by that motion: the same triangles, each vertex where the
+//   motion takes the vertex build_mesh placed then. They need not be the triangles
+//   build_mesh gives this frame (a turned patch is not always tessellated the same way).
+//   Its topology is the union's; it can differ from this frame's build_mesh only where the
+//   balls are within rigid_tolerance of a degenerate configuration (a tangency, four spheres
+//   through a point). A group with a filled void (BuildStats::filled_voids) is always built.
 // The arrays are in build_mesh's order (triangles by ball, vertices by first use), so a frame
-// with no moved group is build_mesh's mesh bit for bit, and a frame with one differs from it
-// only in the moved groups' vertex positions (when the motion is exact) and the seconds. The
-// status and BuildStats are build_mesh's (its counts are sums over groups, which equal the
-// whole's); an error returns build_mesh's own error for the whole frame.
+// with no moved group is build_mesh's mesh bit for bit. The status and BuildStats are
+// build_mesh's in every frame, the seconds aside (its counts are sums over groups, which
+// equal the whole's; filled_void_boxes come group by group); an error returns build_mesh's
+// own error for the whole frame.
 // Determinism: a frame's mesh depends on the frames before it (which group was built when):
 // the same sequence of updates from a new Remesher or reset() gives the same bytes.
 // Reuses: besides moved groups, the regular triangulation of the last frame when one group
