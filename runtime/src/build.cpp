@@ -17,6 +17,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +25,7 @@
 #include <malloc.h>
 #endif
 
+#include "detail/api_guard.h"
 #include "detail/canonical_order.h"
 #include "detail/contact_rule.h"
 #include "detail/mesh_self_check.h"
@@ -197,21 +199,12 @@ namespace detail {
 
 namespace {
 
-// Runs `body` with no exception escaping: the mesh is emptied and the status says what failed.
+// The API boundary's guard (api_guard.h), the mesh emptied whenever the call fails.
 template <class Body>
 Status without_exceptions(Mesh& out, Body&& body) noexcept {
-  try {
-    return body();
-  } catch (const std::bad_alloc&) {
-    out.clear();
-    return Status::failure(StatusCode::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error: ", e.what());
-  } catch (...) {
-    out.clear();
-    return Status::failure(StatusCode::Internal, "unexpected error");
-  }
+  Status st = guarded_call(std::forward<Body>(body));
+  if (!st.ok()) out.clear();
+  return st;
 }
 
 }  // namespace
