@@ -15,6 +15,8 @@ endif()
 option(BALLMESH_BUILD_SAMPLES "Build the ballmesh command line tool and samples" ${top_level})
 option(BALLMESH_BUILD_TESTS "Build the Catch2 tests" ${top_level})
 option(BALLMESH_BUILD_BENCH "Build the benchmarks" ${top_level})
+# The Python module (python/): needs Debian's python3-dev, pybind11-dev and python3-numpy.
+option(BALLMESH_BUILD_PYTHON "Build the Python module (import ballmesh)" ${top_level})
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(glm REQUIRED)
@@ -31,6 +33,9 @@ add_subdirectory(importers)
 add_subdirectory(exporters)
 if(BALLMESH_BUILD_SAMPLES)
   add_subdirectory(samples)
+endif()
+if(BALLMESH_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(BALLMESH_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
@@ -69,4 +74,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/ballmeshConfigVersion.cmake cmake/ballmeshAsset.cmake
   DESTINATION ${ballmesh_cmake_dir})
 
-message(STATUS "ballmesh ${PROJECT_VERSION}: samples=${BALLMESH_BUILD_SAMPLES} tests=${BALLMESH_BUILD_TESTS} bench=${BALLMESH_BUILD_BENCH}")
+message(STATUS "ballmesh ${PROJECT_VERSION}: samples=${BALLMESH_BUILD_SAMPLES} tests=${BALLMESH_BUILD_TESTS} bench=${BALLMESH_BUILD_BENCH} python=${BALLMESH_BUILD_PYTHON}")

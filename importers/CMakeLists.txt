@@ -9,6 +9,8 @@ set(ballmesh_importer_sources
   src/surface_balls/local_genus.cpp src/surface_balls/touching_balls.cpp)
 add_library(ballmesh_importers ${ballmesh_importer_sources})
 add_library(ballmesh::importers ALIAS ballmesh_importers)
+# Position independent, as the runtime: the Python module links it into a shared object.
+set_target_properties(ballmesh_importers PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ballmesh_importers
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src

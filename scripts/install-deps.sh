@@ -33,6 +33,14 @@ packages=(
   slurmctld         # `ballmesh tiles slurm`'s scripts run on a single-node cluster the test starts
   slurmd
   slurm-client      # sbatch, squeue, sinfo
+  python3-dev       # the Python module (python/): Debian's Python 3.11, which Blender 3.4 runs too
+  pybind11-dev      # the Python module's bindings (and their CMake config)
+  python3-pybind11  # pybind11 for `pip install --no-build-isolation .`
+  python3-numpy     # the Python module's arrays
+  python3-pytest    # the Python module's tests
+  python3-setuptools  # `pip install .` (setup.py drives the project's CMake)
+  python3-pip
+  python3-venv      # the install test: pip into a virtual environment
 )
 
 missing=()
