@@ -176,3 +176,15 @@ add_test(NAME "stress: seeds 1-5000 of small adversarial unions mesh correctly i
   COMMAND ballmesh_stress --seed 1 --cases 5000 --known ${stress_known})
 add_test(NAME "stress: seeds 5001-10000 of small adversarial unions mesh correctly in both modes"
   COMMAND ballmesh_stress --seed 5001 --cases 5000 --known ${stress_known})
+
+# The Python module (issue 20): pytest through ctest, one test per file, on the built package.
+if(BALLMESH_BUILD_PYTHON AND BALLMESH_BUILD_SAMPLES)  # the tests compare with the ballmesh tool
+  add_executable(dump_mesh python/dump_mesh.cpp)
+  target_link_libraries(dump_mesh PRIVATE ballmesh::runtime ballmesh::importers)
+  foreach(suite build_mesh validate io threads_and_cancel surface pipeline_sample install)
+    add_test(NAME python_${suite}
+      COMMAND ${BALLMESH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${BALLMESH_PYTHON_DIR};BALLMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR};BALLMESH_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;BALLMESH_CLI=$<TARGET_FILE:ballmesh>;BALLMESH_DUMP_MESH=$<TARGET_FILE:dump_mesh>;BALLMESH_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  endforeach()
+endif()
