@@ -23,7 +23,7 @@ endif()
 # NO_EXTRAS: no link-time optimization (it would compile the whole runtime again serially).
 pybind11_add_module(ballmesh_python MODULE NO_EXTRAS
   src/module.cpp src/status_error.cpp src/ball_arrays.cpp src/python_context.cpp src/mesh_object.cpp
-  src/build_bindings.cpp src/validate_bindings.cpp src/io_bindings.cpp src/surface_bindings.cpp)
+  src/build_bindings.cpp src/validate_bindings.cpp src/io_bindings.cpp src/surface_bindings.cpp src/rig_bindings.cpp)
 set(ballmesh_python_package ${CMAKE_BINARY_DIR}/python/ballmesh)
 set_target_properties(ballmesh_python PROPERTIES OUTPUT_NAME _ballmesh
   LIBRARY_OUTPUT_DIRECTORY ${ballmesh_python_package})

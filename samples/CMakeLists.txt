@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(ballmesh)
 add_subdirectory(minimal)
+# The Blender add-on carries the Python module.
+if(BALLMESH_BUILD_PYTHON)
+  add_subdirectory(blender)
+endif()
 
 # The viewer, when GLFW, OpenGL and Dear ImGui (with its GLFW and OpenGL 3 backends) are
 # installed; everything else builds without them.

@@ -24,7 +24,7 @@ except ImportError as _error:  # say which Python the module was built for
     ) from _error
 
 from ._ballmesh import (  # noqa: E402
-    Mesh, build_mesh, from_surface, import_balls, polar_balls, union_topology, validate, write_gltf)
+    Mesh, build_mesh, from_surface, import_balls, import_rig, polar_balls, union_topology, validate, write_gltf)
 from .errors import (  # noqa: E402
     CancelledError, DegenerateInputError, Error, InternalError, InvalidArgumentError, IoError,
     MeshCheckFailedError, OutOfMemoryError, ParseError, UnsupportedError)
@@ -32,7 +32,7 @@ from .errors import (  # noqa: E402
 __version__ = _ballmesh.__version__
 
 __all__ = [
-    "Mesh", "build_mesh", "validate", "import_balls", "write_gltf", "union_topology", "polar_balls",
+    "Mesh", "build_mesh", "validate", "import_balls", "import_rig", "write_gltf", "union_topology", "polar_balls",
     "from_surface", "Error", "InvalidArgumentError", "ParseError", "UnsupportedError",
     "DegenerateInputError", "OutOfMemoryError", "IoError", "CancelledError", "InternalError",
     "MeshCheckFailedError",

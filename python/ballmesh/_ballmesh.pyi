@@ -97,3 +97,8 @@ def from_surface(path: Optional[PathLike] = None, *, positions: Optional[ArrayLi
                  simplify: float = 0.0, max_balls: int = 0, expect_genus: int = -1, seed: int = 1,
                  inside: Literal["auto", "mesh", "normals", "powercrust"] = "auto", threads: int = 0,
                  progress: Progress = None, report: bool = False) -> Any: ...
+
+# rig: "joints" [names], "parents" int32 (j,), "rest" and "posed" float64 (j, 4, 4) world
+# matrices (row-major, the file's frame), "ball_joints" uint32 (n,), "animations" [(name, start, end)].
+def import_rig(path: PathLike, *, animation: int = -1,
+               time: float = 0.0) -> Tuple[npt.NDArray[np.float64], Dict[str, Any]]: ...

@@ -14,6 +14,7 @@ void register_build(pybind11::module_& module);
 void register_validate(pybind11::module_& module);
 void register_io(pybind11::module_& module);
 void register_surface(pybind11::module_& module);
+void register_rig(pybind11::module_& module);
 
 // "tolerance" or "paper"; InvalidArgumentError otherwise.
 MeshMode mesh_mode(const std::string& name);

@@ -52,8 +52,6 @@ py::object import_file(const py::object& path, const std::string& format, int le
     status = importers::import_balls_file(file, options, balls, &report);
   }
   check(status);
-  const bool rigged = !balls.joints.empty();
-  std::vector<std::uint32_t> joints = std::move(balls.joints);
   py::array_t<double> out = array_from(std::move(balls.xyzr), 4);
   if (!with_report) return std::move(out);
   py::dict r;
@@ -64,7 +62,6 @@ py::object import_file(const py::object& path, const std::string& format, int le
   for (const auto& [why, count] : report.skip_reasons) reasons.append(py::make_tuple(why, count));
   r["skip_reasons"] = reasons;
   r["notes"] = report.notes;
-  r["joints"] = rigged ? py::object(array_from(std::move(joints), 1)) : py::object(py::none());
   return py::make_tuple(out, r);
 }
 
@@ -179,9 +176,9 @@ spacing, max_balls: medial axes: the spacing of balls interpolated along edges a
 max_bytes, max_line_bytes: files and lines longer than these are refused.
 
 Returns the balls, float64 (n, 4) of x, y, z, r; with report=True, (balls, report) where
-report holds "format", "balls", "skipped", "skip_reasons" [(why, count)], "notes" and
-"joints" (uint32 (n,) per ball for balls on a skeleton, else None). A bad file raises
-ParseError with .path and .line.)");
+report holds "format", "balls", "skipped", "skip_reasons" [(why, count)] and "notes".
+Balls on a skeleton (glTF colliders on joints, JSON and CSV rigs) come at their rest pose;
+import_rig gives their skeleton too. A bad file raises ParseError with .path and .line.)");
   m.def("write_gltf", &write, py::arg("path"), py::arg("mesh"), py::arg("balls"), py::kw_only(),
         py::arg("normals") = "exact", py::arg("encoding") = "float", py::arg("binary") = py::none(),
         py::arg("ball_attribute") = false, py::arg("optimize_order") = true, py::arg("colliders") = "none",

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_ballmesh, m) {
   ballmesh::python::register_validate(m);
   ballmesh::python::register_io(m);
   ballmesh::python::register_surface(m);
+  ballmesh::python::register_rig(m);
 }

@@ -33,7 +33,7 @@ def test_an_unknown_format_is_an_invalid_argument(ubiquitin):
 
 def test_formats_and_reports(shared_data):
     balls, report = ballmesh.import_balls(shared_data / "molecules" / "apbs-1UBQ.pdb", report=True)
-    assert report["format"] == "pdb" and report["balls"] == len(balls) and report["joints"] is None
+    assert report["format"] == "pdb" and report["balls"] == len(balls) and report["skipped"] >= 0
     assert balls.dtype == np.float64 and balls.shape[1] == 4 and np.all(balls[:, 3] > 0)
     with_water, _ = ballmesh.import_balls(shared_data / "molecules" / "apbs-1UBQ.pdb", drop_waters=False, report=True)
     assert len(with_water) > len(balls)
