@@ -119,6 +119,19 @@ if(BALLMESH_BLENDER)
     PASS_REGULAR_EXPRESSION "convert float: ${v}.*import_check: armature with 11 bones, skinned mesh .* 1 action.*convert quantize: ${v}.*import_check: armature with 11 bones, skinned mesh .* 1 action.*convert draco: ${v}.*import_check: "
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
     TIMEOUT 600)
+  # The add-on (issue 20): installed from the zip the build makes, headless.
+  if(BALLMESH_BUILD_PYTHON)
+    add_test(NAME "the Blender add-on imports meshes poses remeshes and exports"
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.sh ${BALLMESH_BLENDER_ADDON_ZIP} $<TARGET_FILE:ballmesh>
+              ${PROJECT_SOURCE_DIR}/../shared/data
+              "${BALLMESH_NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.cjs ${CMAKE_BINARY_DIR}/npm"
+              ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
+    set(k "errors 0 warnings 0")
+    set_tests_properties("the Blender add-on imports meshes poses remeshes and exports" PROPERTIES
+      PASS_REGULAR_EXPRESSION "test_addon: all passed.*khronos bunny-1500.sph.glb: .*${k}.*khronos apbs-1UBQ.pdb.glb: .*${k}.*khronos character-posed.glb: .*${k}.*check_mismatch: problem: the ballmesh module in .* was compiled as _ballmesh.cpython-310-x86_64-linux-gnu.so, but this Blender runs Python 3.11.*check_mismatch: import refused: .*compiled as _ballmesh.cpython-310"
+      FAIL_REGULAR_EXPRESSION "FAILED|Traceback"
+      TIMEOUT 600)
+  endif()
 else()
   add_test(NAME "a character made by Blender becomes a skinned glTF that Blender imports back"
     COMMAND sh -c "echo 'blender is missing: run scripts/install-blender.sh (scripts/test.sh does)'; exit 1")
