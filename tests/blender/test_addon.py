@@ -51,9 +51,26 @@ def cli_counts(path):
     return report["vertices"], report["triangles"]
 
 
-def imported(path):
+def drawn_radii(obj):
+    """What the balls object draws, per ball: an icosphere instance's scale, or a point's radius."""
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    radii = []
+    for instance in depsgraph.object_instances:
+        owner = instance.parent if instance.is_instance else instance.object
+        if owner is None or owner.original != obj:
+            continue
+        if instance.object.type == "POINTCLOUD":
+            values = np.empty(len(instance.object.data.points), dtype=np.float32)
+            instance.object.data.attributes["radius"].data.foreach_get("value", values)
+            radii.extend(values.tolist())
+        elif instance.is_instance:
+            radii.append(instance.matrix_world.to_scale()[0])
+    return np.sort(np.array(radii))
+
+
+def imported(path, **options):
     before = set(bpy.data.objects)
-    result = bpy.ops.import_scene.ballmesh_proxies(filepath=path)
+    result = bpy.ops.import_scene.ballmesh_proxies(filepath=path, **options)
     check(result == {"FINISHED"}, "import of %s: %s" % (path, result))
     new = set(bpy.data.objects) - before
     balls = [o for o in new if scene_objects.is_balls_object(o)]
@@ -61,9 +78,14 @@ def imported(path):
     return balls[0], new
 
 
-for name in ("sph/bunny-1500.sph", "molecules/apbs-1UBQ.pdb"):
+for name, display in (("sph/bunny-1500.sph", "INSTANCES"), ("molecules/apbs-1UBQ.pdb", "POINTS")):
     path = os.path.join(shared, name)
-    obj, made = imported(path)
+    obj, made = imported(path, display=display)
+    drawn = drawn_radii(obj)
+    radii = np.sort(bm.import_balls(path)[:, 3])
+    check(len(drawn) == len(radii) and np.allclose(drawn, radii, rtol=1e-6),
+          "%s: %d balls drawn as %s, radii off by %s" % (name, len(drawn), display,
+                                                        np.abs(drawn - radii).max() if len(drawn) == len(radii) else "-"))
     union = obj.ballmesh.mesh_object
     check(union is not None and union in made, "%s: no union object" % name)
     vertices, triangles = cli_counts(path)
@@ -96,8 +118,8 @@ for name in ("sph/bunny-1500.sph", "molecules/apbs-1UBQ.pdb"):
     reference = os.path.join(out, "cli-" + os.path.basename(name) + ".glb")
     subprocess.run([cli, "convert", path, reference, "--draco"], check=True, stdout=subprocess.DEVNULL)
     check(open(glb, "rb").read() == open(reference, "rb").read(), "%s: exported GLB differs from ballmesh convert's" % name)
-    say("%s: %d vertices, %d triangles (the C++ build's), custom normals within %.1g of the spheres' (faces' %.2g), %s, "
-        "exported %s (the command line's bytes)" % (name, vertices, triangles, worst, flat,
+    say("%s: %d balls drawn as %s at their radii; %d vertices, %d triangles (the C++ build's), custom normals within %.1g of the spheres' (faces' %.2g), %s, "
+        "exported %s (the command line's bytes)" % (name, len(drawn), display.lower(), vertices, triangles, worst, flat,
                                                      obj.ballmesh.validation.split(",")[0], glb))
 
 # A character with colliders on its joints: the balls hang on an armature of its joints.

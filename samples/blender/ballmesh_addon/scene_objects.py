@@ -58,19 +58,22 @@ def _balls_node_group(display):
     radius = nodes.new("GeometryNodeInputNamedAttribute")
     radius.data_type = "FLOAT"
     radius.inputs["Name"].default_value = "radius"
-    points = nodes.new("GeometryNodeMeshToPoints")
-    links.new(given.outputs["Geometry"], points.inputs["Mesh"])
-    links.new(radius.outputs["Attribute"], points.inputs["Radius"])
+    # The node has an "Attribute" output per data type; only the chosen type's is in use.
+    radius_value = next(o for o in radius.outputs if o.name == "Attribute" and o.type == "VALUE")
     if display == "POINTS":
+        points = nodes.new("GeometryNodeMeshToPoints")
+        links.new(given.outputs["Geometry"], points.inputs["Mesh"])
+        links.new(radius_value, points.inputs["Radius"])
         links.new(points.outputs["Points"], out.inputs["Geometry"])
         return group
+    # On the vertices themselves: the radius is read where the attribute is the mesh's.
     sphere = nodes.new("GeometryNodeMeshIcoSphere")
     sphere.inputs["Radius"].default_value = 1.0
     sphere.inputs["Subdivisions"].default_value = 2
     instances = nodes.new("GeometryNodeInstanceOnPoints")
-    links.new(points.outputs["Points"], instances.inputs["Points"])
+    links.new(given.outputs["Geometry"], instances.inputs["Points"])
     links.new(sphere.outputs["Mesh"], instances.inputs["Instance"])
-    links.new(radius.outputs["Attribute"], instances.inputs["Scale"])
+    links.new(radius_value, instances.inputs["Scale"])
     links.new(instances.outputs["Instances"], out.inputs["Geometry"])
     return group
 
