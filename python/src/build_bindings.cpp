@@ -50,10 +50,7 @@ py::dict topology(const py::object& balls, const py::object& centers, const py::
   std::uint32_t hidden = 0;
   PythonCall call(threads, py::none());
   call.run([&](Context& context) { return union_topology(context, given.view, t, &hidden); });
-  py::dict d;
-  d["components"] = t.components;
-  d["tunnels"] = t.tunnels;
-  d["voids"] = t.voids;
+  py::dict d = topology_dict(t);
   d["hidden_balls"] = hidden;
   return d;
 }

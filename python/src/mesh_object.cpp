@@ -13,6 +13,14 @@ namespace py = pybind11;
 
 namespace ballmesh::python {
 
+py::dict topology_dict(const Topology& t) {
+  py::dict d;
+  d["components"] = t.components;
+  d["tunnels"] = t.tunnels;
+  d["voids"] = t.voids;
+  return d;
+}
+
 py::dict stats_dict(const BuildStats& s) {
   py::dict d;
   d["balls"] = s.balls;
@@ -27,11 +35,7 @@ py::dict stats_dict(const BuildStats& s) {
   d["filled_voids"] = s.filled_voids;
   std::vector<double> boxes = s.filled_void_boxes;
   d["filled_void_boxes"] = array_from(std::move(boxes), 6);
-  py::dict topology;
-  topology["components"] = s.topology.components;
-  topology["tunnels"] = s.topology.tunnels;
-  topology["voids"] = s.topology.voids;
-  d["topology"] = topology;
+  d["topology"] = topology_dict(s.topology);
   d["tolerance_used"] = s.tolerance_used;
   d["diagonal"] = s.diagonal;
   d["seconds_complex"] = s.seconds_complex;

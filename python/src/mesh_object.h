@@ -19,6 +19,9 @@ struct MeshObject {
 // The statistics of a build as a dict (every BuildStats field, by its C++ name).
 pybind11::dict stats_dict(const BuildStats& stats);
 
+// Betti numbers as {"components", "tunnels", "voids"}.
+pybind11::dict topology_dict(const Topology& topology);
+
 // A MeshObject from `value`: a ballmesh.Mesh as it is, or vertices (m, 3) and triangles
 // (k, 3) copied into a new one. Raises InvalidArgumentError for anything else.
 const MeshObject& mesh_from_python(const pybind11::object& value, const pybind11::object& triangles,

@@ -11,6 +11,7 @@
 #include <ballmesh/importers/surface_balls.h>
 
 #include "ball_arrays.h"
+#include "mesh_object.h"
 #include "bindings.h"
 #include "python_context.h"
 #include "status_error.h"
@@ -95,14 +96,6 @@ py::object polar(const py::object& path, const py::object& positions, const py::
   r["diagonal"] = report.diagonal;
   r["notes"] = report.notes;
   return py::make_tuple(out, r);
-}
-
-py::dict topology_dict(const Topology& t) {
-  py::dict d;
-  d["components"] = t.components;
-  d["tunnels"] = t.tunnels;
-  d["voids"] = t.voids;
-  return d;
 }
 
 py::object from_surface(const py::object& path, const py::object& positions, const py::object& triangles,
