@@ -78,7 +78,11 @@ def imported(path, **options):
     return balls[0], new
 
 
-for name, display in (("sph/bunny-1500.sph", "INSTANCES"), ("molecules/apbs-1UBQ.pdb", "POINTS")):
+# Per file: how the balls are drawn, and the export's options with the command line's flags.
+CASES = (("sph/bunny-1500.sph", "INSTANCES", {"encoding": "draco", "optimize_order": False}, ["--draco", "--no-optimize"]),
+         ("molecules/apbs-1UBQ.pdb", "POINTS", {"encoding": "draco", "draco_position_bits": 14, "normals": "smooth"},
+          ["--draco", "--draco-bits", "14", "--normals", "smooth"]))
+for name, display, export_options, flags in CASES:
     path = os.path.join(shared, name)
     obj, made = imported(path, display=display)
     drawn = drawn_radii(obj)
@@ -114,13 +118,13 @@ for name, display in (("sph/bunny-1500.sph", "INSTANCES"), ("molecules/apbs-1UBQ
     check(bpy.ops.object.ballmesh_validate() == {"FINISHED"} and obj.ballmesh.validation_passed,
           "%s: validation: %s" % (name, obj.ballmesh.validation))
     glb = os.path.join(out, os.path.basename(name) + ".glb")
-    check(bpy.ops.export_scene.ballmesh_gltf(filepath=glb, encoding="draco") == {"FINISHED"}, "%s: export" % name)
+    check(bpy.ops.export_scene.ballmesh_gltf(filepath=glb, **export_options) == {"FINISHED"}, "%s: export" % name)
     reference = os.path.join(out, "cli-" + os.path.basename(name) + ".glb")
-    subprocess.run([cli, "convert", path, reference, "--draco"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([cli, "convert", path, reference] + flags, check=True, stdout=subprocess.DEVNULL)
     check(open(glb, "rb").read() == open(reference, "rb").read(), "%s: exported GLB differs from ballmesh convert's" % name)
     say("%s: %d balls drawn as %s at their radii; %d vertices, %d triangles (the C++ build's), custom normals within %.1g of the spheres' (faces' %.2g), %s, "
-        "exported %s (the command line's bytes)" % (name, len(drawn), display.lower(), vertices, triangles, worst, flat,
-                                                     obj.ballmesh.validation.split(",")[0], glb))
+        "exported %s (the command line's bytes with %s)" % (name, len(drawn), display.lower(), vertices, triangles, worst, flat,
+                                                     obj.ballmesh.validation.split(",")[0], glb, " ".join(flags)))
 
 # A character with colliders on its joints: the balls hang on an armature of its joints.
 obj, made = imported(character)

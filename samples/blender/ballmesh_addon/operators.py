@@ -6,7 +6,7 @@ import os
 import time
 
 import bpy
-from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from . import module_loader, scene_objects
@@ -214,6 +214,15 @@ class BALLMESH_OT_export_gltf(bpy.types.Operator, ExportHelper):
         ("none", "None", "No collision geometry"), ("balls", "Balls", "KHR_implicit_shapes spheres"),
         ("mesh", "Mesh", "The mesh itself")])
     ball_attribute: BoolProperty(name="Ball Attribute", default=False, description="A per-vertex _BALL attribute")
+    optimize_order: BoolProperty(name="Optimize Order", default=True,
+                                 description="Vertex-cache and vertex-fetch order (off: the build's order)")
+    max_position_error: FloatProperty(name="Max Position Error", default=0.0, min=0.0, precision=6,
+                                      description="The most the encoding may move a vertex, in scene units "
+                                                  "(0: a tenth of the tolerance; paper mode: 1e-4 of the diagonal)")
+    draco_position_bits: IntProperty(name="Draco Position Bits", default=0, min=0, max=30,
+                                     description="Draco's position quantization (0: from the position error)")
+    draco_speed: IntProperty(name="Draco Speed", default=5, min=0, max=10,
+                             description="Draco's encoder speed, 0 smallest .. 10 fastest")
     validate_first: BoolProperty(name="Validate", default=False,
                                  description="Validate the mesh and record the measured error in the file")
 
@@ -229,6 +238,9 @@ class BALLMESH_OT_export_gltf(bpy.types.Operator, ExportHelper):
             measured = validate(obj, context.scene)["deviation_max"] if self.validate_first else None
             written = bm.write_gltf(self.filepath, mesh, balls, normals=self.normals, encoding=self.encoding,
                                     colliders=self.colliders, ball_attribute=self.ball_attribute,
+                                    optimize_order=self.optimize_order,
+                                    max_position_error=typed_value(self.max_position_error),
+                                    draco_position_bits=self.draco_position_bits, draco_speed=self.draco_speed,
                                     measured_error=measured)
         except failures() as error:
             self.report({"ERROR"}, "ballmesh: %s" % error)
