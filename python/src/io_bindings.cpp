@@ -98,6 +98,10 @@ py::dict write(const py::object& path, const py::object& mesh, const py::object&
     invalid_argument("mesh: expected a ballmesh.Mesh from build_mesh (its statistics go into the file)");
   const BallArrays given = balls_from_python(balls, py::none(), py::none());
   const BuildStats& stats = written->stats;
+  // Said in the mesh's terms (the exporter itself refuses a triangle ball past the balls given).
+  if (given.view.count != stats.balls)
+    invalid_argument("balls: the mesh was built from " + std::to_string(stats.balls) + " balls, got " +
+                     std::to_string(given.view.count));
   exporters::GltfOptions options;
   const auto dot = file.rfind('.');
   const std::string extension = dot == std::string::npos ? "" : file.substr(dot + 1);

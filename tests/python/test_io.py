@@ -74,6 +74,8 @@ def test_a_failed_write_leaves_no_file(ubiquitin, tmp_path):
         ballmesh.write_gltf(tmp_path / "mesh.stl", mesh, balls)
     with pytest.raises(ballmesh.InvalidArgumentError, match="build_mesh"):
         ballmesh.write_gltf(tmp_path / "arrays.glb", ballmesh.Mesh(mesh.vertices, mesh.triangles), balls)
+    with pytest.raises(ballmesh.InvalidArgumentError, match="built from"):
+        ballmesh.write_gltf(tmp_path / "fewer.glb", mesh, balls[:10])
     with pytest.raises(ballmesh.InvalidArgumentError, match="encoding"):
         ballmesh.write_gltf(tmp_path / "x.glb", mesh, balls, encoding="zip")
     assert os.listdir(tmp_path) == []
