@@ -28,6 +28,10 @@ std::string shape_text(const py::array& a) {
 
 }  // namespace
 
+std::string path_text(const py::object& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path));
+}
+
 void real_matrix(const py::object& value, std::size_t columns, const char* what, std::vector<double>& out) {
   py::array a = as_array(value, what);
   const bool ok = columns == 1 ? a.ndim() == 1 : a.ndim() == 2 && std::size_t(a.shape(1)) == columns;

@@ -21,10 +21,6 @@ namespace ballmesh::python {
 
 namespace {
 
-std::string path_text(const py::object& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path));
-}
-
 py::object import_file(const py::object& path, const std::string& format, int level, bool inner_nodes,
                        bool drop_hydrogens, bool drop_waters, bool first_model_only, bool first_altloc_only,
                        double spacing, std::size_t max_balls, std::size_t max_bytes, std::size_t max_line_bytes,

@@ -40,8 +40,8 @@ bool PythonCall::on_progress(void* user, const char* stage, double fraction) noe
   } catch (py::error_already_set& e) {
     self->raised_ = std::make_unique<py::error_already_set>(std::move(e));
   } catch (...) {
-    self->raised_ = std::make_unique<py::error_already_set>(
-        (PyErr_SetString(PyExc_RuntimeError, "ballmesh: the progress callback failed"), py::error_already_set()));
+    PyErr_SetString(PyExc_RuntimeError, "ballmesh: the progress callback failed");
+    self->raised_ = std::make_unique<py::error_already_set>();  // fetches the error just set
   }
   return false;
 }

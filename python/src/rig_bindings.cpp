@@ -20,7 +20,7 @@ namespace ballmesh::python {
 namespace {
 
 py::tuple import_rig(const py::object& path, int animation, double time) {
-  const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
+  const std::string file = path_text(path);
   Balls balls;
   importers::Rig rig;
   std::vector<double> world, at;

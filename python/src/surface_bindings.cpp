@@ -33,7 +33,7 @@ importers::SurfaceInput surface_from_python(const py::object& path, const py::ob
   if (!path.is_none()) {
     if (!triangles.is_none() || !normals.is_none())
       invalid_argument("triangles and normals go with positions=, not with a path");
-    const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
+    const std::string file = path_text(path);
     Status status;
     {
       py::gil_scoped_release released;

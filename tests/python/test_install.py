@@ -5,6 +5,7 @@ The module is built in the configured build tree (BALLMESH_CMAKE_BUILD_DIR, alre
 this only packages it); a build from scratch, without it, runs the same setup.py.
 """
 
+import json
 import os
 import subprocess
 import sys
@@ -24,7 +25,6 @@ def test_pip_installs_a_package_that_works_outside_the_tree(source_dir, build_di
               "print(json.dumps([ballmesh.__file__, ballmesh.__version__, m.triangle_count]))")
     out = subprocess.run([python, "-c", script, str(ubiquitin)], check=True, env=env, cwd=str(tmp_path),
                          capture_output=True, text=True).stdout
-    import json
     where, version, triangles = json.loads(out)
     assert where.startswith(str(venv)) and version == ballmesh.__version__
     assert triangles == ballmesh.build_mesh(ballmesh.import_balls(ubiquitin), mode="paper").triangle_count
