@@ -97,6 +97,15 @@ def test_an_exception_in_the_callback_stops_the_build_and_is_raised(ubiquitin):
         ballmesh.build_mesh(balls, progress=3)
 
 
+def test_the_librarys_log_reaches_python_logging(ubiquitin, caplog):
+    # A build that fails inside build_mesh logs its error before raising it.
+    with caplog.at_level("DEBUG", logger="ballmesh"):
+        with pytest.raises(ballmesh.InvalidArgumentError) as caught:
+            ballmesh.build_mesh(ballmesh.import_balls(ubiquitin), max_triangles=1000)
+    logged = [r for r in caplog.records if r.name == "ballmesh" and r.levelname == "ERROR"]
+    assert logged and logged[0].getMessage() == caught.value.message
+
+
 def test_ctrl_c_cancels_a_long_build_with_keyboard_interrupt(ubiquitin):
     balls = long_balls(ubiquitin)
     # The last fraction of each stage, kept by a built-in method: no Python code runs in the
